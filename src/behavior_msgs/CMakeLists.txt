@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.10)
+project(behavior_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs sensor_msgs)
+# Every .msg/.srv in msg/ and srv/ is generated; adding a file needs no edit here.
+file(GLOB _msg_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg ${CMAKE_CURRENT_SOURCE_DIR}/msg/*.msg)
+file(GLOB _srv_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
+add_message_files(FILES ${_msg_files})
+if(_srv_files)
+  add_service_files(FILES ${_srv_files})
+endif()
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs)
