@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>behavior_nodes_plugins</name>
+  <version>0.1.0</version>
+  <description>Behavior node types as pluginlib plugins: control nodes (Sequence, Fallback, Goto, Checkpoint, Wait) and, later, action nodes.</description>
+  <maintainer email="dev@example.com">Behavior team</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>behavior_core</depend>
+  <depend>pluginlib</depend>
+  <test_depend>rosunit</test_depend>
+  <export>
+    <behavior_core plugin="${prefix}/behavior_nodes_plugins.xml"/>
+  </export>
+</package>
