@@ -1,0 +1,8 @@
+# Simulator ground truth of one world object. For tests and scoring only: behaviors must perceive.
+string name
+string type                     # box, ball, cylinder, capsule, table, bin, door, ...
+geometry_msgs/Pose pose         # body origin in the world frame (a door: its frame origin)
+geometry_msgs/Twist twist       # world frame; zero for static bodies
+string[] joint_name             # articulated objects (doors: hinge, lever)
+float64[] joint_position        # rad
+bool latched                    # doors: the latch holds the panel

@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.10)
+project(bullet_sim)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosgraph_msgs sensor_msgs geometry_msgs behavior_msgs tf2_ros)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: long kinematic chains and 1 kHz contacts are steadier in float64.
+pkg_check_modules(BULLET REQUIRED bullet-float64)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES bullet_sim
+  CATKIN_DEPENDS roscpp sensor_msgs geometry_msgs behavior_msgs
+  DEPENDS EIGEN3)
+
+# Core library: physics, worlds, camera, detections. No ROS headers.
+add_library(bullet_sim
+  src/world_description.cpp
+  src/rigid_object.cpp
+  src/joint_servo.cpp
+  src/robot_config.cpp
+  src/robot_model.cpp
+  src/door.cpp
+  src/physics_world.cpp)
+target_include_directories(bullet_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(bullet_sim PRIVATE src ${BULLET_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_compile_options(bullet_sim PRIVATE ${BULLET_CFLAGS_OTHER})
+target_link_libraries(bullet_sim PRIVATE ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} yaml-cpp)
+
+install(TARGETS bullet_sim LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_bullet_sim_core
+    test/test_world_description.cpp
+    test/test_joint_servo.cpp
+    test/test_door_physics.cpp
+    test/test_objects_physics.cpp
+    test/test_robot_model.cpp
+    test/test_main.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  if(TARGET test_bullet_sim_core)
+    target_link_libraries(test_bullet_sim_core bullet_sim)
+    target_compile_definitions(test_bullet_sim_core PRIVATE
+      BULLET_SIM_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  endif()
+endif()
