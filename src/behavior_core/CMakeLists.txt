@@ -50,6 +50,6 @@ if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
   foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
-    target_link_libraries(test_${feature} behavior_core)
+    target_link_libraries(test_${feature} behavior_core gtest_main)
   endforeach()
 endif()

@@ -28,6 +28,12 @@ if(CATKIN_ENABLE_TESTING)
   # Execution semantics against the real plugins, loaded through pluginlib.
   foreach(feature sample_tree concurrency failure_handling manual_stepping nested_fallback wait_and_goto plugin_loading)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
-    target_link_libraries(test_${feature} ${catkin_LIBRARIES})
+    target_link_libraries(test_${feature} ${catkin_LIBRARIES} gtest_main)
+    add_dependencies(test_${feature} behavior_nodes_plugins)
   endforeach()
+  # The tool needs these plugins, so its test lives here.
+  catkin_add_gtest(test_behavior_tool test/test_behavior_tool.cpp)
+  target_compile_definitions(test_behavior_tool PRIVATE WORKSPACE_DIR="${CMAKE_SOURCE_DIR}/..")
+  target_link_libraries(test_behavior_tool gtest_main)
+  add_dependencies(test_behavior_tool behavior_nodes_plugins)
 endif()

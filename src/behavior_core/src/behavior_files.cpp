@@ -79,6 +79,9 @@ class LoadSession {
       if (problem.line == 0) problem.line = 1;
       problems.push_back(problem);
       return nullptr;
+    } catch (const ordered_json::exception& error) {  // e.g. a number too large for a double
+      problems.push_back({label, 0, 0, "", syntaxMessage(error.what())});
+      return nullptr;
     }
     if (!relative.empty()) stack_.push_back(relative);
     NodeDefinition::Ptr definition = parseNode(json, label, "", 0);

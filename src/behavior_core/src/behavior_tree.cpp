@@ -6,14 +6,16 @@ namespace behavior_core {
 
 namespace {
 
-using StatePool = std::unordered_multimap<const NodeDefinition*, std::unique_ptr<NodeState>>;
+// Old states by definition, in depth-first order, so places of a shared definition keep their order.
+using StatePool = std::unordered_map<const NodeDefinition*, std::vector<std::unique_ptr<NodeState>>>;
 
 // Detaches every state of a subtree into the pool, keyed by definition, so rebuild can reuse them.
 void detachInto(std::unique_ptr<NodeState> state, StatePool& pool) {
-  for (auto& child : state->children()) detachInto(std::move(child), pool);
+  std::vector<std::unique_ptr<NodeState>> children = std::move(state->children());
   state->children().clear();
-  const NodeDefinition* key = &state->definition();
-  pool.emplace(key, std::move(state));
+  auto& bucket = pool[&state->definition()];
+  bucket.push_back(std::move(state));
+  for (auto& child : children) detachInto(std::move(child), pool);
 }
 
 }  // namespace
@@ -43,15 +45,19 @@ std::unique_ptr<NodeState> BehaviorTree::instantiate(const NodeDefinition::Ptr& 
                                                      StatePool& pool) {
   std::unique_ptr<NodeState> state;
   // Prefer the state that had the same parent, so a shared definition keeps each place's id.
-  auto [first, last] = pool.equal_range(definition.get());
-  auto chosen = last;
-  for (auto it = first; it != last; ++it) {
-    if (chosen == last) chosen = it;
-    if (it->second->parent() == parent) { chosen = it; break; }
+  std::unique_ptr<NodeState>* chosen = nullptr;
+  if (auto bucket = pool.find(definition.get()); bucket != pool.end()) {
+    for (auto& candidate : bucket->second) {
+      if (!candidate) continue;
+      if (chosen == nullptr) chosen = &candidate;
+      if (candidate->parent() == parent) {
+        chosen = &candidate;
+        break;
+      }
+    }
   }
-  if (chosen != last) {
-    state = std::move(chosen->second);
-    pool.erase(chosen);
+  if (chosen != nullptr) {
+    state = std::move(*chosen);
     state->setParent(parent);
   } else {
     state = std::make_unique<NodeState>(next_id_++, definition, parent);

@@ -61,8 +61,11 @@ std::string describe(const ordered_json& in) {
   return std::string(in.type_name()) + " " + text;
 }
 
-std::string checkRange(double value, const FieldSpec& spec) {
-  auto show = [](double v) { ordered_json j = v; return j.dump(); };
+std::string checkRange(double value, const FieldSpec& spec, bool integer = false) {
+  auto show = [integer](double v) {
+    ordered_json j = integer ? ordered_json(static_cast<std::int64_t>(v)) : ordered_json(v);
+    return j.dump();
+  };
   if (spec.minimum && value < *spec.minimum)
     return show(value) + " is below the minimum " + show(*spec.minimum);
   if (spec.maximum && value > *spec.maximum)
@@ -85,7 +88,7 @@ std::string FieldCodec<int>::read(const ordered_json& in, const FieldSpec& spec,
   auto wide = in.get<std::int64_t>();
   if (wide < std::numeric_limits<int>::min() || wide > std::numeric_limits<int>::max())
     return "integer " + in.dump() + " is out of range";
-  std::string range = checkRange(static_cast<double>(wide), spec);
+  std::string range = checkRange(static_cast<double>(wide), spec, true);
   if (!range.empty()) return range;
   value = static_cast<int>(wide);
   return {};

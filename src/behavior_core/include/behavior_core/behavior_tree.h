@@ -58,7 +58,7 @@ class BehaviorTree {
 
  private:
   std::unique_ptr<NodeState> instantiate(const NodeDefinition::Ptr& definition, NodeState* parent,
-                                         std::unordered_multimap<const NodeDefinition*, std::unique_ptr<NodeState>>& pool);
+                                         std::unordered_map<const NodeDefinition*, std::vector<std::unique_ptr<NodeState>>>& pool);
   void index();
 
   NodeDefinition::Ptr root_definition_;

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Every test: install what is missing, build, run gtest and rostest through catkin, fuzz the JSON
+# loader for a bounded time, and end with one line "N passed, N failed".
+# FUZZ_SECONDS (default 60) bounds the fuzz run.
+set -eo pipefail
+source "$(dirname "$0")/scripts/workspace.sh"
+ws_install_deps
+ws_build
+cd "$WS_ROOT"
+
+results=$WS_ROOT/build/test_results
+rm -rf "$results"
+# run_tests exits 0 even when tests fail; the results are read below.
+catkin_make run_tests -j1 || ws_log "run_tests reported a problem; counting results"
+test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-60}" "$results/fuzz/fuzz-behavior_json.xml" || true
+
+set +e
+catkin_test_results --verbose "$results" > build/test_summary.txt 2>&1
+summary_status=$?
+set -e
+grep -E "^(Summary|.*(failure|error)s?:)" build/test_summary.txt | tail -20 || true
+# "Summary: 123 tests, 0 errors, 1 failures, 0 skipped"
+read -r total errors failures skipped < <(sed -nE 's/^Summary: ([0-9]+) tests, ([0-9]+) errors, ([0-9]+) failures, ([0-9]+) skipped.*/\1 \2 \3 \4/p' build/test_summary.txt)
+total=${total:-0}; errors=${errors:-0}; failures=${failures:-0}; skipped=${skipped:-0}
+failed=$((errors + failures))
+passed=$((total - failed - skipped))
+if [ "$total" -eq 0 ]; then failed=$((failed + 1)); ws_log "no test results found"; fi
+if [ "$summary_status" -ne 0 ] && [ "$failed" -eq 0 ]; then failed=1; fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
