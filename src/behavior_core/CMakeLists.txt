@@ -40,6 +40,10 @@ target_link_libraries(behavior_core_plugin_registry behavior_core ${catkin_LIBRA
 add_executable(behavior_tool src/tool/behavior_tool.cpp)
 target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
 
+# ./bench.sh core
+add_executable(core_benchmark bench/core_benchmark.cpp)
+target_link_libraries(core_benchmark behavior_core behavior_core_plugin_registry)
+
 install(TARGETS behavior_core behavior_core_plugin_registry behavior_tool
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
