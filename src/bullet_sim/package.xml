@@ -14,6 +14,7 @@
   <depend>geometry_msgs</depend>
   <depend>behavior_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>urdfdom</depend>
   <depend>bullet</depend>
   <depend>eigen</depend>

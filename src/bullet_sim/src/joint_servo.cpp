@@ -46,6 +46,16 @@ bool JointServoBank::command(const std::vector<std::string>& names, const std::v
   return true;
 }
 
+void JointServoBank::copyTargets(const JointServoBank& other)
+{
+  for (size_t i = 0; i < other.names_.size(); ++i)
+  {
+    auto it = index_.find(other.names_[i]);
+    if (it != index_.end())
+      targets_[it->second] = other.targets_[i];
+  }
+}
+
 void JointServoBank::torques(const std::vector<double>& q, const std::vector<double>& qd,
                              std::vector<double>& tau) const
 {

@@ -35,3 +35,13 @@ TEST(JointServo, BankRejectsBadCommandsWithoutChangingState)
   EXPECT_FALSE(bank.command({"a", "b"}, {1.0}, {}, {}, {}, {}, &error));
   EXPECT_DOUBLE_EQ(bank.target(0).effort, 1.0);
 }
+
+TEST(JointServo, CopyTargetsMatchesByName)
+{
+  JointServoBank a({"x", "y"}, {5.0, 5.0}), b({"y", "z"}, {5.0, 5.0});
+  ASSERT_TRUE(a.command({"y"}, {0.5}, {}, {}, {2.0}, {}, nullptr));
+  b.copyTargets(a);
+  EXPECT_DOUBLE_EQ(b.target(0).position, 0.5);
+  EXPECT_DOUBLE_EQ(b.target(0).kp, 2.0);
+  EXPECT_DOUBLE_EQ(b.target(1).kp, 0.0);
+}

@@ -35,6 +35,10 @@ public:
   // Torques for the current joint state; sizes follow the constructor's names.
   void torques(const std::vector<double>& q, const std::vector<double>& qd, std::vector<double>& tau) const;
 
+  // Takes over the other bank's targets for joints of the same name (a world reset keeps the
+  // controller's last commands, as real servos would).
+  void copyTargets(const JointServoBank& other);
+
   const std::vector<std::string>& names() const { return names_; }
   const JointTarget& target(size_t i) const { return targets_[i]; }
 

@@ -1,0 +1,181 @@
+#include "camera_publisher.h"
+
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include <cstring>
+
+namespace bullet_sim
+{
+namespace
+{
+sensor_msgs::CameraInfo cameraInfo(const PinholeModel& m, const std::string& frame, const ros::Time& stamp)
+{
+  sensor_msgs::CameraInfo info;
+  info.header.stamp = stamp;
+  info.header.frame_id = frame;
+  info.width = m.width;
+  info.height = m.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {m.fx, 0, m.cx, 0, m.fy, m.cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {m.fx, 0, m.cx, 0, 0, m.fy, m.cy, 0, 0, 0, 1, 0};
+  return info;
+}
+
+sensor_msgs::PointField field(const char* name, uint32_t offset)
+{
+  sensor_msgs::PointField f;
+  f.name = name;
+  f.offset = offset;
+  f.datatype = sensor_msgs::PointField::FLOAT32;
+  f.count = 1;
+  return f;
+}
+}  // namespace
+
+CameraPublisher::CameraPublisher(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& robot_file)
+  : config_(loadCameraConfig(robot_file)), random_(0)
+{
+  ros::NodeHandle cam(pnh, "camera");
+  cam.param("enabled", enabled_, true);
+  cam.param("rate", config_.rate, config_.rate);
+  cam.param("width", config_.width, config_.width);
+  cam.param("height", config_.height, config_.height);
+  cam.param("detection_latency", latency_, 0.08);
+  cam.param("detection_min_pixels", detector_config_.min_pixels, detector_config_.min_pixels);
+  cam.param("detection_miss_probability", detector_config_.miss_probability, detector_config_.miss_probability);
+  cam.param("detection_false_positive_rate", detector_config_.false_positive_rate,
+            detector_config_.false_positive_rate);
+  int seed = 0;
+  pnh.param("seed", seed, 0);
+  random_ = SeededRandom(static_cast<uint32_t>(seed) * 7919u + 1u);
+  period_ = 1.0 / config_.rate;
+  rasterizer_ = std::make_unique<Rasterizer>(config_.model());
+  noise_ = std::make_unique<StereoDepthNoise>(config_);
+  ros::NodeHandle head(nh, "head_camera");
+  color_pub_ = head.advertise<sensor_msgs::Image>("color/image_raw", 2);
+  color_info_pub_ = head.advertise<sensor_msgs::CameraInfo>("color/camera_info", 2);
+  depth_pub_ = head.advertise<sensor_msgs::Image>("depth/image_raw", 2);
+  depth_info_pub_ = head.advertise<sensor_msgs::CameraInfo>("depth/camera_info", 2);
+  points_pub_ = head.advertise<sensor_msgs::PointCloud2>("points", 2);
+  detections_pub_ = head.advertise<behavior_msgs::DetectionArray>("detections", 5);
+  if (enabled_)
+    ROS_INFO("sim: head camera %dx%d at %.1f Hz in %s", config_.width, config_.height, config_.rate,
+             config_.frame.c_str());
+}
+
+void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
+{
+  while (!pending_detections_.empty() && pending_detections_.front().first <= stamp)
+  {
+    detections_pub_.publish(pending_detections_.front().second);
+    pending_detections_.pop_front();
+  }
+  if (!enabled_ || stamp < next_frame_)
+    return;
+  next_frame_ = stamp + ros::Duration(period_);
+  Eigen::Isometry3d camera_pose;
+  if (!world.framePose(config_.frame, camera_pose))
+  {
+    ROS_WARN_ONCE("sim: the robot has no camera frame '%s'; the head camera is off", config_.frame.c_str());
+    return;
+  }
+  items_.clear();
+  world.collectRenderItems(items_);
+  rasterizer_->render(items_, camera_pose, image_);
+
+  const auto detections = detect(image_, world.instances(), detector_config_, random_);
+  behavior_msgs::DetectionArray array;
+  array.header.stamp = stamp;
+  array.header.frame_id = config_.frame;
+  array.image_width = image_.width;
+  array.image_height = image_.height;
+  for (const auto& d : detections)
+  {
+    behavior_msgs::Detection msg;
+    msg.class_name = d.class_name;
+    msg.confidence = static_cast<float>(d.confidence);
+    msg.box.x_offset = d.x;
+    msg.box.y_offset = d.y;
+    msg.box.width = d.width;
+    msg.box.height = d.height;
+    msg.mask.header = array.header;
+    msg.mask.width = d.width;
+    msg.mask.height = d.height;
+    msg.mask.encoding = sensor_msgs::image_encodings::MONO8;
+    msg.mask.step = d.width;
+    msg.mask.data = d.mask;
+    array.detections.push_back(std::move(msg));
+  }
+  pending_detections_.emplace_back(stamp + ros::Duration(latency_), std::move(array));
+
+  noise_->apply(image_.depth, image_.width, image_.height, random_);
+  publishFrame(stamp);
+}
+
+void CameraPublisher::publishFrame(const ros::Time& stamp)
+{
+  const PinholeModel& m = rasterizer_->model();
+  const int n = m.width * m.height;
+  if (color_pub_.getNumSubscribers() > 0)
+  {
+    sensor_msgs::Image color;
+    color.header.stamp = stamp;
+    color.header.frame_id = config_.frame;
+    color.width = m.width;
+    color.height = m.height;
+    color.encoding = sensor_msgs::image_encodings::RGB8;
+    color.step = 3 * m.width;
+    color.data = image_.rgb;
+    color_pub_.publish(color);
+  }
+  if (depth_pub_.getNumSubscribers() > 0)
+  {
+    sensor_msgs::Image depth;
+    depth.header.stamp = stamp;
+    depth.header.frame_id = config_.frame;
+    depth.width = m.width;
+    depth.height = m.height;
+    depth.encoding = sensor_msgs::image_encodings::TYPE_32FC1;
+    depth.step = 4 * m.width;
+    depth.data.resize(4 * n);
+    std::memcpy(depth.data.data(), image_.depth.data(), 4 * n);
+    depth_pub_.publish(depth);
+  }
+  const sensor_msgs::CameraInfo info = cameraInfo(m, config_.frame, stamp);
+  color_info_pub_.publish(info);
+  depth_info_pub_.publish(info);
+  if (points_pub_.getNumSubscribers() > 0)
+  {
+    sensor_msgs::PointCloud2 cloud;
+    cloud.header.stamp = stamp;
+    cloud.header.frame_id = config_.frame;
+    cloud.width = m.width;
+    cloud.height = m.height;
+    cloud.fields = {field("x", 0), field("y", 4), field("z", 8), field("rgb", 12)};
+    cloud.point_step = 16;
+    cloud.row_step = 16 * m.width;
+    cloud.is_dense = false;
+    cloud.is_bigendian = false;
+    cloud.data.resize(16 * n);
+    uint8_t* out = cloud.data.data();
+    for (int v = 0; v < m.height; ++v)
+      for (int u = 0; u < m.width; ++u, out += 16)
+      {
+        const int i = v * m.width + u;
+        const float z = image_.depth[i];
+        const float xyz[3] = {static_cast<float>((u - m.cx) / m.fx * z), static_cast<float>((v - m.cy) / m.fy * z),
+                              z};  // NaN stays NaN
+        const uint32_t rgb = (uint32_t(image_.rgb[3 * i]) << 16) | (uint32_t(image_.rgb[3 * i + 1]) << 8) |
+                             uint32_t(image_.rgb[3 * i + 2]);
+        std::memcpy(out, xyz, 12);
+        std::memcpy(out + 12, &rgb, 4);
+      }
+    points_pub_.publish(cloud);
+  }
+}
+}  // namespace bullet_sim
