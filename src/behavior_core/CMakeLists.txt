@@ -5,13 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED COMPONENTS pluginlib roslib)
+find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs)
 find_package(nlohmann_json 3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES behavior_core behavior_core_plugin_registry
-  CATKIN_DEPENDS pluginlib roslib
+  LIBRARIES behavior_core behavior_core_plugin_registry behavior_sync behavior_ros
+  CATKIN_DEPENDS pluginlib roslib roscpp behavior_msgs
 )
 
 include_directories(include)
@@ -20,6 +20,7 @@ include_directories(include)
 add_library(behavior_core
   src/behavior_files.cpp
   src/behavior_tree.cpp
+  src/definition_fields.cpp
   src/dry_run.cpp
   src/field.cpp
   src/node_definition.cpp
@@ -27,6 +28,7 @@ add_library(behavior_core
   src/node_type_registry.cpp
   src/problem.cpp
   src/tree_executor.cpp
+  src/tree_editor.cpp
   src/tree_outline.cpp
   src/tree_validation.cpp
 )
@@ -37,6 +39,28 @@ add_library(behavior_core_plugin_registry src/plugin_node_type_registry.cpp)
 target_include_directories(behavior_core_plugin_registry SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(behavior_core_plugin_registry behavior_core ${catkin_LIBRARIES})
 
+# Synchronization logic (CRDT records, snapshots, replicas): message types, but no ros/ros.h.
+add_library(behavior_sync
+  src/sync/clock_offset_estimator.cpp
+  src/sync/replica_tree.cpp
+  src/sync/robot_tree_sync.cpp
+  src/sync/root_fields.cpp
+  src/sync/tree_sync_metadata.cpp
+)
+target_include_directories(behavior_sync SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(behavior_sync behavior_core ${catkin_LIBRARIES})
+add_dependencies(behavior_sync ${catkin_EXPORTED_TARGETS})
+
+# The ROS side: clock pings and the operator replica used by the CLI and the rviz panel.
+add_library(behavior_ros src/ros/peer_clock_sync.cpp src/ros/operator_replica.cpp)
+target_link_libraries(behavior_ros behavior_sync ${catkin_LIBRARIES})
+
+add_executable(behavior_executor src/nodes/behavior_executor_main.cpp src/nodes/behavior_executor.cpp)
+target_link_libraries(behavior_executor behavior_ros behavior_core_plugin_registry)
+
+add_executable(behavior_cli src/tool/behavior_cli.cpp)
+target_link_libraries(behavior_cli behavior_ros behavior_core_plugin_registry)
+
 add_executable(behavior_tool src/tool/behavior_tool.cpp)
 target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
 
@@ -44,11 +68,12 @@ target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
 add_executable(core_benchmark bench/core_benchmark.cpp)
 target_link_libraries(core_benchmark behavior_core behavior_core_plugin_registry)
 
-install(TARGETS behavior_core behavior_core_plugin_registry behavior_tool
+install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_tool behavior_executor behavior_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
@@ -56,4 +81,6 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
   endforeach()
+  catkin_add_gtest(test_sync_merge test/test_sync_merge.cpp)
+  target_link_libraries(test_sync_merge behavior_sync gtest_main)
 endif()

@@ -13,6 +13,7 @@
   <depend>pluginlib</depend>
   <depend>roslib</depend>
   <depend>behavior_msgs</depend>
+  <depend>roscpp</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "behavior_core/definition_fields.h"
 #include "behavior_core/tree_validation.h"
 
 namespace behavior_core {
@@ -164,24 +166,9 @@ class LoadSession {
     }
 
     bool ok = true;
-    for (const auto& field : definition->fields().all()) {
-      auto value = json.find(field->name());
-      if (value == json.end()) {
-        if (field->spec().required) {
-          problem(file, here, "missing field '" + field->name() + "'");
-          ok = false;
-        }
-        continue;
-      }
-      std::string error = field->read(*value);
-      if (!error.empty()) {
-        problem(file, here, "field '" + field->name() + "': " + error);
-        ok = false;
-      }
-    }
-    for (const auto& [key, value] : json.items()) {
-      if (key == "type" || key == "children" || definition->fields().find(key) != nullptr) continue;
-      definition->unknownFields().emplace_back(key, value.dump());
+    for (auto& message : readFields(*definition, json, true, {"type", "children"})) {
+      problem(file, here, std::move(message));
+      ok = false;
     }
 
     if (json.contains("children")) {
@@ -216,13 +203,7 @@ ordered_json toJson(const NodeDefinition& node, bool is_file_top) {
   if (!is_file_top && !node.filePath().empty()) return ordered_json{{"file", node.filePath()}};
   ordered_json json = ordered_json::object();
   json["type"] = node.typeName();
-  for (const auto& field : node.fields().all()) {
-    ordered_json value;
-    field->write(value);
-    if (field->spec().omit_when_empty && value.is_string() && value.get_ref<const std::string&>().empty()) continue;
-    json[field->name()] = std::move(value);
-  }
-  for (const auto& [key, text] : node.unknownFields()) json[key] = ordered_json::parse(text);
+  writeFields(node, json);
   if (!node.isLeaf()) {
     ordered_json children = ordered_json::array();
     for (const auto& child : node.children()) children.push_back(toJson(*child, false));
@@ -243,7 +224,7 @@ void collectFileRoots(const NodeDefinition& node, std::vector<const NodeDefiniti
 }  // namespace
 
 BehaviorFiles::BehaviorFiles(fs::path behaviors_root, const NodeTypeRegistry& registry)
-    : root_(std::move(behaviors_root)), registry_(registry) {}
+    : root_(std::move(behaviors_root).lexically_normal()), registry_(registry) {}
 
 bool BehaviorFiles::relativeToRoot(const fs::path& path, std::string& relative, std::string& error) const {
   std::error_code ec;
@@ -262,7 +243,7 @@ LoadResult BehaviorFiles::load(const fs::path& path) const {
   LoadResult result;
   std::string relative, error;
   if (!relativeToRoot(path, relative, error)) {
-    result.problems.push_back({path.string(), 0, 0, "", error + " (pass --root)"});
+    result.problems.push_back({path.string(), 0, 0, "", error});
     return result;
   }
   LoadSession session(*this, registry_, root_.string());
@@ -296,7 +277,18 @@ std::string BehaviorFiles::serialize(const NodeDefinition& file_root) const {
   return toJson(file_root, true).dump(2) + "\n";
 }
 
-std::vector<Problem> BehaviorFiles::save(const NodeDefinition& root) const {
+std::vector<std::string> BehaviorFiles::listBehaviors() const {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(root_, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_regular_file() && it->path().extension() == ".json")
+      files.push_back(it->path().lexically_relative(root_).generic_string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<Problem> BehaviorFiles::save(const NodeDefinition& root, std::vector<std::string>* written) const {
   std::vector<Problem> problems;
   if (root.filePath().empty()) {
     problems.push_back({root.name, 0, 0, "", "the root node has no file path to save to"});
@@ -321,7 +313,11 @@ std::vector<Problem> BehaviorFiles::save(const NodeDefinition& root) const {
   for (const auto& [target, text] : writes) {
     std::string existing, error;
     if (readFile(target, existing) && existing == text) continue;  // unchanged files keep their mtime
-    if (!writeFileAtomically(target, text, error)) problems.push_back({target.string(), 0, 0, "", error});
+    if (!writeFileAtomically(target, text, error)) {
+      problems.push_back({target.string(), 0, 0, "", error});
+    } else if (written != nullptr) {
+      written->push_back(target.lexically_relative(root_).generic_string());
+    }
   }
   return problems;
 }

@@ -86,6 +86,17 @@ void BehaviorTree::index() {
   }
 }
 
+bool BehaviorTree::adoptIds(const std::vector<NodeId>& depth_first_ids, NodeId next_free_id) {
+  if (depth_first_ids.size() != nodes_.size()) return false;
+  by_id_.clear();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    nodes_[i]->setId(depth_first_ids[i]);
+    by_id_[depth_first_ids[i]] = nodes_[i];
+  }
+  next_id_ = next_free_id;
+  return true;
+}
+
 NodeState* BehaviorTree::find(NodeId id) const {
   auto it = by_id_.find(id);
   return it == by_id_.end() ? nullptr : it->second;

@@ -239,6 +239,19 @@ void TreeExecutor::haltAll(double now) {
   updateFlags();
 }
 
+void TreeExecutor::haltSubtree(NodeState& node, double now) {
+  if (node.isLeaf()) {
+    if (!node.leaf.isExecuting) return;
+    Context context(*this, now);
+    if (node.executor()) node.executor()->halt(context);
+    node.leaf.isExecuting = false;
+    node.log.push(now, LogLevel::Warn, "halted");
+    --executing_count_;
+    return;
+  }
+  for (auto& child : node.children()) haltSubtree(*child, now);
+}
+
 bool TreeExecutor::anyExecuting() const { return executing_count_ > 0; }
 
 void TreeExecutor::updateFlags() {

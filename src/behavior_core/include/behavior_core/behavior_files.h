@@ -37,7 +37,10 @@ class BehaviorFiles {
   LoadResult parse(const std::string& json_text, const std::string& label) const;
 
   // Writes every file root in the tree, each once. Nothing is written when any target is invalid.
-  std::vector<Problem> save(const NodeDefinition& root) const;
+  // written, when given, receives the paths (relative to the root) of the files saved.
+  std::vector<Problem> save(const NodeDefinition& root, std::vector<std::string>* written = nullptr) const;
+  // Every .json file under the root, relative to it, sorted.
+  std::vector<std::string> listBehaviors() const;
   // The exact text save() writes for one file root (or any node, inline).
   std::string serialize(const NodeDefinition& file_root) const;
 

@@ -42,6 +42,10 @@ class BehaviorTree {
   std::uint64_t revision() const { return revision_; }
   void markDefinitionsChanged() { ++revision_; }
 
+  // Operator replicas mirror the robot's ids: the nodes, depth-first, take these ids.
+  // Returns false (and changes nothing) when the count differs.
+  bool adoptIds(const std::vector<NodeId>& depth_first_ids, NodeId next_free_id);
+
   NodeState* root() const { return root_.get(); }
   const NodeDefinition::Ptr& rootDefinition() const { return root_definition_; }
   NodeState* find(NodeId id) const;

@@ -59,6 +59,8 @@ class NodeState {
   NodeState& operator=(const NodeState&) = delete;
 
   NodeId id() const { return id_; }
+  // Only BehaviorTree::adoptIds: a replica takes the robot's ids.
+  void setId(NodeId id) { id_ = id; }
   NodeDefinition& definition() const { return *definition_; }
   const NodeDefinition::Ptr& definitionPtr() const { return definition_; }
   NodeState* parent() const { return parent_; }

@@ -41,6 +41,8 @@ class TreeExecutor {
   void tick(double now);
   // Halts every executing leaf (stop all, or before the tree is replaced).
   void haltAll(double now);
+  // Halts the executing leaves under node (before it is removed).
+  void haltSubtree(NodeState& node, double now);
 
   bool anyExecuting() const;
   // Index of the leaf an executeAfter names for leaf i: -1 for Beginning. Valid after a tick.

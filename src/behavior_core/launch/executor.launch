@@ -1,0 +1,16 @@
+<launch>
+  <!-- The robot-side behavior executor. behavior: a file relative to behaviors_dir. -->
+  <arg name="behavior" default=""/>
+  <arg name="behaviors_dir" default="$(find behavior_core)/../../config/behaviors"/>
+  <arg name="auto" default="false"/>
+  <arg name="tick_rate" default="60.0"/>
+  <arg name="sync_rate" default="30.0"/>
+  <arg name="node_name" default="behavior_executor"/>
+  <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
+    <param name="behavior" value="$(arg behavior)"/>
+    <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
+    <param name="auto" value="$(arg auto)"/>
+    <param name="tick_rate" value="$(arg tick_rate)"/>
+    <param name="sync_rate" value="$(arg sync_rate)"/>
+  </node>
+</launch>

@@ -1,0 +1,186 @@
+#include "behavior_executor.h"
+
+#include <behavior_msgs/EditRefusal.h>
+#include <behavior_msgs/TreeSnapshot.h>
+
+namespace behavior_core {
+
+namespace {
+constexpr std::size_t kInboxLimit = 200;  // a flooding operator cannot grow the robot's memory
+}
+
+BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle)
+    : robot_id_(randomId()) {
+  for (const auto& error : registry_.loadErrors()) ROS_ERROR_STREAM(error);
+  ROS_INFO_STREAM("node types: " << registry_.knownTypesText());
+
+  std::string behaviors_dir = private_handle.param<std::string>("behaviors_dir", "config/behaviors");
+  double tick_rate = private_handle.param("tick_rate", 60.0);
+  double sync_rate = private_handle.param("sync_rate", 30.0);
+  files_ = std::make_unique<BehaviorFiles>(behaviors_dir, registry_);
+  tree_.setExecutorFactory([this](NodeState& state) -> std::unique_ptr<NodeExecutor> {
+    const NodeType* type = registry_.find(state.definition().typeName());
+    return type ? type->createExecutor(state) : nullptr;
+  });
+  executor_.setObserver(this);
+  sync_ = std::make_unique<sync::RobotTreeSync>(tree_, robot_id_, randomId());
+  editor_ = std::make_unique<TreeEditor>(tree_, *files_);
+  clock_ = std::make_unique<PeerClockSync>(private_handle, "clock", robot_id_);
+
+  std::string behavior = private_handle.param<std::string>("behavior", "");
+  if (!behavior.empty()) {
+    std::string message;
+    if (!loadFile(behavior, message)) ROS_ERROR_STREAM("cannot load ~behavior '" << behavior << "':\n" << message);
+  }
+  tree_.controls().automaticExecution = private_handle.param("auto", false) && tree_.root() != nullptr;
+
+  snapshot_publisher_ = private_handle.advertise<behavior_msgs::TreeSnapshot>("tree_state", 5);
+  refusal_publisher_ = private_handle.advertise<behavior_msgs::EditRefusal>("edit_refusals", 20);
+  edits_subscriber_ = private_handle.subscribe("operator_edits", 50, &BehaviorExecutorNode::onEdits, this,
+                                               ros::TransportHints().tcpNoDelay());
+  services_.push_back(private_handle.advertiseService("load", &BehaviorExecutorNode::onLoad, this));
+  services_.push_back(private_handle.advertiseService("save", &BehaviorExecutorNode::onSave, this));
+  services_.push_back(private_handle.advertiseService("list_behaviors", &BehaviorExecutorNode::onList, this));
+  services_.push_back(private_handle.advertiseService("add_node", &BehaviorExecutorNode::onAdd, this));
+  services_.push_back(private_handle.advertiseService("remove_node", &BehaviorExecutorNode::onRemove, this));
+  services_.push_back(private_handle.advertiseService("move_node", &BehaviorExecutorNode::onMove, this));
+  services_.push_back(private_handle.advertiseService("validate", &BehaviorExecutorNode::onValidate, this));
+  tick_timer_ = node_handle.createTimer(ros::Duration(1.0 / tick_rate), &BehaviorExecutorNode::tick, this);
+  sync_timer_ = node_handle.createTimer(ros::Duration(1.0 / sync_rate), &BehaviorExecutorNode::publishTree, this);
+  ROS_INFO_STREAM("behavior executor ticking at " << tick_rate << " Hz, publishing at " << sync_rate
+                                                  << " Hz, behaviors root " << behaviors_dir);
+}
+
+void BehaviorExecutorNode::onEdits(const behavior_msgs::OperatorEdits::ConstPtr& edits) {
+  if (inbox_.size() >= kInboxLimit) inbox_.pop_front();
+  inbox_.push_back(edits);
+}
+
+void BehaviorExecutorNode::tick(const ros::TimerEvent&) {
+  double now = ros::Time::now().toSec();
+  while (!inbox_.empty()) {
+    const auto& edits = *inbox_.front();
+    for (const auto& refusal : sync_->applyEdits(edits, clock_->offset(edits.sender_id), now)) {
+      ROS_WARN_STREAM("refused write of '" << refusal.field << "' on node " << refusal.node_id << " from operator "
+                                           << std::hex << edits.sender_id << std::dec << ": " << refusal.reason);
+      behavior_msgs::EditRefusal message;
+      message.sender_id = edits.sender_id;
+      message.sequence = edits.sequence;
+      message.node_id = refusal.node_id;
+      message.field = refusal.field;
+      message.reason = refusal.reason;
+      refusal_publisher_.publish(message);
+    }
+    inbox_.pop_front();
+  }
+  if (tree_.root() != nullptr) executor_.tick(now);
+  sync_->recordRobotWrites(now);
+}
+
+void BehaviorExecutorNode::publishTree(const ros::TimerEvent&) {
+  auto snapshot = boost::make_shared<behavior_msgs::TreeSnapshot>();
+  sync_->buildSnapshot(*snapshot, ros::Time::now().toSec(), behavior_file_);
+  snapshot_publisher_.publish(snapshot);
+}
+
+void BehaviorExecutorNode::structureChanged() { sync_->topologyChanged(ros::Time::now().toSec()); }
+
+bool BehaviorExecutorNode::loadFile(const std::string& file, std::string& message) {
+  LoadResult loaded = files_->loadRelative(file);
+  if (!loaded.ok()) {
+    message = formatProblems(loaded.problems);
+    return false;  // the running tree stays as it was
+  }
+  executor_.haltAll(ros::Time::now().toSec());
+  tree_.reset(loaded.root);
+  tree_.controls().automaticExecution = false;
+  behavior_file_ = loaded.root->filePath();
+  structureChanged();
+  message = "loaded " + behavior_file_ + " (" + std::to_string(tree_.leaves().size()) + " leaves)";
+  ROS_INFO_STREAM(message);
+  return true;
+}
+
+bool BehaviorExecutorNode::onLoad(behavior_msgs::LoadBehavior::Request& request, behavior_msgs::LoadBehavior::Response& response) {
+  response.success = loadFile(request.file, response.message);
+  if (!response.success) ROS_WARN_STREAM("load refused: " << response.message);
+  return true;
+}
+
+bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request, behavior_msgs::SaveBehavior::Response& response) {
+  if (tree_.root() == nullptr) {
+    response.message = "no behavior is loaded";
+    return true;
+  }
+  NodeState* node = request.node_id == 0 ? tree_.root() : tree_.find(request.node_id);
+  if (node == nullptr) {
+    response.message = "no node with id " + std::to_string(request.node_id);
+    return true;
+  }
+  while (node->definition().filePath().empty() && node->parent() != nullptr) node = node->parent();
+  auto problems = files_->save(node->definition(), &response.files_written);
+  response.success = problems.empty();
+  response.message = response.success ? "saved " + node->definition().filePath() + " (" +
+                                            std::to_string(response.files_written.size()) + " files changed)"
+                                      : formatProblems(problems);
+  if (!response.success) ROS_WARN_STREAM("save refused: " << response.message);
+  return true;
+}
+
+bool BehaviorExecutorNode::onList(behavior_msgs::ListBehaviors::Request&, behavior_msgs::ListBehaviors::Response& response) {
+  response.files = files_->listBehaviors();
+  return true;
+}
+
+bool BehaviorExecutorNode::onAdd(behavior_msgs::AddNode::Request& request, behavior_msgs::AddNode::Response& response) {
+  if (tree_.root() == nullptr) {
+    response.message = "no behavior is loaded";
+    return true;
+  }
+  EditResult result = editor_->add(request.parent_id, request.index, request.definition_json, request.file);
+  if (result.ok) structureChanged(); else ROS_WARN_STREAM("add_node refused: " << result.message);
+  response.success = result.ok;
+  response.message = result.message;
+  response.node_id = result.node_id;
+  return true;
+}
+
+bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request, behavior_msgs::RemoveNode::Response& response) {
+  NodeState* node = tree_.find(request.node_id);
+  if (node != nullptr && node->parent() != nullptr) executor_.haltSubtree(*node, ros::Time::now().toSec());
+  EditResult result = node ? editor_->remove(request.node_id) : EditResult::refused("no node with id " + std::to_string(request.node_id));
+  if (result.ok) structureChanged(); else ROS_WARN_STREAM("remove_node refused: " << result.message);
+  response.success = result.ok;
+  response.message = result.message;
+  return true;
+}
+
+bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request, behavior_msgs::MoveNode::Response& response) {
+  EditResult result = editor_->move(request.node_id, request.new_parent_id, request.index);
+  if (result.ok) structureChanged(); else ROS_WARN_STREAM("move_node refused: " << result.message);
+  response.success = result.ok;
+  response.message = result.message;
+  return true;
+}
+
+bool BehaviorExecutorNode::onValidate(behavior_msgs::ValidateBehavior::Request& request,
+                                      behavior_msgs::ValidateBehavior::Response& response) {
+  LoadResult result = !request.file.empty() ? files_->loadRelative(request.file) : files_->parse(request.definition_json, "definition");
+  for (const auto& problem : result.problems) response.problems.push_back(problem.format());
+  response.success = result.ok();
+  return true;
+}
+
+void BehaviorExecutorNode::onStart(double, const NodeState& leaf) {
+  ROS_INFO_STREAM("start [" << leaf.leaf.index << "] " << leaf.definition().name);
+}
+void BehaviorExecutorNode::onFinish(double, const NodeState& leaf, bool succeeded) {
+  if (succeeded) ROS_INFO_STREAM("success [" << leaf.leaf.index << "] " << leaf.definition().name);
+  else ROS_WARN_STREAM("failure [" << leaf.leaf.index << "] " << leaf.definition().name);
+}
+void BehaviorExecutorNode::onHalted(double, const NodeState& leaf) {
+  ROS_WARN_STREAM("automatic execution stopped at failed leaf [" << leaf.leaf.index << "] " << leaf.definition().name);
+}
+void BehaviorExecutorNode::onSequenceComplete(double) { ROS_INFO("behavior complete"); }
+
+}  // namespace behavior_core

@@ -1,0 +1,75 @@
+#pragma once
+// The robot-side executor node: owns the tree, ticks it on ROS time, serves structural edits and
+// publishes the tree for operators. It never waits on an operator.
+
+#include <deque>
+#include <memory>
+#include <string>
+
+#include <ros/ros.h>
+
+#include <behavior_msgs/AddNode.h>
+#include <behavior_msgs/ListBehaviors.h>
+#include <behavior_msgs/LoadBehavior.h>
+#include <behavior_msgs/MoveNode.h>
+#include <behavior_msgs/OperatorEdits.h>
+#include <behavior_msgs/RemoveNode.h>
+#include <behavior_msgs/SaveBehavior.h>
+#include <behavior_msgs/ValidateBehavior.h>
+
+#include "behavior_core/behavior_files.h"
+#include "behavior_core/behavior_tree.h"
+#include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/ros/peer_clock_sync.h"
+#include "behavior_core/sync/robot_tree_sync.h"
+#include "behavior_core/tree_editor.h"
+#include "behavior_core/tree_executor.h"
+
+namespace behavior_core {
+
+class BehaviorExecutorNode : public ExecutionObserver {
+ public:
+  BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle);
+
+ private:
+  void tick(const ros::TimerEvent&);
+  void publishTree(const ros::TimerEvent&);
+  void onEdits(const behavior_msgs::OperatorEdits::ConstPtr& edits);
+  bool loadFile(const std::string& file, std::string& message);
+  void structureChanged();
+
+  bool onLoad(behavior_msgs::LoadBehavior::Request& request, behavior_msgs::LoadBehavior::Response& response);
+  bool onSave(behavior_msgs::SaveBehavior::Request& request, behavior_msgs::SaveBehavior::Response& response);
+  bool onList(behavior_msgs::ListBehaviors::Request& request, behavior_msgs::ListBehaviors::Response& response);
+  bool onAdd(behavior_msgs::AddNode::Request& request, behavior_msgs::AddNode::Response& response);
+  bool onRemove(behavior_msgs::RemoveNode::Request& request, behavior_msgs::RemoveNode::Response& response);
+  bool onMove(behavior_msgs::MoveNode::Request& request, behavior_msgs::MoveNode::Response& response);
+  bool onValidate(behavior_msgs::ValidateBehavior::Request& request, behavior_msgs::ValidateBehavior::Response& response);
+
+  // ExecutionObserver: execution events go to rosconsole.
+  void onStart(double t, const NodeState& leaf) override;
+  void onFinish(double t, const NodeState& leaf, bool succeeded) override;
+  void onHalted(double t, const NodeState& leaf) override;
+  void onSequenceComplete(double t) override;
+
+  // Declared first: the plugin libraries must outlive every definition and executor.
+  PluginNodeTypeRegistry registry_;
+  std::uint64_t robot_id_;
+  std::unique_ptr<BehaviorFiles> files_;
+  BehaviorTree tree_;
+  TreeExecutor executor_{tree_};
+  std::unique_ptr<sync::RobotTreeSync> sync_;
+  std::unique_ptr<TreeEditor> editor_;
+  std::unique_ptr<PeerClockSync> clock_;
+  std::string behavior_file_;
+  std::deque<behavior_msgs::OperatorEdits::ConstPtr> inbox_;
+
+  ros::Publisher snapshot_publisher_;
+  ros::Publisher refusal_publisher_;
+  ros::Subscriber edits_subscriber_;
+  ros::Timer tick_timer_;
+  ros::Timer sync_timer_;
+  std::vector<ros::ServiceServer> services_;
+};
+
+}  // namespace behavior_core

@@ -1,0 +1,241 @@
+// behavior_cli: an operator replica on the command line. Every command that the robot refuses exits
+// non-zero with the robot's reason.
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+
+#include <nlohmann/json.hpp>
+
+#include "behavior_core/definition_fields.h"
+#include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/ros/operator_replica.h"
+#include "behavior_core/tree_outline.h"
+
+using namespace behavior_core;
+using nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kSyncTimeout = 5.0;
+constexpr double kApplyTimeout = 3.0;
+
+int usage() {
+  std::cerr << "usage: behavior_cli [--executor NAME] COMMAND\n"
+               "  status | tree | get NODE | watch [SECONDS]\n"
+               "  auto on|off | step | next INDEX | reset-failures | concurrency on|off\n"
+               "  set NODE FIELD VALUE | add PARENT INDEX JSON|FILE | remove NODE | move NODE PARENT INDEX\n"
+               "  load FILE | save [NODE] | list | validate JSON|FILE\n"
+               "NODE is a node id or name; VALUE is JSON (bare text is taken as a string).\n";
+  return 2;
+}
+
+int fail(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  return 1;
+}
+
+bool parseOnOff(const std::string& text, std::string& json) {
+  if (text == "on") json = "true";
+  else if (text == "off") json = "false";
+  else return false;
+  return true;
+}
+
+ordered_json statusJson(sync::ReplicaTree& replica) {
+  const auto& tree = replica.tree();
+  ordered_json status;
+  status["behavior"] = replica.behaviorFile();
+  status["automaticExecution"] = tree.controls().automaticExecution;
+  status["nextIndex"] = tree.controls().nextExecutionIndex;
+  status["concurrencyEnabled"] = tree.controls().concurrencyEnabled;
+  status["leaves"] = ordered_json::array();
+  for (const NodeState* leaf : tree.leaves()) {
+    ordered_json entry;
+    entry["index"] = leaf->leaf.index;
+    entry["id"] = leaf->id();
+    entry["name"] = leaf->definition().name;
+    entry["type"] = leaf->definition().typeName();
+    entry["isNext"] = leaf->leaf.isNextForExecution;
+    entry["canExecute"] = leaf->leaf.canExecute;
+    if (!leaf->leaf.canExecute) entry["cannotExecuteReason"] = leaf->leaf.cannotExecuteReason;
+    entry["isExecuting"] = leaf->leaf.isExecuting;
+    entry["hasFailed"] = leaf->leaf.hasFailed;
+    status["leaves"].push_back(std::move(entry));
+  }
+  return status;
+}
+
+ordered_json definitionJson(const NodeState& node) {
+  ordered_json json;
+  json["id"] = node.id();
+  json["type"] = node.definition().typeName();
+  writeFields(node.definition(), json);
+  if (!node.definition().filePath().empty()) json["file"] = node.definition().filePath();
+  if (!node.isLeaf()) {
+    json["children"] = ordered_json::array();
+    for (const auto& child : node.children()) json["children"].push_back(child->definition().name);
+  }
+  return json;
+}
+
+// One line per change of a leaf's status or of the root fields.
+int watch(OperatorReplica& replica, double seconds) {
+  std::map<NodeId, std::string> last;
+  std::string last_root;
+  replica.setSnapshotCallback([&] {
+    auto& tree = replica.replica().tree();
+    ordered_json root{{"automaticExecution", tree.controls().automaticExecution},
+                      {"nextIndex", tree.controls().nextExecutionIndex}};
+    if (root.dump() != last_root) {
+      std::cout << ordered_json{{"t", ros::Time::now().toSec()}, {"root", root}}.dump() << std::endl;
+      last_root = root.dump();
+    }
+    for (const NodeState* leaf : tree.leaves()) {
+      ordered_json state{{"isNext", leaf->leaf.isNextForExecution}, {"isExecuting", leaf->leaf.isExecuting},
+                         {"hasFailed", leaf->leaf.hasFailed}, {"canExecute", leaf->leaf.canExecute}};
+      std::string text = state.dump();
+      if (last[leaf->id()] == text) continue;
+      last[leaf->id()] = text;
+      std::cout << ordered_json{{"t", ros::Time::now().toSec()}, {"leaf", leaf->leaf.index},
+                                {"name", leaf->definition().name}, {"state", state}}.dump()
+                << std::endl;
+    }
+  });
+  ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds > 0 ? seconds : 1e9);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    ros::WallDuration(0.005).sleep();
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "behavior_cli", ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string executor = "/behavior_executor";
+  if (args.size() >= 2 && args[0] == "--executor") {
+    executor = args[1];
+    args.erase(args.begin(), args.begin() + 2);
+  }
+  if (args.empty()) return usage();
+  const std::string command = args[0];
+  auto arg = [&](std::size_t i) -> const std::string& {
+    static const std::string none;
+    return i < args.size() ? args[i] : none;
+  };
+
+  ros::NodeHandle node_handle;
+  PluginNodeTypeRegistry registry;
+  OperatorReplica replica(node_handle, executor, registry);
+  auto& tree = replica.replica().tree();
+
+  // Commands that need no replica.
+  std::string message;
+  if (command == "load" && args.size() == 2) {
+    bool ok = replica.load(arg(1), message);
+    std::cout << message << "\n";
+    return ok ? 0 : 1;
+  }
+  if (command == "list") {
+    std::vector<std::string> files;
+    if (!replica.listBehaviors(files, message)) return fail(message);
+    for (const auto& file : files) std::cout << file << "\n";
+    return 0;
+  }
+  if (command == "validate" && args.size() == 2) {
+    std::vector<std::string> problems;
+    bool is_json = !arg(1).empty() && arg(1)[0] == '{';
+    bool ok = replica.validate(is_json ? arg(1) : "", is_json ? "" : arg(1), problems, message);
+    for (const auto& problem : problems) std::cout << problem << "\n";
+    if (!message.empty()) std::cerr << message << "\n";
+    return ok ? 0 : 1;
+  }
+
+  if (!replica.waitForSync(kSyncTimeout))
+    return fail("no complete tree from " + executor + " within " + std::to_string(kSyncTimeout) + " s (is it running?)");
+  auto node = [&](const std::string& text) -> NodeState* { return replica.replica().findNode(text); };
+  auto applied = [&](const std::string& local_error) {
+    if (!local_error.empty()) return fail(local_error);
+    auto reasons = replica.waitForApplied(kApplyTimeout);
+    for (const auto& reason : reasons) std::cerr << "refused: " << reason << "\n";
+    return reasons.empty() ? 0 : 1;
+  };
+
+  if (command == "status") {
+    std::cout << statusJson(replica.replica()).dump(2) << "\n";
+    return 0;
+  }
+  if (command == "tree") {
+    std::cout << formatOutline(tree);
+    return 0;
+  }
+  if (command == "watch") return watch(replica, args.size() > 1 ? std::atof(arg(1).c_str()) : 0.0);
+  if (command == "get" && args.size() == 2) {
+    NodeState* found = node(arg(1));
+    if (!found) return fail("no node with id or name '" + arg(1) + "'");
+    std::cout << definitionJson(*found).dump(2) << "\n";
+    return 0;
+  }
+  std::string flag;
+  if (command == "auto" && parseOnOff(arg(1), flag)) return applied(replica.setRootField(sync::RootField::AutomaticExecution, flag));
+  if (command == "concurrency" && parseOnOff(arg(1), flag)) return applied(replica.setRootField(sync::RootField::ConcurrencyEnabled, flag));
+  if (command == "step") return applied(replica.setRootField(sync::RootField::ManualStepRequested, "true"));
+  if (command == "reset-failures") return applied(replica.setRootField(sync::RootField::ResetFailures, "true"));
+  if (command == "next" && args.size() == 2) {
+    const std::string& index = arg(1);
+    if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) return fail("next expects a leaf index");
+    if (std::stoul(index) > tree.leaves().size())
+      return fail("index " + index + " is out of range 0.." + std::to_string(tree.leaves().size()));
+    return applied(replica.setRootField(sync::RootField::NextExecutionIndex, index));
+  }
+  if (command == "set" && args.size() == 4) {
+    NodeState* found = node(arg(1));
+    if (!found) return fail("no node with id or name '" + arg(1) + "'");
+    std::string value = arg(3);
+    if (ordered_json::parse(value, nullptr, false).is_discarded()) value = ordered_json(value).dump();
+    return applied(replica.setField(found->id(), arg(2), value));
+  }
+  if (command == "add" && args.size() == 4) {
+    NodeState* parent = node(arg(1));
+    if (!parent) return fail("no node with id or name '" + arg(1) + "'");
+    bool is_json = !arg(3).empty() && arg(3)[0] == '{';
+    NodeId added = 0;
+    bool ok = replica.add(parent->id(), std::atoi(arg(2).c_str()), is_json ? arg(3) : "", is_json ? "" : arg(3), message, &added);
+    if (!ok) return fail(message);
+    std::cout << message << "\n";
+    return 0;
+  }
+  if (command == "remove" && args.size() == 2) {
+    NodeState* found = node(arg(1));
+    if (!found) return fail("no node with id or name '" + arg(1) + "'");
+    if (!replica.remove(found->id(), message)) return fail(message);
+    std::cout << message << "\n";
+    return 0;
+  }
+  if (command == "move" && args.size() == 4) {
+    NodeState* found = node(arg(1));
+    NodeState* parent = node(arg(2));
+    if (!found) return fail("no node with id or name '" + arg(1) + "'");
+    if (!parent) return fail("no node with id or name '" + arg(2) + "'");
+    if (!replica.move(found->id(), parent->id(), std::atoi(arg(3).c_str()), message)) return fail(message);
+    std::cout << message << "\n";
+    return 0;
+  }
+  if (command == "save" && args.size() <= 2) {
+    NodeId id = 0;
+    if (args.size() == 2) {
+      NodeState* found = node(arg(1));
+      if (!found) return fail("no node with id or name '" + arg(1) + "'");
+      id = found->id();
+    }
+    if (!replica.save(id, message)) return fail(message);
+    std::cout << message << "\n";
+    return 0;
+  }
+  return usage();
+}

@@ -1,0 +1,144 @@
+#include "behavior_core/tree_editor.h"
+
+#include <algorithm>
+#include <functional>
+
+#include "behavior_core/tree_validation.h"
+
+namespace behavior_core {
+
+namespace {
+
+std::string range(std::size_t size) { return "0.." + std::to_string(size) + " (or -1 for the end)"; }
+
+// True when target is definition or lies anywhere below it (through shared definitions too).
+bool reaches(const NodeDefinition& definition, const NodeDefinition* target) {
+  if (&definition == target) return true;
+  for (const auto& child : definition.children())
+    if (reaches(*child, target)) return true;
+  return false;
+}
+
+NodeDefinition::Ptr findFileDefinition(const NodeDefinition::Ptr& node, const std::string& path) {
+  if (!node) return nullptr;
+  if (node->filePath() == path) return node;
+  for (const auto& child : node->children())
+    if (auto found = findFileDefinition(child, path)) return found;
+  return nullptr;
+}
+
+std::size_t positionInParent(const NodeState& node) {
+  const auto& siblings = node.parent()->children();
+  for (std::size_t i = 0; i < siblings.size(); ++i)
+    if (siblings[i].get() == &node) return i;
+  return siblings.size();
+}
+
+}  // namespace
+
+std::string describeNode(const NodeState& node) {
+  return "node " + std::to_string(node.id()) + " (" + node.definition().typeName() + " '" + node.definition().name + "')";
+}
+
+EditResult TreeEditor::commit(const std::function<void()>& undo, NodeId focus) {
+  tree_.rebuild();
+  auto problems = validateReferences(*tree_.rootDefinition(), "tree", files_.root().string());
+  if (problems.empty()) return {true, "ok", focus};
+  undo();
+  tree_.rebuild();
+  const Problem& problem = problems.front();
+  return EditResult::refused("the edit would leave " + problem.node_path + ": " + problem.message);
+}
+
+EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& definition_json, const std::string& file) {
+  NodeState* parent = tree_.find(parent_id);
+  if (parent == nullptr) return EditResult::refused("no node with id " + std::to_string(parent_id));
+  if (parent->isLeaf()) return EditResult::refused(describeNode(*parent) + " is a leaf and cannot have children");
+  auto& children = parent->definition().children();
+  if (index < -1 || index > static_cast<int>(children.size()))
+    return EditResult::refused("index " + std::to_string(index) + " is out of range " + range(children.size()));
+  if (definition_json.empty() == file.empty())
+    return EditResult::refused("give exactly one of a JSON definition or a file");
+
+  NodeDefinition::Ptr added;
+  if (!file.empty()) {
+    std::string relative, error;
+    if (std::filesystem::path(file).is_absolute() || !files_.relativeToRoot(files_.root() / file, relative, error))
+      return EditResult::refused(error.empty() ? "file '" + file + "' must be relative to the behaviors root" : error);
+    added = findFileDefinition(tree_.rootDefinition(), relative);  // one file, one shared definition
+    if (!added) {
+      LoadResult loaded = files_.loadRelative(relative);
+      if (!loaded.ok()) return EditResult::refused(formatProblems(loaded.problems));
+      added = loaded.root;
+    }
+    if (reaches(*added, &parent->definition()))
+      return EditResult::refused("adding '" + relative + "' under " + describeNode(*parent) + " would make a cycle");
+  } else {
+    LoadResult parsed = files_.parse(definition_json, "definition");
+    if (!parsed.ok()) return EditResult::refused(formatProblems(parsed.problems));
+    added = parsed.root;
+  }
+
+  std::size_t at = index < 0 ? children.size() : static_cast<std::size_t>(index);
+  children.insert(children.begin() + at, added);
+  NodeDefinition* parent_definition = &parent->definition();
+  NodeState* parent_state = parent;
+  EditResult result = commit([parent_definition, at] { parent_definition->children().erase(parent_definition->children().begin() + at); },
+                             kInvalidNodeId);
+  if (result.ok) {
+    // The new state under this parent (a shared parent holds it in several places).
+    parent_state = tree_.find(parent_id);
+    if (parent_state != nullptr && at < parent_state->children().size()) result.node_id = parent_state->children()[at]->id();
+    result.message = "added " + (result.node_id ? describeNode(*tree_.find(result.node_id)) : std::string("node"));
+  }
+  return result;
+}
+
+EditResult TreeEditor::remove(NodeId node_id) {
+  NodeState* node = tree_.find(node_id);
+  if (node == nullptr) return EditResult::refused("no node with id " + std::to_string(node_id));
+  if (node->parent() == nullptr) return EditResult::refused("the root cannot be removed; load another behavior instead");
+  NodeDefinition* parent_definition = &node->parent()->definition();
+  std::size_t at = positionInParent(*node);
+  NodeDefinition::Ptr removed = parent_definition->children()[at];
+  std::string description = describeNode(*node);
+  parent_definition->children().erase(parent_definition->children().begin() + at);
+  EditResult result = commit([=] { parent_definition->children().insert(parent_definition->children().begin() + at, removed); },
+                             kInvalidNodeId);
+  if (result.ok) result.message = "removed " + description;
+  return result;
+}
+
+EditResult TreeEditor::move(NodeId node_id, NodeId new_parent_id, int index) {
+  NodeState* node = tree_.find(node_id);
+  NodeState* new_parent = tree_.find(new_parent_id);
+  if (node == nullptr) return EditResult::refused("no node with id " + std::to_string(node_id));
+  if (new_parent == nullptr) return EditResult::refused("no node with id " + std::to_string(new_parent_id));
+  if (node->parent() == nullptr) return EditResult::refused("the root cannot be moved");
+  if (new_parent->isLeaf()) return EditResult::refused(describeNode(*new_parent) + " is a leaf and cannot have children");
+  if (reaches(node->definition(), &new_parent->definition()))
+    return EditResult::refused("moving " + describeNode(*node) + " under " + describeNode(*new_parent) + " would make a cycle");
+
+  NodeDefinition* old_parent = &node->parent()->definition();
+  NodeDefinition* target = &new_parent->definition();
+  std::size_t from = positionInParent(*node);
+  NodeDefinition::Ptr moved = old_parent->children()[from];
+  std::size_t limit = target->children().size() - (old_parent == target ? 1 : 0);
+  if (index < -1 || index > static_cast<int>(limit))
+    return EditResult::refused("index " + std::to_string(index) + " is out of range " + range(limit));
+  std::size_t to = index < 0 ? limit : static_cast<std::size_t>(index);
+  std::string description = describeNode(*node);
+
+  old_parent->children().erase(old_parent->children().begin() + from);
+  target->children().insert(target->children().begin() + to, moved);
+  EditResult result = commit(
+      [=] {
+        target->children().erase(target->children().begin() + to);
+        old_parent->children().insert(old_parent->children().begin() + from, moved);
+      },
+      node_id);
+  if (result.ok) result.message = "moved " + description;
+  return result;
+}
+
+}  // namespace behavior_core
