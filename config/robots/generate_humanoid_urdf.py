@@ -124,7 +124,7 @@ def hand(side, s, parent):
     for name, x in fingers:
         length = 0.075 if name in ("index", "middle") else 0.065
         j = p + name + "_flex"
-        joint(j, parent, p + name + "_link", (x, 0.0, -0.12), X if s > 0 else (-1, 0, 0), 0, rad(100), 0.6, 8, 0.002)
+        joint(j, parent, p + name + "_link", (x, 0.0, -0.12), (-1, 0, 0) if s > 0 else X, 0, rad(100), 0.6, 8, 0.002)
         link(p + name + "_link", 0.02, (0, 0, -length / 2),
              [("box", (0.017, 0.017, length), (0, 0, -length / 2), (0, 0, 0))],
              box_inertia(0.02, 0.017, 0.017, length), "light")

@@ -475,7 +475,7 @@
     <parent link="left_hand"/>
     <child link="left_index_link"/>
     <origin xyz="0.035 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -499,7 +499,7 @@
     <parent link="left_hand"/>
     <child link="left_middle_link"/>
     <origin xyz="0.012 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -523,7 +523,7 @@
     <parent link="left_hand"/>
     <child link="left_ring_link"/>
     <origin xyz="-0.011 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -547,7 +547,7 @@
     <parent link="left_hand"/>
     <child link="left_pinky_link"/>
     <origin xyz="-0.032 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -767,7 +767,7 @@
     <parent link="right_hand"/>
     <child link="right_index_link"/>
     <origin xyz="0.035 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -791,7 +791,7 @@
     <parent link="right_hand"/>
     <child link="right_middle_link"/>
     <origin xyz="0.012 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -815,7 +815,7 @@
     <parent link="right_hand"/>
     <child link="right_ring_link"/>
     <origin xyz="-0.011 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>
@@ -839,7 +839,7 @@
     <parent link="right_hand"/>
     <child link="right_pinky_link"/>
     <origin xyz="-0.032 0 -0.12" rpy="0 0 0"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="1 0 0"/>
     <limit lower="0" upper="1.74533" effort="0.6" velocity="8"/>
     <dynamics damping="0.002" friction="0"/>
   </joint>

@@ -39,3 +39,22 @@ head_camera:
   disparity_sigma_px: 0.15
   full_res_width: 1280
   full_res_height: 720
+# Grasps: while a hand's closing joints are commanded past close_threshold (mean, rad) and one of
+# its links touches a small object or a door lever, the simulator holds the object with a fixed
+# constraint at the contact, as simulators commonly do for multi-finger grasps. The constraint's
+# force is bounded by max_force, so a held lever turns, a held door resists, and an object pulled
+# harder than the grip slips; it lets go past slip_distance or when the command opens the hand.
+# Contact with any listed link starts a grasp; the object is fixed to the first (the palm).
+grasp:
+  close_threshold: 0.8
+  open_threshold: 0.4
+  max_force: 150.0           # N (and N m) the grip transmits per constraint axis
+  max_object_mass: 5.0       # kg; heavier bodies are pushed, not held
+  slip_distance: 0.03        # m
+  hands:
+    - name: left
+      links: [left_hand, left_index_link, left_middle_link, left_ring_link, left_pinky_link, left_thumb_base, left_thumb_link]
+      closing_joints: [left_index_flex, left_middle_flex, left_ring_flex, left_pinky_flex]
+    - name: right
+      links: [right_hand, right_index_link, right_middle_link, right_ring_link, right_pinky_link, right_thumb_base, right_thumb_link]
+      closing_joints: [right_index_flex, right_middle_flex, right_ring_flex, right_pinky_flex]

@@ -6,3 +6,4 @@ geometry_msgs/Twist twist       # world frame; zero for static bodies
 string[] joint_name             # articulated objects (doors: hinge, lever)
 float64[] joint_position        # rad
 bool latched                    # doors: the latch holds the panel
+string held_by                  # the robot hand holding it ("left", "right"), "" if none

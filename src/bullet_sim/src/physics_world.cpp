@@ -1,6 +1,7 @@
 #include "bullet_sim/physics_world.h"
 
 #include "bullet_helpers.h"
+#include "grasp_manager.h"
 #include "bullet_sim/door.h"
 #include "bullet_sim/rigid_object.h"
 #include "bullet_sim/robot_model.h"
@@ -8,6 +9,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
 #include <list>
@@ -66,6 +68,8 @@ struct PhysicsWorld::Impl
 
   std::unique_ptr<RobotModel> robot;
   std::unique_ptr<JointServoBank> servos;
+  std::unique_ptr<GraspManager> grasps;  // its constraints reference robot and objects: destroyed first
+  long steps = 0;
   std::vector<double> q, qd, tau;
   PelvisSupport support;
   Eigen::Isometry3d support_reference = Eigen::Isometry3d::Identity();
@@ -99,6 +103,7 @@ struct PhysicsWorld::Impl
 
   ~Impl()
   {
+    grasps.reset();
     objects.clear();
     robot.reset();
     world->removeRigidBody(floor.get());
@@ -124,6 +129,8 @@ struct PhysicsWorld::Impl
     }
     servos = std::make_unique<JointServoBank>(names, limits);
     placeRobot(description.robot_start);
+    if (!robot_config.grasp.hands.empty())
+      grasps = std::make_unique<GraspManager>(world.get(), robot.get(), robot_config.grasp, dt);
     robot_instance = newInstance("robot", "", "");
   }
 
@@ -247,8 +254,36 @@ struct PhysicsWorld::Impl
     world->addRigidBody(object.body.get());
   }
 
+  // What a hand touching `other` may hold: light dynamic bodies and door levers.
+  bool graspable(const btCollisionObject* other, GraspBody& body)
+  {
+    for (auto& object : objects)
+    {
+      if (object.body && object.body.get() == other)
+      {
+        const double inv_mass = object.body->getInvMass();
+        if (inv_mass <= 0.0 || 1.0 / inv_mass > robot_config.grasp.max_object_mass)
+          return false;
+        body = {object.description.name, object.body.get(), nullptr, -1};
+        return true;
+      }
+      if (object.door)
+      {
+        const auto* collider = btMultiBodyLinkCollider::upcast(other);
+        if (collider && collider->m_multiBody == object.door->multiBody() && collider->m_link == 1)
+        {
+          body = {object.description.name + "/lever", nullptr, object.door->multiBody(), 1};
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   void destroy(SimObject& object)
   {
+    if (grasps)
+      grasps->release(object.description.name);
     if (object.body)
       world->removeRigidBody(object.body.get());
     wrenches.remove_if([&](const ActiveWrench& w) { return w.target.object == &object; });
@@ -389,8 +424,12 @@ struct PhysicsWorld::Impl
       if (object.door)
         object.door->update();
     applyWrenches();
+    // Grasps change at 200 Hz: contacts and hand commands do not need the physics rate.
+    if (grasps && steps % 5 == 0)
+      grasps->update(*servos, [this](const btCollisionObject* other, GraspBody& body) { return graspable(other, body); });
     world->stepSimulation(dt, 0, dt);
     time += dt;
+    ++steps;
   }
 };
 
@@ -494,6 +533,8 @@ std::vector<ObjectState> PhysicsWorld::objectStates() const
       s.linear_velocity = toEigen(object.body->getLinearVelocity());
       s.angular_velocity = toEigen(object.body->getAngularVelocity());
     }
+    if (impl_->grasps)
+      s.held_by = impl_->grasps->holder(s.name);
     states.push_back(s);
   }
   return states;
@@ -542,6 +583,8 @@ bool PhysicsWorld::setObjectPose(const std::string& name, const Eigen::Isometry3
       *error = "no object '" + name + "'";
     return false;
   }
+  if (impl_->grasps)
+    impl_->grasps->release(name);  // a teleported object leaves the hand
   if (object->door)
   {
     if (error)

@@ -46,6 +46,22 @@ RobotConfig loadRobotConfig(const std::string& yaml_path)
       config.sole_frames = root["sole_frames"].as<std::vector<std::string>>();
     for (const auto& gain : root["hold_gains"])
       config.hold_gains.push_back({gain["match"].as<std::string>(), gain["kp"].as<double>(), gain["kd"].as<double>()});
+    if (const YAML::Node grasp = root["grasp"])
+    {
+      GraspConfig& g = config.grasp;
+      auto read = [&](const char* key, double& value) {
+        if (grasp[key])
+          value = grasp[key].as<double>();
+      };
+      read("close_threshold", g.close_threshold);
+      read("open_threshold", g.open_threshold);
+      read("max_force", g.max_force);
+      read("max_object_mass", g.max_object_mass);
+      read("slip_distance", g.slip_distance);
+      for (const auto& hand : grasp["hands"])
+        g.hands.push_back({hand["name"].as<std::string>(), hand["links"].as<std::vector<std::string>>(),
+                           hand["closing_joints"].as<std::vector<std::string>>()});
+    }
     return config;
   }
   catch (const std::exception& e)

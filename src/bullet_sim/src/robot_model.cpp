@@ -171,6 +171,8 @@ RobotModel::RobotModel(const std::string& urdf_xml, const std::string& base_link
     frames_[child->name] = {index, Eigen::Isometry3d(Eigen::Translation3d(-child_com))};
   }
 
+  link_index_ = link_index;
+
   // Massless fixed frames: offsets from the nearest simulated ancestor.
   std::function<void(const urdf::LinkConstSharedPtr&)> addFrames = [&](const urdf::LinkConstSharedPtr& link) {
     for (const auto& joint : link->child_joints)
@@ -255,6 +257,15 @@ RobotModel::~RobotModel()
   }
   world_->removeMultiBody(body_);
   delete body_;
+}
+
+bool RobotModel::linkIndex(const std::string& link, int& index) const
+{
+  auto it = link_index_.find(link);
+  if (it == link_index_.end())
+    return false;
+  index = it->second;
+  return true;
 }
 
 int RobotModel::jointIndex(const std::string& name) const

@@ -82,11 +82,12 @@ public:
   void setAngles(double hinge, double lever);
 
   void collectRenderItems(std::vector<RenderItem>& out) const;
+  btMultiBody* multiBody() const { return body_; }
+  Eigen::Isometry3d comPose(int link) const;  // Bullet's link frame (at the COM); -1 = frame
 
 private:
   void addPart(int link, const Shape& shape, const Eigen::Isometry3d& local_in_link, const Color& color, int instance,
                bool collide);
-  Eigen::Isometry3d comPose(int link) const;
 
   btMultiBodyDynamicsWorld* world_;
   DoorParameters params_;

@@ -34,6 +34,7 @@ struct ObjectState
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
   std::vector<std::pair<std::string, double>> joints;  // doors: hinge, lever
   bool latched = false;
+  std::string held_by;  // the hand holding it (or, for a door, its lever), "" if none
 };
 
 class PhysicsWorld

@@ -16,6 +16,23 @@ struct HoldGain
   double kp = 0.0, kd = 0.0;
 };
 
+struct HandConfig
+{
+  std::string name;                         // "left", "right"
+  std::vector<std::string> links;           // links whose contact can start a grasp; the first (the palm) holds
+  std::vector<std::string> closing_joints;  // their mean commanded position says closed/open
+};
+
+struct GraspConfig
+{
+  std::vector<HandConfig> hands;  // none: grasps are plain contacts
+  double close_threshold = 0.8;   // rad
+  double open_threshold = 0.4;    // rad
+  double max_force = 150.0;       // N per constraint axis
+  double max_object_mass = 5.0;   // kg
+  double slip_distance = 0.03;    // m
+};
+
 struct RobotConfig
 {
   std::string urdf_xml;  // empty: a world without the robot (physics tests)
@@ -25,6 +42,7 @@ struct RobotConfig
   // Frames on the soles; the world file's robot start pose places their midpoint.
   std::vector<std::string> sole_frames{"left_sole_frame", "right_sole_frame"};
   std::vector<HoldGain> hold_gains;
+  GraspConfig grasp;
 
   // Target holding `joint` at its home position with the first matching gains.
   JointTarget holdTarget(const std::string& joint) const;

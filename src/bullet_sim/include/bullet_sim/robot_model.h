@@ -59,6 +59,9 @@ public:
 
   void collectRenderItems(std::vector<RenderItem>& out) const;
   btMultiBody* multiBody() const { return body_; }
+  // Multibody link index (-1 = base) of a simulated URDF link; false for frames and unknown names.
+  bool linkIndex(const std::string& link, int& index) const;
+  Eigen::Isometry3d linkComPose(int link) const;  // Bullet's link frame (at the COM)
 
 private:
   struct Frame
@@ -66,8 +69,6 @@ private:
     int link = -1;  // multibody link index, -1 = base
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // URDF frame relative to the link's COM frame
   };
-  Eigen::Isometry3d linkComPose(int link) const;
-
   btMultiBodyDynamicsWorld* world_;
   btMultiBody* body_ = nullptr;
   std::vector<btMultiBodyLinkCollider*> colliders_;
@@ -76,6 +77,7 @@ private:
   std::vector<JointInfo> joints_;
   std::map<std::string, int> joint_index_;
   std::map<std::string, Frame> frames_;
+  std::map<std::string, int> link_index_;  // simulated links only
   std::vector<std::pair<int, VisualPart>> visuals_;  // (link, part relative to the link's COM frame)
   Eigen::Vector3d base_com_offset_ = Eigen::Vector3d::Zero();
   double total_mass_ = 0.0;

@@ -31,6 +31,7 @@ void GroundTruthPublisher::publish(const PhysicsWorld& world, const ros::Time& s
       o.joint_position.push_back(value);
     }
     o.latched = s.latched;
+    o.held_by = s.held_by;
     msg.objects.push_back(o);
   }
   pub_.publish(msg);
