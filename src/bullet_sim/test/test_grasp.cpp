@@ -120,3 +120,60 @@ TEST_F(GraspTest, PullingHarderThanTheGripTearsTheObjectOut)
   ASSERT_TRUE(sim_->applyWrench("cube", {0, -400.0, 0}, {}, {}, true, 0.2, &error));
   EXPECT_TRUE(stepUntil(*sim_, 0.2, [&] { return state(*sim_, "cube").held_by.empty(); }));
 }
+
+namespace
+{
+// A floating hand: a palm box and one finger, enough to grasp and move a door lever.
+const char* const kHandUrdf = R"(<robot name="hand">
+  <link name="palm">
+    <inertial><origin xyz="0 0 0"/><mass value="0.5"/><inertia ixx="5e-4" ixy="0" ixz="0" iyy="5e-4" iyz="0" izz="5e-4"/></inertial>
+    <collision><origin xyz="0 0 0"/><geometry><box size="0.08 0.03 0.1"/></geometry></collision>
+  </link>
+  <joint name="finger_flex" type="revolute">
+    <parent link="palm"/><child link="finger"/><origin xyz="0 0.03 0.04"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="1.7" effort="1" velocity="5"/>
+  </joint>
+  <link name="finger">
+    <inertial><origin xyz="0 0 0"/><mass value="0.02"/><inertia ixx="1e-5" ixy="0" ixz="0" iyy="1e-5" iyz="0" izz="1e-5"/></inertial>
+    <collision><origin xyz="0 0 0"/><geometry><box size="0.015 0.015 0.05"/></geometry></collision>
+  </link>
+</robot>)";
+}  // namespace
+
+TEST(Grasp, HeldLeverTurnsAndAHeldDoorDragsTheHand)
+{
+  RobotConfig hand;
+  hand.urdf_xml = kHandUrdf;
+  hand.base_link = "palm";
+  hand.sole_frames.clear();
+  hand.grasp.hands.push_back({"h", {"palm", "finger"}, {"finger_flex"}});
+  WorldDescription world = test::world("door_right_pull");
+  // Palm resting on the near handle bar (right pull door, 0.91 m: bar at x -0.125, y 0.27..0.40,
+  // z 1.0 +/- 0.011), 8 cm from the lever's spindle.
+  world.robot_start.translation() = Eigen::Vector3d(-0.125, 0.30, 1.0 + 0.011 + 0.05 - 0.002);
+  PhysicsWorld sim(world, hand);
+  PelvisSupport soft;  // a weak spring keeps the free-floating hand from dropping away
+  soft.enabled = true;
+  soft.linear_stiffness = 100.0;
+  soft.linear_damping = 20.0;
+  soft.angular_stiffness = 2.0;
+  soft.angular_damping = 0.5;
+  sim.setPelvisSupport(soft);
+  ASSERT_TRUE(sim.servos().command({"finger_flex"}, {1.2}, {}, {}, {0.5}, {0.01}, nullptr));
+  stepFor(sim, 0.1);
+  ASSERT_EQ(state(sim, "door").held_by, "h");
+
+  std::string error;
+  // Push the hand down: through the grasp it turns the lever past its release angle.
+  ASSERT_TRUE(sim.applyWrench("robot", {0, 0, -40.0}, {}, {}, true, 2.0, &error)) << error;
+  EXPECT_TRUE(stepUntil(sim, 1.0, [&] { return !state(sim, "door").latched; }));
+  EXPECT_GT(test::joint(state(sim, "door"), "lever"), 35.0 * M_PI / 180.0);
+  // Pull the hand back: the held lever drags the unlatched door open with it.
+  ASSERT_TRUE(sim.applyWrench("robot", {-40.0, 0, 0}, {}, {}, true, 1.0, &error)) << error;
+  EXPECT_TRUE(stepUntil(sim, 1.0, [&] { return test::joint(state(sim, "door"), "hinge") > 0.1; }));
+  EXPECT_EQ(state(sim, "door").held_by, "h");
+
+  ASSERT_TRUE(sim.servos().command({"finger_flex"}, {0.0}, {}, {}, {0.5}, {0.01}, nullptr));
+  stepFor(sim, 0.05);
+  EXPECT_EQ(state(sim, "door").held_by, "");
+}
