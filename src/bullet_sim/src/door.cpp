@@ -9,6 +9,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace bullet_sim
 {
@@ -56,7 +57,29 @@ DoorParameters DoorParameters::fromDescription(const ObjectDescription& o)
   p.lever_damping = o.number("lever.damping", p.lever_damping);
   p.lever_max = o.number("lever.max_deg", p.lever_max / kDeg) * kDeg;
   p.lever_release = o.number("lever.release_deg", p.lever_release / kDeg) * kDeg;
+  const std::string handle = o.text("handle", "lever");
+  if (handle == "knob")
+    p.handle = DoorHandle::Knob;
+  else if (handle == "push_bar")
+    p.handle = DoorHandle::PushBar;
+  else if (handle != "lever")
+    throw std::runtime_error("door " + o.name + ": handle must be lever, knob or push_bar, not '" + handle + "'");
+  if (p.handle == DoorHandle::PushBar && !p.push)
+    throw std::runtime_error("door " + o.name + ": a push bar needs opens: push");
   return p;
+}
+
+const char* DoorParameters::handleClass() const
+{
+  switch (handle)
+  {
+    case DoorHandle::Knob:
+      return "door_knob";
+    case DoorHandle::PushBar:
+      return "push_bar";
+    default:
+      return "door_lever";
+  }
 }
 
 Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen::Isometry3d& pose, double dt,
@@ -74,8 +97,14 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
   const double panel_width = p.width - 2 * kGap;
   const double panel_height = p.height - 0.015;
   panel_com_ = Eigen::Vector3d(panel_x - face, side * p.width / 2, 0.01 + panel_height / 2);
-  // Lever pivot on the latch side, handle pointing back toward the hinge.
-  const Eigen::Vector3d lever_pivot_in_panel(panel_x - face, side * (p.width - 0.075), p.lever_height);
+  // Lever and knob: spindle on the latch side, lever pointing back toward the hinge. Push bar: a
+  // horizontal pivot line on the approach face, above the bar.
+  const bool bar = p.handle == DoorHandle::PushBar;
+  const Eigen::Vector3d lever_pivot_in_panel =
+      bar ? Eigen::Vector3d(panel_x - face - p.thickness / 2, side * p.width / 2, p.lever_height + 0.04)
+          : Eigen::Vector3d(panel_x - face, side * (p.width - 0.075), p.lever_height);
+  // Pressing a bar toward the panel (+x) is a positive turn about -y.
+  const btVector3 handle_axis = bar ? btVector3(0, -1, 0) : btVector3(lever_axis_sign, 0, 0);
   // The handle is balanced about its spindle (real levers carry a counterweight or a preloaded
   // spring for this), so gravity does not turn it and the spring parameters mean what they say.
   lever_com_ = Eigen::Vector3d::Zero();
@@ -89,7 +118,7 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
                        true);
   const Eigen::Vector3d lever_inertia(2e-4, 1e-4, 6e-4);  // a 0.3 kg bar pair about its pivot
   body_->setupRevolute(1, lever_mass, toBt(lever_inertia), 0, btQuaternion::getIdentity(),
-                       btVector3(lever_axis_sign, 0, 0), toBt(lever_pivot_in_panel - panel_com_), toBt(lever_com_),
+                       handle_axis, toBt(lever_pivot_in_panel - panel_com_), toBt(lever_com_),
                        true);
   body_->setHasSelfCollision(false);
   body_->setLinearDamping(0.0);
@@ -124,21 +153,34 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
 
   // Panel (link 0, frame at the hinge) with the lever roses on both faces.
   addPart(0, panel_shape, at(panel_com_.x(), panel_com_.y(), panel_com_.z()), kPanelColor, panel_instance, true);
-  for (double s : {-1.0, 1.0})
-    addPart(0, Shape::cylinder(0.03, 0.012),
-            alongX(lever_pivot_in_panel.x() + s * (p.thickness / 2 + 0.006), lever_pivot_in_panel.y(),
-                   lever_pivot_in_panel.z()),
-            kLeverColor, lever_instance, false);
+  if (!bar)
+    for (double s : {-1.0, 1.0})
+      addPart(0, Shape::cylinder(0.03, 0.012),
+              alongX(lever_pivot_in_panel.x() + s * (p.thickness / 2 + 0.006), lever_pivot_in_panel.y(),
+                     lever_pivot_in_panel.z()),
+              kLeverColor, lever_instance, false);
 
-  // Lever (link 1, frame at its pivot): spindle stubs and a handle bar on each face.
-  for (double s : {-1.0, 1.0})
+  // Handle (link 1, frame at its pivot).
+  if (bar)
   {
-    const double x = s * (p.thickness / 2 + 0.055);
-    addPart(1, Shape::cylinder(0.011, 0.055), alongX(s * (p.thickness / 2 + 0.03), 0, 0), kLeverColor, lever_instance,
-            true);
-    addPart(1, Shape::box(0.022, p.lever_length, 0.022), at(x, -side * (p.lever_length / 2 - 0.011), 0), kLeverColor,
-            lever_instance, true);
+    const double length = 0.7 * p.width;
+    addPart(1, Shape::box(0.03, length, 0.04), at(-0.06, 0, -0.04), kLeverColor, lever_instance, true);
+    for (double s : {-1.0, 1.0})
+      addPart(1, Shape::box(0.05, 0.02, 0.02), at(-0.025, s * (length / 2 - 0.02), -0.02), kLeverColor,
+              lever_instance, false);
   }
+  else
+    for (double s : {-1.0, 1.0})
+    {
+      addPart(1, Shape::cylinder(0.011, 0.055), alongX(s * (p.thickness / 2 + 0.03), 0, 0), kLeverColor,
+              lever_instance, true);
+      if (p.handle == DoorHandle::Lever)
+        addPart(1, Shape::box(0.022, p.lever_length, 0.022),
+                at(s * (p.thickness / 2 + 0.055), -side * (p.lever_length / 2 - 0.011), 0), kLeverColor,
+                lever_instance, true);
+      else
+        addPart(1, Shape::sphere(0.03), at(s * (p.thickness / 2 + 0.07), 0, 0), kLeverColor, lever_instance, true);
+    }
 
   latch_ = new btMultiBodyJointLimitConstraint(body_, 0, 0.0, kLatchPlay);
   constraints_.push_back(latch_);

@@ -171,12 +171,12 @@ struct PhysicsWorld::Impl
       object.description = d;
       if (d.type == "door")
       {
+        const DoorParameters params = DoorParameters::fromDescription(d);
         const int panel = newInstance(d.name, "panel", "door_panel");
-        const int lever = newInstance(d.name, "lever", "door_lever");
+        const int lever = newInstance(d.name, "lever", params.handleClass());
         const int frame = newInstance(d.name, "frame", "");
         object.instance_ids = {panel, lever, frame};
-        object.door = std::make_unique<Door>(world.get(), DoorParameters::fromDescription(d), d.pose, dt, panel, lever,
-                                             frame);
+        object.door = std::make_unique<Door>(world.get(), params, d.pose, dt, panel, lever, frame);
       }
       else
         createRigid(object, makeRigidObjectSpec(d));

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace bullet_sim;
 using test::joint;
 using test::state;
@@ -127,4 +129,45 @@ TEST(Door, StiffLeverNeedsMoreTorque)
   stepFor(sim, 1.5);
   EXPECT_LT(joint(state(sim, "door"), "lever"), 40.0 * M_PI / 180.0);
   EXPECT_TRUE(state(sim, "door").latched);
+}
+
+namespace
+{
+WorldDescription withHandle(const char* world_name, const char* handle, double release_deg)
+{
+  WorldDescription world = test::world(world_name);
+  world.objects[0].texts["handle"] = handle;
+  world.objects[0].numbers["lever.release_deg"] = release_deg;
+  return world;
+}
+}  // namespace
+
+TEST(Door, KnobDoorOpensOnlyWhenTheKnobIsTurned)
+{
+  PhysicsWorld sim(withHandle("door_right_pull", "knob", 35.0), RobotConfig{});
+  const auto classes = sim.instances();
+  EXPECT_TRUE(std::any_of(classes.begin(), classes.end(), [](const InstanceInfo& i) { return i.class_name == "door_knob"; }));
+  forceOnPanel(sim, true, false, 60.0, 1.0);
+  stepFor(sim, 1.0);
+  EXPECT_LT(joint(state(sim, "door"), "hinge"), 0.006);
+  turnLever(sim, true, 3.0, 1.5);
+  stepFor(sim, 0.3);
+  forceOnPanel(sim, true, false, 60.0, 1.0);
+  EXPECT_TRUE(stepUntil(sim, 1.2, [&] { return joint(state(sim, "door"), "hinge") > 0.3; }));
+}
+
+TEST(Door, PushBarReleasesWhenPressedAndIsOnlyForPushDoors)
+{
+  PhysicsWorld sim(withHandle("door_left_push", "push_bar", 8.0), RobotConfig{});
+  std::string error;
+  // Pushing the panel (not the bar) does nothing: latched.
+  forceOnPanel(sim, false, true, 60.0, 1.0);
+  stepFor(sim, 1.0);
+  EXPECT_LT(joint(state(sim, "door"), "hinge"), 0.006);
+  // Pressing the bar toward the panel releases the latch and the same push opens the door.
+  ASSERT_TRUE(sim.applyWrench("door/lever", {40.0, 0, 0}, {}, {}, true, 1.5, &error)) << error;
+  EXPECT_TRUE(stepUntil(sim, 0.5, [&] { return !state(sim, "door").latched; }));
+  forceOnPanel(sim, false, true, 60.0, 1.0);
+  EXPECT_TRUE(stepUntil(sim, 1.2, [&] { return joint(state(sim, "door"), "hinge") > 0.3; }));
+  EXPECT_THROW(PhysicsWorld(withHandle("door_left_pull", "push_bar", 8.0), RobotConfig{}), std::runtime_error);
 }

@@ -24,8 +24,16 @@ class btCollisionShape;
 
 namespace bullet_sim
 {
+enum class DoorHandle
+{
+  Lever,   // turned down about the panel normal, on both faces
+  Knob,    // turned about the panel normal, on both faces
+  PushBar  // pressed toward the panel, approach face of push doors only
+};
+
 struct DoorParameters
 {
+  DoorHandle handle = DoorHandle::Lever;
   double width = 0.91;          // clear opening between the posts, m
   double height = 2.03;         // opening height, m
   double thickness = 0.045;     // panel, m
@@ -50,7 +58,10 @@ struct DoorParameters
   double latch_engage = 0.02;             // rad of panel opening inside which the latch catches
 
   // Reads the world-file keys (see README: width, closer.stiffness, lever.release_deg, ...).
+  // Throws std::runtime_error for an unknown handle or a push bar on a pull door.
   static DoorParameters fromDescription(const ObjectDescription& object);
+  // The detector class of the handle: door_lever, door_knob or push_bar.
+  const char* handleClass() const;
 };
 
 class Door
