@@ -3,7 +3,7 @@ project(bullet_sim)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosgraph_msgs sensor_msgs geometry_msgs behavior_msgs tf2_ros tf2_eigen)
+find_package(catkin REQUIRED COMPONENTS roscpp rosgraph_msgs sensor_msgs geometry_msgs std_srvs behavior_msgs tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)

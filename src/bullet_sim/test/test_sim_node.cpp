@@ -14,6 +14,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <functional>
@@ -34,6 +35,7 @@ public:
       msg_ = m;
     });
   }
+  bool connected() const { return sub_.getNumPublishers() > 0; }
   boost::shared_ptr<const Msg> get() const
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -232,6 +234,18 @@ TEST(SimNode, HeadCameraPublishesCloudInfoAndDetections)
   EXPECT_LE(d->header.stamp, ros::Time::now());
   for (const auto& det : d->detections)
     EXPECT_EQ(det.mask.data.size(), det.box.width * det.box.height);
+}
+
+TEST(SimNode, FullResolutionFrameOnDemand)
+{
+  Latest<sensor_msgs::PointCloud2> cloud("/head_camera/full_res/points");
+  ASSERT_TRUE(waitFor([&] { return cloud.connected(); }));  // the frame is one-shot: connect first
+  std_srvs::Trigger trigger;
+  ASSERT_TRUE(call("/head_camera/capture_full_resolution", trigger));
+  EXPECT_TRUE(trigger.response.success) << trigger.response.message;
+  ASSERT_TRUE(waitFor([&] { return cloud.get() != nullptr; }));
+  EXPECT_EQ(cloud.get()->width, 1280u);
+  EXPECT_EQ(cloud.get()->height, 720u);
 }
 
 TEST(SimNode, ResetRebuildsTheWorldAndClockStaysMonotonic)

@@ -55,17 +55,38 @@ CameraPublisher::CameraPublisher(ros::NodeHandle& nh, ros::NodeHandle& pnh, cons
   random_ = SeededRandom(static_cast<uint32_t>(seed) * 7919u + 1u);
   period_ = 1.0 / config_.rate;
   rasterizer_ = std::make_unique<Rasterizer>(config_.model());
-  noise_ = std::make_unique<StereoDepthNoise>(config_);
+  CameraConfig full = config_;
+  full.width = config_.full_res_width;
+  full.height = config_.full_res_height;
+  full_rasterizer_ = std::make_unique<Rasterizer>(full.model());
+  noise_ = std::make_unique<StereoDepthNoise>(config_);  // noise is set at full resolution either way
   ros::NodeHandle head(nh, "head_camera");
-  color_pub_ = head.advertise<sensor_msgs::Image>("color/image_raw", 2);
-  color_info_pub_ = head.advertise<sensor_msgs::CameraInfo>("color/camera_info", 2);
-  depth_pub_ = head.advertise<sensor_msgs::Image>("depth/image_raw", 2);
-  depth_info_pub_ = head.advertise<sensor_msgs::CameraInfo>("depth/camera_info", 2);
-  points_pub_ = head.advertise<sensor_msgs::PointCloud2>("points", 2);
+  outputs_.advertise(head);
+  ros::NodeHandle full_head(head, "full_res");
+  full_outputs_.advertise(full_head);
   detections_pub_ = head.advertise<behavior_msgs::DetectionArray>("detections", 5);
+  full_res_service_ = head.advertiseService("capture_full_resolution", &CameraPublisher::requestFullResolution, this);
   if (enabled_)
     ROS_INFO("sim: head camera %dx%d at %.1f Hz in %s", config_.width, config_.height, config_.rate,
              config_.frame.c_str());
+}
+
+void CameraPublisher::ImageOutputs::advertise(ros::NodeHandle& nh)
+{
+  color = nh.advertise<sensor_msgs::Image>("color/image_raw", 2);
+  color_info = nh.advertise<sensor_msgs::CameraInfo>("color/camera_info", 2);
+  depth = nh.advertise<sensor_msgs::Image>("depth/image_raw", 2);
+  depth_info = nh.advertise<sensor_msgs::CameraInfo>("depth/camera_info", 2);
+  points = nh.advertise<sensor_msgs::PointCloud2>("points", 2);
+}
+
+bool CameraPublisher::requestFullResolution(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  full_res_requested_ = true;
+  res.success = enabled_;
+  res.message = enabled_ ? "a full-resolution frame follows at the next camera tick on /head_camera/full_res/"
+                         : "the head camera is disabled";
+  return true;
 }
 
 void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
@@ -114,14 +135,21 @@ void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
   pending_detections_.emplace_back(stamp + ros::Duration(latency_), std::move(array));
 
   noise_->apply(image_.depth, image_.width, image_.height, random_);
-  publishFrame(stamp);
+  publishImages(image_, rasterizer_->model(), outputs_, stamp, false);
+  if (full_res_requested_)
+  {
+    full_res_requested_ = false;
+    full_rasterizer_->render(items_, camera_pose, full_image_);
+    noise_->apply(full_image_.depth, full_image_.width, full_image_.height, random_);
+    publishImages(full_image_, full_rasterizer_->model(), full_outputs_, stamp, true);
+  }
 }
 
-void CameraPublisher::publishFrame(const ros::Time& stamp)
+void CameraPublisher::publishImages(const RenderedImage& image, const PinholeModel& m, ImageOutputs& out,
+                                    const ros::Time& stamp, bool always)
 {
-  const PinholeModel& m = rasterizer_->model();
   const int n = m.width * m.height;
-  if (color_pub_.getNumSubscribers() > 0)
+  if (always || out.color.getNumSubscribers() > 0)
   {
     sensor_msgs::Image color;
     color.header.stamp = stamp;
@@ -130,10 +158,10 @@ void CameraPublisher::publishFrame(const ros::Time& stamp)
     color.height = m.height;
     color.encoding = sensor_msgs::image_encodings::RGB8;
     color.step = 3 * m.width;
-    color.data = image_.rgb;
-    color_pub_.publish(color);
+    color.data = image.rgb;
+    out.color.publish(color);
   }
-  if (depth_pub_.getNumSubscribers() > 0)
+  if (always || out.depth.getNumSubscribers() > 0)
   {
     sensor_msgs::Image depth;
     depth.header.stamp = stamp;
@@ -143,13 +171,13 @@ void CameraPublisher::publishFrame(const ros::Time& stamp)
     depth.encoding = sensor_msgs::image_encodings::TYPE_32FC1;
     depth.step = 4 * m.width;
     depth.data.resize(4 * n);
-    std::memcpy(depth.data.data(), image_.depth.data(), 4 * n);
-    depth_pub_.publish(depth);
+    std::memcpy(depth.data.data(), image.depth.data(), 4 * n);
+    out.depth.publish(depth);
   }
   const sensor_msgs::CameraInfo info = cameraInfo(m, config_.frame, stamp);
-  color_info_pub_.publish(info);
-  depth_info_pub_.publish(info);
-  if (points_pub_.getNumSubscribers() > 0)
+  out.color_info.publish(info);
+  out.depth_info.publish(info);
+  if (always || out.points.getNumSubscribers() > 0)
   {
     sensor_msgs::PointCloud2 cloud;
     cloud.header.stamp = stamp;
@@ -162,20 +190,20 @@ void CameraPublisher::publishFrame(const ros::Time& stamp)
     cloud.is_dense = false;
     cloud.is_bigendian = false;
     cloud.data.resize(16 * n);
-    uint8_t* out = cloud.data.data();
+    uint8_t* point = cloud.data.data();
     for (int v = 0; v < m.height; ++v)
-      for (int u = 0; u < m.width; ++u, out += 16)
+      for (int u = 0; u < m.width; ++u, point += 16)
       {
         const int i = v * m.width + u;
-        const float z = image_.depth[i];
+        const float z = image.depth[i];
         const float xyz[3] = {static_cast<float>((u - m.cx) / m.fx * z), static_cast<float>((v - m.cy) / m.fy * z),
                               z};  // NaN stays NaN
-        const uint32_t rgb = (uint32_t(image_.rgb[3 * i]) << 16) | (uint32_t(image_.rgb[3 * i + 1]) << 8) |
-                             uint32_t(image_.rgb[3 * i + 2]);
-        std::memcpy(out, xyz, 12);
-        std::memcpy(out + 12, &rgb, 4);
+        const uint32_t rgb = (uint32_t(image.rgb[3 * i]) << 16) | (uint32_t(image.rgb[3 * i + 1]) << 8) |
+                             uint32_t(image.rgb[3 * i + 2]);
+        std::memcpy(point, xyz, 12);
+        std::memcpy(point + 12, &rgb, 4);
       }
-    points_pub_.publish(cloud);
+    out.points.publish(cloud);
   }
 }
 }  // namespace bullet_sim

@@ -1,6 +1,8 @@
 // The head camera's ROS face, under /head_camera/: color and depth images with camera info, an
 // organized xyz+rgb point cloud, and detections (published after a configurable latency, stamped
 // with their image's time, as a real detector would). Renders at ~camera/rate in simulated time.
+// /head_camera/capture_full_resolution (std_srvs/Trigger) adds one full-resolution frame
+// (1280x720 by default) at the next tick, on /head_camera/full_res/...
 #pragma once
 
 #include "bullet_sim/camera_model.h"
@@ -11,6 +13,7 @@
 
 #include <behavior_msgs/DetectionArray.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 
 #include <deque>
 #include <memory>
@@ -25,19 +28,30 @@ public:
   void update(const PhysicsWorld& world, const ros::Time& stamp);
 
 private:
-  void publishFrame(const ros::Time& stamp);
+  struct ImageOutputs
+  {
+    ros::Publisher color, color_info, depth, depth_info, points;
+    void advertise(ros::NodeHandle& nh);
+  };
+  // Publishes the noisy image; `always` ignores subscriber counts (one-shot full-resolution frames).
+  void publishImages(const RenderedImage& image, const PinholeModel& model, ImageOutputs& out, const ros::Time& stamp,
+                     bool always);
+  bool requestFullResolution(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
   CameraConfig config_;
   DetectorConfig detector_config_;
   bool enabled_ = true;
   double period_ = 0.1, latency_ = 0.08;
   ros::Time next_frame_;
-  std::unique_ptr<Rasterizer> rasterizer_;
+  std::unique_ptr<Rasterizer> rasterizer_, full_rasterizer_;
   std::unique_ptr<StereoDepthNoise> noise_;
   SeededRandom random_;
-  RenderedImage image_;
+  RenderedImage image_, full_image_;
   std::vector<RenderItem> items_;
-  ros::Publisher color_pub_, color_info_pub_, depth_pub_, depth_info_pub_, points_pub_, detections_pub_;
+  ImageOutputs outputs_, full_outputs_;
+  ros::Publisher detections_pub_;
+  ros::ServiceServer full_res_service_;
+  bool full_res_requested_ = false;
   std::deque<std::pair<ros::Time, behavior_msgs::DetectionArray>> pending_detections_;
 };
 }  // namespace bullet_sim
