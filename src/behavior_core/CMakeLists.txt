@@ -67,6 +67,11 @@ target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
 # ./bench.sh core
 add_executable(core_benchmark bench/core_benchmark.cpp)
 target_link_libraries(core_benchmark behavior_core behavior_core_plugin_registry)
+# ./bench.sh sync
+add_executable(sync_benchmark bench/sync_benchmark.cpp)
+target_link_libraries(sync_benchmark behavior_ros behavior_core_plugin_registry)
+add_executable(make_bench_tree bench/make_bench_tree.cpp)
+target_link_libraries(make_bench_tree behavior_core behavior_core_plugin_registry)
 
 install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_tool behavior_executor behavior_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -83,4 +88,16 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   catkin_add_gtest(test_sync_merge test/test_sync_merge.cpp)
   target_link_libraries(test_sync_merge behavior_sync gtest_main)
+
+  # rostests: real roscore, real executor processes started by the tests.
+  find_package(rostest REQUIRED)
+  add_executable(lossy_relay test/lossy_relay.cpp)
+  target_include_directories(lossy_relay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(lossy_relay ${catkin_LIBRARIES})
+  add_dependencies(lossy_relay ${catkin_EXPORTED_TARGETS})
+  foreach(feature sync_convergence robot_keeps_task lossy_sync)
+    add_rostest_gtest(test_${feature} test/${feature}.test test/test_${feature}.cpp test/ros_gtest_main.cpp)
+    target_link_libraries(test_${feature} behavior_ros behavior_core_plugin_registry)
+    add_dependencies(test_${feature} behavior_executor behavior_cli lossy_relay)
+  endforeach()
 endif()

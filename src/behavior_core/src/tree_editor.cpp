@@ -41,13 +41,15 @@ std::string describeNode(const NodeState& node) {
 }
 
 EditResult TreeEditor::commit(const std::function<void()>& undo, NodeId focus) {
-  tree_.rebuild();
+  // Checked on the definitions alone, so a refused edit never touches the states or their ids.
   auto problems = validateReferences(*tree_.rootDefinition(), "tree", files_.root().string());
-  if (problems.empty()) return {true, "ok", focus};
-  undo();
+  if (!problems.empty()) {
+    undo();
+    const Problem& problem = problems.front();
+    return EditResult::refused("the edit would leave " + problem.node_path + ": " + problem.message);
+  }
   tree_.rebuild();
-  const Problem& problem = problems.front();
-  return EditResult::refused("the edit would leave " + problem.node_path + ": " + problem.message);
+  return {true, "ok", focus};
 }
 
 EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& definition_json, const std::string& file) {

@@ -98,3 +98,29 @@ TEST(BehaviorTreeIds, LogRingKeepsTheMostRecentMessages) {
   EXPECT_EQ(entries.front().text, "m12");
   EXPECT_EQ(entries.back().text, "m19");
 }
+
+#include <behavior_core/behavior_files.h>
+#include <behavior_core/tree_editor.h>
+
+#include "temp_behaviors_root.h"
+
+TEST(BehaviorTreeIds, ARefusedEditKeepsEveryId) {
+  StaticNodeTypeRegistry registry;
+  test_support::registerTestTypes(registry);
+  test_support::TempBehaviorsRoot root;
+  BehaviorFiles files(root.path(), registry);
+  LoadResult loaded = files.parse(R"({"type": "Sequence", "name": "Root", "children": [
+      {"type": "Reach", "name": "A", "x": 0.1, "yawDeg": 0.0, "trajectoryDuration": 1.0, "side": "left"},
+      {"type": "Jump", "name": "Again", "target": "A"}]})", "inline");
+  ASSERT_TRUE(loaded.ok());
+  BehaviorTree tree(loaded.root);
+  TreeEditor editor(tree, files);
+  NodeId a = tree.findByName("A")->id();
+  auto revision = tree.revision();
+  EditResult refused = editor.remove(a);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_EQ(refused.message, "the edit would leave Root/Again: field 'target': no node named 'A'");
+  EXPECT_EQ(tree.findByName("A")->id(), a);
+  EXPECT_EQ(tree.revision(), revision);
+  EXPECT_EQ(tree.root()->definition().children().size(), 2u);
+}

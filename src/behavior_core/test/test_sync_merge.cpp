@@ -218,9 +218,12 @@ TEST_F(SyncMerge, BadWritesAreRefusedWithAReasonAndChangeNothing) {
   edits.sequence = 1;
   edits.writes = {write(999, "x", "1.0", 5), write(idOf("A"), "isExecuting", "true", 5), write(idOf("A"), "x", "\"far\"", 5),
                   write(idOf("A"), "nope", "1", 5), write(idOf("A"), "x", "{not json", 5), write(0, "automaticExecution", "3", 5),
-                  write(0, "bogus", "true", 5), write(idOf("B"), "name", "\"Renamed\"", 5), write(idOf("Again"), "target", "\"Missing\"", 5)};
+                  write(0, "bogus", "true", 5), write(idOf("B"), "name", "\"Renamed\"", 5), write(idOf("Again"), "target", "\"Missing\"", 5),
+                  write(0, "nextExecutionIndex", "99", 5)};
   auto refused = robot->applyEdits(edits, 0.0, now);
-  ASSERT_EQ(refused.size(), 8u);  // all but the rename of an unreferenced node
+  ASSERT_EQ(refused.size(), 9u);  // all but the rename of an unreferenced node
+  EXPECT_EQ(refused[8].reason, "next execution index 99 is out of range 0..4");
+  EXPECT_EQ(tree.controls().nextExecutionIndex, 0);
   EXPECT_EQ(refused[0].reason, "no node with id 999");
   EXPECT_EQ(refused[1].reason, "field 'isExecuting' is robot-owned status and cannot be written");
   EXPECT_EQ(refused[2].reason, "field 'x': expected a number, got string \"far\"");

@@ -30,7 +30,8 @@ class TreeEditor {
   EditResult move(NodeId node_id, NodeId new_parent_id, int index);
 
  private:
-  // Rebuilds and validates; on problems undoes with undo() and returns the first one.
+  // Validates the edited definitions; on problems undoes with undo() and returns the first one,
+  // else rebuilds the states.
   EditResult commit(const std::function<void()>& undo, NodeId focus);
 
   BehaviorTree& tree_;

@@ -65,8 +65,13 @@ std::string RobotTreeSync::applyRootWrite(const behavior_msgs::FieldWrite& write
                ? "stale write: modification " + std::to_string(incoming.number) + " is older than " + std::to_string(current.number)
                : "lost a concurrent write with the same modification number to a later one";
   }
-  std::string error = setRootField(tree_.controls(), *field, write.value_json);
+  RootControls proposed = tree_.controls();
+  std::string error = setRootField(proposed, *field, write.value_json);
   if (!error.empty()) return error;
+  const int leaves = static_cast<int>(tree_.leaves().size());
+  if (proposed.nextExecutionIndex > leaves)
+    return "next execution index " + std::to_string(proposed.nextExecutionIndex) + " is out of range 0.." + std::to_string(leaves);
+  tree_.controls() = proposed;
   current = incoming;
   last_root_values_[static_cast<int>(*field)] = rootFieldValue(tree_.controls(), *field);
   return {};
