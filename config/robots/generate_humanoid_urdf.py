@@ -96,18 +96,19 @@ def leg(side, s):
     """s = +1 left, -1 right. Hip at pelvis (0, 0.09 s, -0.08)."""
     p = side + "_"
     joint(p + "hip_yaw", "pelvis", p + "hip_yaw_link", (0, 0.09 * s, -0.07), Z, rad(-40), rad(40), 120, 8, 0.5)
-    link(p + "hip_yaw_link", 1.5, (0, 0, -0.04), [], small(1.5))
+    link(p + "hip_yaw_link", 1.5, (0, 0, -0.04), [("cylinder", (0.045, 0.05), (0, 0, -0.025), (0, 0, 0))], small(1.5), "dark")
     joint(p + "hip_roll", p + "hip_yaw_link", p + "hip_roll_link", (0, 0, -0.05), X,
           rad(-25 if s > 0 else -45), rad(45 if s > 0 else 25), 150, 8, 0.5)
-    link(p + "hip_roll_link", 1.5, (0, 0, 0), [], small(1.5))
+    link(p + "hip_roll_link", 1.5, (0, 0, 0), [("sphere", (0.06,), (0, 0, 0), (0, 0, 0))], small(1.5), "dark")
     joint(p + "hip_pitch", p + "hip_roll_link", p + "thigh", (0, 0, 0), Y, rad(-120), rad(30), 180, 8, 0.5)
     link(p + "thigh", 6.0, (0, 0, -0.2), [("cylinder", (0.065, 0.36), (0, 0, -0.2), (0, 0, 0))],
          cyl_inertia(6.0, 0.065, 0.4, 2), "dark")
     joint(p + "knee", p + "thigh", p + "shin", (0, 0, -0.42), Y, rad(0), rad(140), 200, 10, 0.5)
-    link(p + "shin", 3.5, (0, 0, -0.19), [("cylinder", (0.05, 0.36), (0, 0, -0.2), (0, 0, 0))],
+    link(p + "shin", 3.5, (0, 0, -0.19), [("cylinder", (0.05, 0.36), (0, 0, -0.2), (0, 0, 0)),
+                                          ("sphere", (0.055,), (0, 0, 0), (0, 0, 0))],
          cyl_inertia(3.5, 0.05, 0.4, 2), "dark")
     joint(p + "ankle_pitch", p + "shin", p + "ankle_link", (0, 0, -0.42), Y, rad(-45), rad(40), 100, 10, 0.3)
-    link(p + "ankle_link", 0.5, (0, 0, 0), [], small(0.5, 0.03))
+    link(p + "ankle_link", 0.5, (0, 0, 0), [("sphere", (0.04,), (0, 0, 0), (0, 0, 0))], small(0.5, 0.03), "dark")
     joint(p + "ankle_roll", p + "ankle_link", p + "foot", (0, 0, 0), X, rad(-25), rad(25), 60, 10, 0.3)
     # Sole is 8 cm below the ankle axis; the box is the contact surface.
     link(p + "foot", 1.2, (0.03, 0, -0.055), [("box", (0.24, 0.11, 0.05), (0.03, 0, -0.055), (0, 0, 0))],
@@ -140,10 +141,10 @@ def hand(side, s, parent):
 def arm(side, s):
     p = side + "_"
     joint(p + "shoulder_pitch", "chest", p + "shoulder_pitch_link", (0, 0.2 * s, 0.28), Y, rad(-180), rad(60), 80, 6, 0.3)
-    link(p + "shoulder_pitch_link", 1.2, (0, 0.03 * s, 0), [], small(1.2))
+    link(p + "shoulder_pitch_link", 1.2, (0, 0.03 * s, 0), [("sphere", (0.055,), (0, 0.03 * s, 0), (0, 0, 0))], small(1.2))
     joint(p + "shoulder_roll", p + "shoulder_pitch_link", p + "shoulder_roll_link", (0, 0.05 * s, 0), X,
           rad(-15 if s > 0 else -170), rad(170 if s > 0 else 15), 80, 6, 0.3)
-    link(p + "shoulder_roll_link", 1.2, (0, 0, -0.03), [], small(1.2))
+    link(p + "shoulder_roll_link", 1.2, (0, 0, -0.03), [("cylinder", (0.045, 0.05), (0, 0, -0.025), (0, 0, 0))], small(1.2))
     joint(p + "shoulder_yaw", p + "shoulder_roll_link", p + "upper_arm", (0, 0, -0.05), Z, rad(-120), rad(120), 50, 6, 0.2)
     link(p + "upper_arm", 2.0, (0, 0, -0.12), [("cylinder", (0.045, 0.22), (0, 0, -0.13), (0, 0, 0))],
          cyl_inertia(2.0, 0.045, 0.24, 2), "grey")
@@ -154,7 +155,7 @@ def arm(side, s):
     link(p + "forearm", 1.0, (0, 0, -0.08), [("cylinder", (0.035, 0.16), (0, 0, -0.08), (0, 0, 0))],
          cyl_inertia(1.0, 0.035, 0.16, 2), "grey")
     joint(p + "wrist_pitch", p + "forearm", p + "wrist_link", (0, 0, -0.17), Y, rad(-70), rad(70), 15, 8, 0.05)
-    link(p + "wrist_link", 0.4, (0, 0, 0), [], small(0.4, 0.025))
+    link(p + "wrist_link", 0.4, (0, 0, 0), [("sphere", (0.032,), (0, 0, 0), (0, 0, 0))], small(0.4, 0.025))
     joint(p + "wrist_roll", p + "wrist_link", p + "hand", (0, 0, 0), X, rad(-80), rad(80), 15, 8, 0.05)
     # The palm: 8 cm wide (x), 3 cm thick (y), 10 cm long (down -z).
     link(p + "hand", 0.5, (0, 0, -0.07), [("box", (0.085, 0.035, 0.1), (0, 0, -0.07), (0, 0, 0))],
@@ -177,7 +178,7 @@ def main():
     leg("left", 1)
     leg("right", -1)
     joint("spine_yaw", "pelvis", "spine_yaw_link", (0, 0, 0.08), Z, rad(-30), rad(30), 150, 4, 1.0)
-    link("spine_yaw_link", 1.0, (0, 0, 0), [], small(1.0))
+    link("spine_yaw_link", 1.0, (0, 0, 0), [("cylinder", (0.08, 0.07), (0, 0, 0.025), (0, 0, 0))], small(1.0), "dark")
     joint("spine_pitch", "spine_yaw_link", "spine_pitch_link", (0, 0, 0.05), Y, rad(-15), rad(45), 200, 4, 1.0)
     link("spine_pitch_link", 1.0, (0, 0, 0), [], small(1.0))
     joint("spine_roll", "spine_pitch_link", "chest", (0, 0, 0), X, rad(-20), rad(20), 200, 4, 1.0)

@@ -35,6 +35,15 @@
       <mass value="1.5"/>
       <inertia ixx="0.00096" ixy="0" ixz="0" iyy="0.00096" iyz="0" izz="0.00096"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+    </collision>
   </link>
   <joint name="left_hip_roll" type="revolute">
     <parent link="left_hip_yaw_link"/>
@@ -50,6 +59,15 @@
       <mass value="1.5"/>
       <inertia ixx="0.00096" ixy="0" ixz="0" iyy="0.00096" iyz="0" izz="0.00096"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+    </collision>
   </link>
   <joint name="left_hip_pitch" type="revolute">
     <parent link="left_hip_roll_link"/>
@@ -98,6 +116,15 @@
       <origin xyz="0 0 -0.2" rpy="0 0 0"/>
       <geometry><cylinder radius="0.05" length="0.36"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
   </link>
   <joint name="left_ankle_pitch" type="revolute">
     <parent link="left_shin"/>
@@ -113,6 +140,15 @@
       <mass value="0.5"/>
       <inertia ixx="0.00018" ixy="0" ixz="0" iyy="0.00018" iyz="0" izz="0.00018"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
   </link>
   <joint name="left_ankle_roll" type="revolute">
     <parent link="left_ankle_link"/>
@@ -159,6 +195,15 @@
       <mass value="1.5"/>
       <inertia ixx="0.00096" ixy="0" ixz="0" iyy="0.00096" iyz="0" izz="0.00096"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+    </collision>
   </link>
   <joint name="right_hip_roll" type="revolute">
     <parent link="right_hip_yaw_link"/>
@@ -174,6 +219,15 @@
       <mass value="1.5"/>
       <inertia ixx="0.00096" ixy="0" ixz="0" iyy="0.00096" iyz="0" izz="0.00096"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+    </collision>
   </link>
   <joint name="right_hip_pitch" type="revolute">
     <parent link="right_hip_roll_link"/>
@@ -222,6 +276,15 @@
       <origin xyz="0 0 -0.2" rpy="0 0 0"/>
       <geometry><cylinder radius="0.05" length="0.36"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
   </link>
   <joint name="right_ankle_pitch" type="revolute">
     <parent link="right_shin"/>
@@ -237,6 +300,15 @@
       <mass value="0.5"/>
       <inertia ixx="0.00018" ixy="0" ixz="0" iyy="0.00018" iyz="0" izz="0.00018"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
   </link>
   <joint name="right_ankle_roll" type="revolute">
     <parent link="right_ankle_link"/>
@@ -283,6 +355,15 @@
       <mass value="1"/>
       <inertia ixx="0.00064" ixy="0" ixz="0" iyy="0.00064" iyz="0" izz="0.00064"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.08" length="0.07"/></geometry>
+      <material name="dark"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.08" length="0.07"/></geometry>
+    </collision>
   </link>
   <joint name="spine_pitch" type="revolute">
     <parent link="spine_yaw_link"/>
@@ -337,6 +418,15 @@
       <mass value="1.2"/>
       <inertia ixx="0.000768" ixy="0" ixz="0" iyy="0.000768" iyz="0" izz="0.000768"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.03 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0.03 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
   </link>
   <joint name="left_shoulder_roll" type="revolute">
     <parent link="left_shoulder_pitch_link"/>
@@ -352,6 +442,15 @@
       <mass value="1.2"/>
       <inertia ixx="0.000768" ixy="0" ixz="0" iyy="0.000768" iyz="0" izz="0.000768"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+    </collision>
   </link>
   <joint name="left_shoulder_yaw" type="revolute">
     <parent link="left_shoulder_roll_link"/>
@@ -439,6 +538,15 @@
       <mass value="0.4"/>
       <inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.032"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.032"/></geometry>
+    </collision>
   </link>
   <joint name="left_wrist_roll" type="revolute">
     <parent link="left_wrist_link"/>
@@ -629,6 +737,15 @@
       <mass value="1.2"/>
       <inertia ixx="0.000768" ixy="0" ixz="0" iyy="0.000768" iyz="0" izz="0.000768"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
   </link>
   <joint name="right_shoulder_roll" type="revolute">
     <parent link="right_shoulder_pitch_link"/>
@@ -644,6 +761,15 @@
       <mass value="1.2"/>
       <inertia ixx="0.000768" ixy="0" ixz="0" iyy="0.000768" iyz="0" izz="0.000768"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 -0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+    </collision>
   </link>
   <joint name="right_shoulder_yaw" type="revolute">
     <parent link="right_shoulder_roll_link"/>
@@ -731,6 +857,15 @@
       <mass value="0.4"/>
       <inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.032"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.032"/></geometry>
+    </collision>
   </link>
   <joint name="right_wrist_roll" type="revolute">
     <parent link="right_wrist_link"/>
