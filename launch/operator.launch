@@ -1,0 +1,18 @@
+<launch>
+  <!-- The operator side: rviz with the behavior tree panel, the robot model and the camera cloud.
+       It follows an executor that runs elsewhere (robot side); with executor:=true it also starts one
+       here, for trying the panel without a robot. Killing this leaves the robot executing. -->
+  <arg name="executor" default="false"/>
+  <arg name="behavior" default="examples/DoorLike.json"/>
+  <arg name="rviz_config" default="$(dirname)/../config/rviz/operator.rviz"/>
+  <arg name="robot_description" default="true"/>
+
+  <param if="$(arg robot_description)" name="robot_description" textfile="$(dirname)/../config/robots/humanoid.urdf"/>
+
+  <include if="$(arg executor)" file="$(find behavior_core)/launch/executor.launch">
+    <arg name="behavior" value="$(arg behavior)"/>
+    <arg name="behaviors_dir" value="$(dirname)/../config/behaviors"/>
+  </include>
+
+  <node pkg="rviz" type="rviz" name="operator_rviz" args="-d $(arg rviz_config)" required="false" output="screen"/>
+</launch>

@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.10)
+project(rviz_behavior_panel)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs roscpp rviz pluginlib std_msgs)
+find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
+find_package(nlohmann_json 3 REQUIRED)
+set(CMAKE_AUTOMOC ON)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rviz_behavior_panel_widgets
+  CATKIN_DEPENDS behavior_core behavior_msgs roscpp rviz std_msgs
+)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+# Qt models and editors over behavior_core's tree: no ROS, no rviz, unit-tested offscreen.
+add_library(rviz_behavior_panel_models
+  include/rviz_behavior_panel/tree_item_model.h
+  include/rviz_behavior_panel/field_editor.h
+  include/rviz_behavior_panel/node_inspector.h
+  src/node_status_text.cpp
+  src/tree_item_model.cpp
+  src/field_editor.cpp
+  src/field_editors.cpp
+  src/node_inspector.cpp
+  src/unsaved_changes.cpp
+  src/subtree_json.cpp
+  include/rviz_behavior_panel/unsaved_changes.h
+)
+target_link_libraries(rviz_behavior_panel_models Qt5::Widgets nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
+
+# The panel widget over an OperatorReplica: ROS, but no rviz, so the benchmark can run it alone.
+add_library(rviz_behavior_panel_widgets
+  include/rviz_behavior_panel/execution_toolbar.h
+  include/rviz_behavior_panel/structure_toolbar.h
+  include/rviz_behavior_panel/behavior_panel_widget.h
+  include/rviz_behavior_panel/panel_test_hook.h
+  src/execution_toolbar.cpp
+  src/structure_toolbar.cpp
+  src/behavior_panel_widget.cpp
+  src/panel_test_hook.cpp
+  include/rviz_behavior_panel/refusal_listener.h
+  src/refusal_listener.cpp
+)
+target_link_libraries(rviz_behavior_panel_widgets rviz_behavior_panel_models ${catkin_LIBRARIES})
+add_dependencies(rviz_behavior_panel_widgets ${catkin_EXPORTED_TARGETS})
+
+# The rviz plugin: the panel and its export, nothing else.
+add_library(rviz_behavior_panel
+  include/rviz_behavior_panel/behavior_panel.h
+  src/behavior_panel.cpp
+  src/plugin_export.cpp
+)
+target_link_libraries(rviz_behavior_panel rviz_behavior_panel_widgets ${catkin_LIBRARIES})
+
+# ./bench.sh panel
+add_executable(panel_benchmark bench/panel_benchmark.cpp)
+target_link_libraries(panel_benchmark rviz_behavior_panel_widgets)
+
+install(TARGETS rviz_behavior_panel rviz_behavior_panel_models rviz_behavior_panel_widgets panel_benchmark
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # The models against the example behavior, offscreen, without a ROS master.
+  catkin_add_gtest(test_panel_models test/test_panel_models.cpp)
+  find_package(Qt5 REQUIRED COMPONENTS Test)
+  target_link_libraries(test_panel_models rviz_behavior_panel_models Qt5::Test)
+  target_compile_definitions(test_panel_models PRIVATE BEHAVIORS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/behaviors")
+
+  # Real roscore, real executor, real rviz under Xvfb driven through the panels' test hooks.
+  find_package(rostest REQUIRED)
+  set(PANEL_ARTIFACTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/screenshots)
+  catkin_add_executable_with_gtest(test_panel_in_rviz test/test_panel_in_rviz.cpp)
+  add_rostest(test/panel_in_rviz.test ARGS artifacts:=${PANEL_ARTIFACTS} DEPENDENCIES test_panel_in_rviz)
+  target_link_libraries(test_panel_in_rviz rviz_behavior_panel_models behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
+  add_dependencies(test_panel_in_rviz rviz_behavior_panel panel_benchmark)
+endif()

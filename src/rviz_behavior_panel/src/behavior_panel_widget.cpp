@@ -1,0 +1,421 @@
+#include "rviz_behavior_panel/behavior_panel_widget.h"
+
+#include <chrono>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QHeaderView>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include <behavior_core/plugin_node_type_registry.h>
+#include <behavior_core/ros/operator_replica.h>
+
+#include "rviz_behavior_panel/execution_toolbar.h"
+#include "rviz_behavior_panel/node_inspector.h"
+#include "rviz_behavior_panel/refusal_listener.h"
+#include "rviz_behavior_panel/structure_toolbar.h"
+#include "rviz_behavior_panel/subtree_json.h"
+#include "rviz_behavior_panel/tree_item_model.h"
+#include "rviz_behavior_panel/unsaved_changes.h"
+
+namespace rviz_behavior_panel {
+
+using behavior_core::NodeId;
+using behavior_core::NodeState;
+using behavior_core::sync::RootField;
+
+namespace {
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
+    : QWidget(parent),
+      registry_(std::make_unique<behavior_core::PluginNodeTypeRegistry>()),
+      unsaved_(std::make_unique<UnsavedChanges>()),
+      model_(new TreeItemModel(this)),
+      view_(new QTreeView(this)),
+      inspector_(new NodeInspector(this)),
+      execution_(new ExecutionToolbar(this)),
+      structure_(new StructureToolbar(this)),
+      message_(new QLabel(this)),
+      summary_(new QLabel(this)) {
+  view_->setObjectName("tree_view");
+  view_->setModel(model_);
+  view_->setUniformRowHeights(true);  // keeps layout cost flat for big trees
+  view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  view_->header()->setStretchLastSection(true);
+  view_->header()->setSectionResizeMode(TreeItemModel::NameColumn, QHeaderView::Interactive);
+  view_->setColumnWidth(TreeItemModel::NameColumn, 230);
+  view_->setColumnWidth(TreeItemModel::IndexColumn, 32);
+  view_->setColumnWidth(TreeItemModel::TypeColumn, 80);
+
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(inspector_);
+  scroll->setWidgetResizable(true);
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->addWidget(view_);
+  splitter->addWidget(scroll);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 2);
+
+  summary_->setObjectName("summary");
+  summary_->setTextFormat(Qt::PlainText);
+  message_->setObjectName("message");
+  message_->setTextFormat(Qt::PlainText);
+  message_->setWordWrap(true);
+  message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(execution_);
+  layout->addWidget(structure_);
+  layout->addWidget(summary_);
+  layout->addWidget(splitter, 1);
+  layout->addWidget(message_);
+
+  structure_->setNodeTypes(registry_->typeNames());
+  for (const auto& error : registry_->loadErrors()) ROS_WARN_STREAM("[behavior panel] " << error);
+
+  connect(execution_, &ExecutionToolbar::automaticExecutionToggled, this, &BehaviorPanelWidget::setAutomaticExecution);
+  connect(execution_, &ExecutionToolbar::stepRequested, this, &BehaviorPanelWidget::step);
+  connect(execution_, &ExecutionToolbar::stopRequested, this, &BehaviorPanelWidget::stopAll);
+  connect(execution_, &ExecutionToolbar::resetFailuresRequested, this, &BehaviorPanelWidget::resetFailures);
+  connect(execution_, &ExecutionToolbar::concurrencyToggled, this, &BehaviorPanelWidget::setConcurrency);
+  connect(execution_, &ExecutionToolbar::makeNextRequested, this, &BehaviorPanelWidget::makeSelectedNext);
+  connect(execution_, &ExecutionToolbar::saveRequested, this, &BehaviorPanelWidget::save);
+  connect(execution_, &ExecutionToolbar::loadRequested, this, &BehaviorPanelWidget::load);
+  connect(execution_, &ExecutionToolbar::loadMenuAboutToShow, this, &BehaviorPanelWidget::refreshFileMenus);
+  connect(structure_, &StructureToolbar::insertFileMenuAboutToShow, this, &BehaviorPanelWidget::refreshFileMenus);
+  connect(structure_, &StructureToolbar::addRequested, this, &BehaviorPanelWidget::addNode);
+  connect(structure_, &StructureToolbar::insertFileRequested, this, &BehaviorPanelWidget::insertFile);
+  connect(structure_, &StructureToolbar::deleteRequested, this, &BehaviorPanelWidget::deleteSelected);
+  connect(structure_, &StructureToolbar::moveRequested, this, &BehaviorPanelWidget::moveSelected);
+  connect(structure_, &StructureToolbar::copyRequested, this, &BehaviorPanelWidget::copySelected);
+  connect(structure_, &StructureToolbar::pasteRequested, this, &BehaviorPanelWidget::paste);
+  connect(inspector_, &NodeInspector::fieldEdited, this, &BehaviorPanelWidget::writeField);
+
+  connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {
+    if (refreshing_) return;  // a model reset clears the selection; the id is restored afterwards
+    selected_ = model_->nodeIdAt(current);
+    if (replica_) inspector_->showNode(replica_->replica().tree().find(selected_), replica_->replica().tree());
+  });
+  connect(view_, &QTreeView::doubleClicked, this, [this](const QModelIndex& index) { makeNext(model_->nodeIdAt(index)); });
+  connect(view_, &QTreeView::collapsed, this, [this](const QModelIndex& index) {
+    if (!refreshing_) collapsed_.insert(model_->nodeIdAt(index));
+  });
+  connect(view_, &QTreeView::expanded, this, [this](const QModelIndex& index) {
+    if (!refreshing_) collapsed_.erase(model_->nodeIdAt(index));
+  });
+  summary_->setText("not connected");
+}
+
+BehaviorPanelWidget::~BehaviorPanelWidget() = default;
+
+void BehaviorPanelWidget::connectTo(const std::string& executor) {
+  refusals_.reset();
+  replica_.reset();
+  executor_ = executor;
+  joined_ = false;
+  ros::NodeHandle handle;
+  replica_ = std::make_unique<behavior_core::OperatorReplica>(handle, executor, *registry_);
+  replica_->setSnapshotCallback([this] { onSnapshot(); });
+  refusals_ = std::make_unique<RefusalListener>(handle, executor, replica_->id(), [this](const behavior_msgs::EditRefusal& refusal) {
+    std::string what = refusal.node_id == 0 ? "root field '" + refusal.field + "'" : "'" + refusal.field + "'";
+    report("refused " + what + ": " + refusal.reason, true);
+  });
+  summary_->setText(QString::fromStdString("waiting for " + executor + "/tree_state"));
+}
+
+QString BehaviorPanelWidget::message() const { return message_->text(); }
+
+void BehaviorPanelWidget::report(const std::string& text, bool refused) {
+  last_refused_ = refused;
+  message_->setText(QString::fromStdString(text));
+  message_->setStyleSheet(refused ? "QLabel { color: #b00000; font-weight: bold; }" : "QLabel { color: #205020; }");
+  if (refused) ROS_WARN_STREAM("[behavior panel] " << text);
+  else ROS_INFO_STREAM("[behavior panel] " << text);
+}
+
+void BehaviorPanelWidget::onSnapshot() {
+  auto& replica = replica_->replica();
+  if (!replica.synchronized()) return;  // a half-received tree is not shown; the last whole one stays
+  const double start = steadySeconds();
+  auto& tree = replica.tree();
+  if (!joined_ || replica.behaviorFile() != last_behavior_) {
+    unsaved_->markSaved(tree);
+    last_behavior_ = replica.behaviorFile();
+    joined_ = true;
+  }
+  const auto& dirty = unsaved_->update(tree);
+
+  refreshing_ = true;
+  if (model_->refresh(tree, start, dirty)) {
+    view_->expandAll();
+    for (NodeId id : collapsed_) view_->collapse(model_->indexOfNode(id));
+    if (tree.find(selected_)) view_->setCurrentIndex(model_->indexOfNode(selected_));
+    else selected_ = 0;
+  }
+  refreshing_ = false;
+
+  execution_->showControls(tree.controls());
+  execution_->setUnsaved(unsaved_->any());
+  inspector_->showNode(tree.find(selected_), tree);
+
+  const auto& controls = tree.controls();
+  int executing = 0, failed = 0;
+  for (const NodeState* leaf : tree.leaves()) {
+    executing += leaf->leaf.isExecuting;
+    failed += leaf->leaf.hasFailed;
+  }
+  std::string summary = (replica.behaviorFile().empty() ? std::string("(no file)") : replica.behaviorFile()) +
+                        "  |  next " + std::to_string(controls.nextExecutionIndex) + "/" +
+                        std::to_string(tree.leaves().size()) + "  |  auto " + (controls.automaticExecution ? "on" : "off") +
+                        "  |  " + std::to_string(executing) + " executing" +
+                        (failed ? ", " + std::to_string(failed) + " failed" : "");
+  QString text = QString::fromStdString(summary);
+  if (summary_->text() != text) summary_->setText(text);
+
+  if (awaiting_ack_ && replica_->replica().pendingWrites() == 0) {
+    awaiting_ack_ = false;
+    if (!last_refused_) report("applied by the robot: " + pending_what_, false);
+  }
+  last_update_s_ = steadySeconds() - start;
+  emit updated();
+}
+
+bool BehaviorPanelWidget::selectNode(NodeId id) {
+  QModelIndex index = model_->indexOfNode(id);
+  if (!index.isValid()) return false;
+  view_->setCurrentIndex(index);
+  view_->scrollTo(index);
+  return selected_ == id;
+}
+
+void BehaviorPanelWidget::writeRoot(int field, const std::string& value_json, const std::string& what) {
+  if (!replica_) return report("not connected to an executor", true);
+  std::string error = replica_->setRootField(static_cast<RootField>(field), value_json);
+  if (!error.empty()) return report("refused " + what + ": " + error, true);
+  awaiting_ack_ = true;
+  pending_what_ = what;
+  report("sent " + what + ", waiting for the robot", false);
+}
+
+void BehaviorPanelWidget::writeField(uint node_id, const QString& field, const QString& value_json) {
+  if (!replica_) return report("not connected to an executor", true);
+  std::string what = field.toStdString() + " = " + value_json.toStdString();
+  std::string error = replica_->setField(node_id, field.toStdString(), value_json.toStdString());
+  if (!error.empty()) return report("refused " + what + ": " + error, true);
+  awaiting_ack_ = true;
+  pending_what_ = what;
+  report("sent " + what + ", waiting for the robot", false);
+}
+
+void BehaviorPanelWidget::setAutomaticExecution(bool on) {
+  writeRoot(static_cast<int>(RootField::AutomaticExecution), on ? "true" : "false",
+            std::string("automatic execution ") + (on ? "on" : "off"));
+}
+void BehaviorPanelWidget::step() { writeRoot(static_cast<int>(RootField::ManualStepRequested), "true", "single step"); }
+// The root fields have no abort: stopping means no further leaf starts; executing motions finish.
+void BehaviorPanelWidget::stopAll() { writeRoot(static_cast<int>(RootField::AutomaticExecution), "false", "stop"); }
+void BehaviorPanelWidget::resetFailures() { writeRoot(static_cast<int>(RootField::ResetFailures), "true", "reset failures"); }
+void BehaviorPanelWidget::setConcurrency(bool on) {
+  writeRoot(static_cast<int>(RootField::ConcurrencyEnabled), on ? "true" : "false",
+            std::string("concurrency ") + (on ? "on" : "off"));
+}
+void BehaviorPanelWidget::makeSelectedNext() { makeNext(selected_); }
+
+void BehaviorPanelWidget::makeNext(NodeId id) {
+  if (!replica_) return report("not connected to an executor", true);
+  const NodeState* node = replica_->replica().tree().find(id);
+  if (node == nullptr) return report("select a leaf to make it next", true);
+  if (!node->isLeaf()) return report("'" + node->definition().name + "' is not a leaf; only leaves execute", true);
+  writeRoot(static_cast<int>(RootField::NextExecutionIndex), std::to_string(node->leaf.index),
+            "next leaf " + std::to_string(node->leaf.index) + " '" + node->definition().name + "'");
+}
+
+void BehaviorPanelWidget::save() {
+  if (!replica_) return report("not connected to an executor", true);
+  std::string message;
+  bool ok = replica_->save(0, message);
+  if (ok) {
+    unsaved_->markSaved(replica_->replica().tree());
+    execution_->setUnsaved(false);
+    model_->refresh(replica_->replica().tree(), steadySeconds());
+  }
+  report(ok ? message : "save refused: " + message, !ok);
+}
+
+void BehaviorPanelWidget::load(const QString& file) {
+  if (!replica_) return report("not connected to an executor", true);
+  std::string message;
+  bool ok = replica_->load(file.toStdString(), message);
+  if (ok) {
+    joined_ = false;  // the next snapshot is the freshly loaded file: nothing unsaved
+    selected_ = 0;
+    collapsed_.clear();
+  }
+  report(ok ? message : "load refused: " + message, !ok);
+}
+
+void BehaviorPanelWidget::refreshFileMenus() {
+  if (!replica_) return;
+  std::vector<std::string> files;
+  std::string message;
+  if (!replica_->listBehaviors(files, message)) return report(message, true);
+  execution_->setBehaviorFiles(files);
+  structure_->setBehaviorFiles(files);
+}
+
+bool BehaviorPanelWidget::insertAt(NodeId& parent, int& index) const {
+  const auto& tree = replica_->replica().tree();
+  const NodeState* selected = tree.find(selected_);
+  if (selected == nullptr) selected = tree.root();
+  if (selected == nullptr) return false;
+  if (!selected->isLeaf()) {
+    parent = selected->id();
+    index = -1;
+    return true;
+  }
+  const NodeState* up = selected->parent();
+  parent = up->id();
+  index = 0;
+  while (up->children()[index].get() != selected) ++index;
+  ++index;
+  return true;
+}
+
+void BehaviorPanelWidget::afterStructureEdit(bool ok, const std::string& message, NodeId select) {
+  report(ok ? message : "refused: " + message, !ok);
+  if (ok && select != 0) selected_ = select;  // selected when the snapshot shows it
+}
+
+void BehaviorPanelWidget::addNode(const QString& type) {
+  if (!replica_) return report("not connected to an executor", true);
+  auto definition = registry_->createDefinition(type.toStdString());
+  if (!definition) return report("unknown node type '" + type.toStdString() + "'", true);
+  const auto& tree = replica_->replica().tree();
+  std::string base = type.toStdString().substr(type.toStdString().find('/') + 1);
+  int number = 1;
+  while (tree.findByName(base + " " + std::to_string(number))) ++number;
+  definition->name = base + " " + std::to_string(number);
+  NodeId parent = 0, added = 0;
+  int index = -1;
+  if (!insertAt(parent, index)) return report("no tree to add to", true);
+  std::string message;
+  bool ok = replica_->add(parent, index, subtreeJson(*definition), "", message, &added);
+  afterStructureEdit(ok, message, added);
+}
+
+void BehaviorPanelWidget::insertFile(const QString& file) {
+  if (!replica_) return report("not connected to an executor", true);
+  NodeId parent = 0, added = 0;
+  int index = -1;
+  if (!insertAt(parent, index)) return report("no tree to insert into", true);
+  std::string message;
+  bool ok = replica_->add(parent, index, "", file.toStdString(), message, &added);
+  afterStructureEdit(ok, message, added);
+}
+
+void BehaviorPanelWidget::deleteSelected() {
+  if (!replica_) return report("not connected to an executor", true);
+  if (selected_ == 0) return report("select a node to delete", true);
+  std::string message;
+  bool ok = replica_->remove(selected_, message);
+  afterStructureEdit(ok, message);
+}
+
+void BehaviorPanelWidget::moveSelected(int direction) {
+  if (!replica_) return report("not connected to an executor", true);
+  const auto& tree = replica_->replica().tree();
+  const NodeState* node = tree.find(selected_);
+  if (node == nullptr) return report("select a node to move", true);
+  const NodeState* up = node->parent();
+  if (up == nullptr) return report("the root cannot be moved", true);
+  int position = 0;
+  while (up->children()[position].get() != node) ++position;
+  const int count = static_cast<int>(up->children().size());
+  NodeId target = up->id();
+  int index = position;
+  switch (static_cast<MoveDirection>(direction)) {
+    case MoveDirection::Up:
+      if (position == 0) return report("'" + node->definition().name + "' is already first", true);
+      index = position - 1;
+      break;
+    case MoveDirection::Down:
+      if (position + 1 >= count) return report("'" + node->definition().name + "' is already last", true);
+      index = position + 1;
+      break;
+    case MoveDirection::Indent: {
+      if (position == 0) return report("no node before '" + node->definition().name + "' to move into", true);
+      // The robot decides whether the previous sibling can hold children, and says why not.
+      target = up->children()[position - 1]->id();
+      index = -1;
+      break;
+    }
+    case MoveDirection::Outdent: {
+      const NodeState* grand = up->parent();
+      if (grand == nullptr) return report("'" + node->definition().name + "' is already at the top", true);
+      target = grand->id();
+      index = 0;
+      while (grand->children()[index].get() != up) ++index;
+      ++index;
+      break;
+    }
+  }
+  std::string message;
+  bool ok = replica_->move(node->id(), target, index, message);
+  afterStructureEdit(ok, message, ok ? node->id() : 0);
+}
+
+void BehaviorPanelWidget::copySelected() {
+  if (!replica_) return report("not connected to an executor", true);
+  const NodeState* node = replica_->replica().tree().find(selected_);
+  if (node == nullptr) return report("select a node to copy", true);
+  const auto& definition = node->definition();
+  // A file root is copied as a reference: pasting it shares the one definition.
+  clipboard_file_ = definition.filePath();
+  clipboard_json_ = clipboard_file_.empty() ? subtreeJson(definition) : "";
+  QApplication::clipboard()->setText(QString::fromStdString(clipboard_file_.empty() ? clipboard_json_ : clipboard_file_));
+  report("copied '" + definition.name + "'", false);
+}
+
+void BehaviorPanelWidget::paste() {
+  if (!replica_) return report("not connected to an executor", true);
+  if (clipboard_json_.empty() && clipboard_file_.empty()) return report("nothing copied", true);
+  NodeId parent = 0, added = 0;
+  int index = -1;
+  if (!insertAt(parent, index)) return report("no tree to paste into", true);
+  std::string message;
+  bool ok = replica_->add(parent, index, clipboard_json_, clipboard_file_, message, &added);
+  afterStructureEdit(ok, message, added);
+}
+
+bool BehaviorPanelWidget::event(QEvent* event) {
+  // rviz binds Ctrl+S to saving its config; inside this panel Ctrl+S saves the behavior.
+  if (event->type() == QEvent::ShortcutOverride) {
+    auto* key = static_cast<QKeyEvent*>(event);
+    if (key->matches(QKeySequence::Save)) {
+      event->accept();
+      return true;
+    }
+  }
+  return QWidget::event(event);
+}
+
+void BehaviorPanelWidget::keyPressEvent(QKeyEvent* event) {
+  if (event->matches(QKeySequence::Save)) {
+    save();
+    return;
+  }
+  QWidget::keyPressEvent(event);
+}
+
+}  // namespace rviz_behavior_panel

@@ -1,0 +1,329 @@
+// The panel inside a real rviz under Xvfb, against a real executor: a test drives it through its test
+// hooks (which click its own buttons and enter values into its generated editors) and checks each
+// change on the robot side through an independent OperatorReplica.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+
+#include <behavior_core/definition_fields.h>
+#include <behavior_core/plugin_node_type_registry.h>
+#include <behavior_core/ros/operator_replica.h>
+
+#include "child_process.h"
+#include "rviz_behavior_panel/subtree_json.h"
+
+using namespace behavior_core;
+using nlohmann::json;
+using rviz_behavior_panel::test::ChildProcess;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kExecutor = "/panel_test_executor";
+
+const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
+  {"type": "Wait", "name": "One", "duration": 0.3},
+  {"type": "Wait", "name": "Two", "duration": 0.3},
+  {"type": "Checkpoint", "name": "Anchor"},
+  {"type": "Sequence", "name": "Group", "children": [
+    {"type": "Wait", "name": "Inner", "duration": 0.3}]},
+  {"type": "Wait", "name": "Tail", "executeAfter": "Anchor", "duration": 0.3}]})";
+
+const char* kExtra = R"({"type": "Sequence", "name": "Extra", "children": [{"type": "Checkpoint", "name": "Extra done"}]})";
+
+std::string rvizConfig() {
+  std::string panels;
+  for (const char* name : {"Behavior A", "Behavior B"})
+    panels += std::string("  - Class: rviz_behavior_panel/BehaviorTree\n    Name: ") + name + "\n    Executor: " + kExecutor + "\n";
+  return "Panels:\n" + panels +
+         "Visualization Manager:\n  Class: \"\"\n  Displays:\n    - Class: rviz/Grid\n      Name: Grid\n      Enabled: true\n"
+         "  Global Options:\n    Fixed Frame: world\n"
+         "Window Geometry:\n  Height: 1000\n  Width: 1600\n";
+}
+
+bool spinUntil(const std::function<bool()>& done, double timeout_s) {
+  ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    ros::spinOnce();
+    if (done()) return true;
+    ros::WallDuration(0.005).sleep();
+  }
+  return done();
+}
+
+// One panel's test hook: send a command, get the panel's state after it.
+class PanelDriver {
+ public:
+  explicit PanelDriver(const std::string& topic_name) {
+    ros::NodeHandle handle("/behavior_panel_test/" + topic_name);
+    commands_ = handle.advertise<std_msgs::String>("command", 10);
+    states_ = handle.subscribe<std_msgs::String>("state", 10, [this](const std_msgs::String::ConstPtr& message) {
+      json parsed = json::parse(message->data, nullptr, false);
+      if (parsed.is_object()) last_ = parsed;
+    });
+  }
+  bool connected() const { return commands_.getNumSubscribers() > 0 && states_.getNumPublishers() > 0; }
+
+  // The state after the command, or null on timeout.
+  json send(json command, double timeout_s = 5.0) {
+    command["seq"] = ++sequence_;
+    std_msgs::String message;
+    message.data = command.dump();
+    commands_.publish(message);
+    int expected = sequence_;
+    if (!spinUntil([&] { return last_.is_object() && last_.value("seq", 0) == expected; }, timeout_s)) return nullptr;
+    return last_;
+  }
+  json state() { return send({{"op", "state"}}); }
+  // Polls the panel until its state satisfies done.
+  json waitFor(const std::function<bool(const json&)>& done, double timeout_s) {
+    json state;
+    spinUntil([&] {
+      state = this->state();
+      return state.is_object() && done(state);
+    }, timeout_s);
+    return state;
+  }
+
+ private:
+  ros::Publisher commands_;
+  ros::Subscriber states_;
+  json last_;
+  int sequence_ = 0;
+};
+
+double numberField(const NodeState* node, const std::string& field) {
+  json fields = json::parse(fieldsToJson(node->definition()));
+  return fields.value(field, -1.0);
+}
+
+class PanelInRviz : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ros::NodeHandle private_handle("~");
+    artifacts_ = private_handle.param<std::string>("artifacts", "/tmp/rviz_behavior_panel_screenshots");
+    fs::create_directories(artifacts_);
+    behaviors_ = fs::temp_directory_path() / ("panel_rostest_" + std::to_string(::getpid()));
+    fs::create_directories(behaviors_);
+    std::ofstream(behaviors_ / "Test.json") << kBehavior;
+    std::ofstream(behaviors_ / "Extra.json") << kExtra;
+    std::ofstream(behaviors_ / "panel_test.rviz") << rvizConfig();
+
+    // A display nobody else holds.
+    for (int number = 90; number < 200; ++number) {
+      if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
+      display_ = ":" + std::to_string(number);
+      xvfb_ = std::make_unique<ChildProcess>(std::vector<std::string>{"Xvfb", display_, "-screen", "0", "1600x1000x24", "-nolisten", "tcp"});
+      if (spinUntil([&] { return fs::exists("/tmp/.X11-unix/X" + std::to_string(number)); }, 10.0)) break;
+      xvfb_.reset();
+    }
+    executor_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+        "rosrun", "behavior_core", "behavior_executor", std::string("__name:=") + (kExecutor + 1),
+        "_behaviors_dir:=" + behaviors_.string(), "_behavior:=Test.json"});
+    rviz_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{"rviz", "-d", (behaviors_ / "panel_test.rviz").string(), "__name:=panel_test_rviz"},
+        std::vector<std::string>{"DISPLAY=" + display_, "LIBGL_ALWAYS_SOFTWARE=1", "BEHAVIOR_PANEL_TEST_HOOKS=1"});
+    handle_ = std::make_unique<ros::NodeHandle>();
+    registry_ = std::make_unique<PluginNodeTypeRegistry>();
+    robot_ = std::make_unique<OperatorReplica>(*handle_, kExecutor, *registry_);
+    a_ = std::make_unique<PanelDriver>("behavior_a");
+    b_ = std::make_unique<PanelDriver>("behavior_b");
+  }
+  static void TearDownTestSuite() {
+    a_.reset();
+    b_.reset();
+    robot_.reset();
+    rviz_.reset();
+    executor_.reset();
+    xvfb_.reset();
+    registry_.reset();
+    fs::remove_all(behaviors_);
+  }
+
+  static BehaviorTree& tree() { return robot_->replica().tree(); }
+  static const NodeState* node(const std::string& name) { return tree().findByName(name); }
+  static void screenshot(const std::string& name) {
+    std::string path = (fs::path(artifacts_) / name).string();
+    ChildProcess shot({"import", "-display", display_, "-window", "root", path});
+    EXPECT_EQ(shot.wait(20.0), 0) << "screenshot " << path;
+  }
+  // Both panels hold the robot's tree.
+  static bool panelsReady() {
+    return a_->connected() && b_->connected() && a_->state().value("synchronized", false) &&
+           b_->state().value("synchronized", false);
+  }
+
+  static inline std::string artifacts_;
+  static inline fs::path behaviors_;
+  static inline std::string display_;
+  static inline std::unique_ptr<ChildProcess> xvfb_, executor_, rviz_;
+  static inline std::unique_ptr<ros::NodeHandle> handle_;
+  static inline std::unique_ptr<PluginNodeTypeRegistry> registry_;
+  static inline std::unique_ptr<OperatorReplica> robot_;
+  static inline std::unique_ptr<PanelDriver> a_, b_;
+};
+
+TEST_F(PanelInRviz, ShowsTheLiveTreeWithFileRootsAndLeafIndices) {
+  ASSERT_FALSE(display_.empty()) << "no Xvfb display could be started";
+  ASSERT_TRUE(robot_->waitForSync(20.0));
+  ASSERT_TRUE(spinUntil(panelsReady, 60.0)) << "rviz with the two panels did not come up";
+  json state = a_->waitFor([](const json& s) { return s["rows"].size() == 7; }, 10.0);
+  ASSERT_EQ(state["rows"].size(), tree().nodes().size());
+  EXPECT_EQ(state["rows"][0]["label"], "Test.json");
+  EXPECT_EQ(state["rows"][1]["label"], "One");
+  EXPECT_EQ(state["rows"][1]["index"], "0");
+  EXPECT_EQ(state["rows"][1]["status"], "next");
+  EXPECT_EQ(state["rows"][5]["label"], "Inner");
+  EXPECT_EQ(state["rows"][5]["index"], "3");
+}
+
+TEST_F(PanelInRviz, AddEditReorderAndAutomaticExecutionReachTheRobot) {
+  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  // Add a node of a registered type after "One".
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "One"}})["error"], "");
+  json state = a_->send({{"op", "add"}, {"type", "Wait"}});
+  ASSERT_EQ(state["error"], "") << state.dump();
+  ASSERT_TRUE(spinUntil([] { return node("Wait 1") != nullptr; }, 5.0)) << a_->state()["message"];
+  EXPECT_EQ(node("Wait 1")->leaf.index, 1);
+
+  // Edit a field in the inspector: a CRDT write the robot applies.
+  state = a_->waitFor([](const json& s) { return s["rows"].size() == 8; }, 5.0);
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Wait 1"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.7"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return numberField(node("Wait 1"), "duration") == 0.7; }, 5.0));
+  state = a_->waitFor([](const json& s) { return s["message"].get<std::string>().find("applied") != std::string::npos; }, 5.0);
+  EXPECT_NE(state["message"].get<std::string>().find("applied by the robot: duration = 0.7"), std::string::npos) << state["message"];
+
+  // Reorder: up makes it the first leaf.
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "move_up"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return node("Wait 1") && node("Wait 1")->leaf.index == 0; }, 5.0)) << a_->state()["message"];
+
+  // Double-clicking a leaf makes it next.
+  ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Tail"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().nextExecutionIndex == node("Tail")->leaf.index; }, 5.0));
+  ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().nextExecutionIndex == 0; }, 5.0));
+
+  // Automatic execution on, then stop.
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "auto"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().automaticExecution; }, 5.0));
+  ASSERT_TRUE(spinUntil([] { return node("Wait 1")->leaf.isExecuting; }, 5.0));
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "stop"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return !tree().controls().automaticExecution; }, 5.0));
+  a_->waitFor([](const json& s) { return !s.value("automatic", true); }, 5.0);
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Wait 1"}})["error"], "");
+  screenshot("panel_after_edits.png");
+}
+
+TEST_F(PanelInRviz, RefusedEditsShowTheRobotsReason) {
+  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  // "Tail" waits for "Anchor": renaming Anchor would leave a dangling reference, so the robot refuses.
+  ASSERT_EQ(b_->send({{"op", "select"}, {"node", "Anchor"}})["error"], "");
+  ASSERT_EQ(b_->send({{"op", "edit"}, {"field", "name"}, {"value", "\"Renamed\""}})["error"], "");
+  json state = b_->waitFor([](const json& s) { return s.value("refused", false); }, 5.0);
+  ASSERT_TRUE(state.value("refused", false)) << state["message"];
+  EXPECT_NE(state["message"].get<std::string>().find("dangling reference"), std::string::npos) << state["message"];
+  EXPECT_NE(node("Anchor"), nullptr);
+  screenshot("panel_refused_edit.png");
+
+  // A structural edit refused by the executor's service: a leaf cannot take children.
+  ASSERT_EQ(b_->send({{"op", "select"}, {"node", "Two"}})["error"], "");
+  state = b_->send({{"op", "click"}, {"button", "indent"}});
+  EXPECT_TRUE(state.value("refused", false)) << state["message"];
+  EXPECT_NE(state["message"].get<std::string>().find("cannot have children"), std::string::npos) << state["message"];
+}
+
+// Both panels' replicas and the robot hold the same tree.
+void expectConverged(PanelDriver& a, PanelDriver& b, BehaviorTree& tree) {
+  std::string robot;
+  bool converged = spinUntil([&] {
+    robot = rviz_behavior_panel::subtreeJson(*tree.rootDefinition());
+    return a.state()["tree_json"] == robot && b.state()["tree_json"] == robot;
+  }, 10.0);
+  EXPECT_TRUE(converged) << "robot: " << robot << "\nA: " << a.state()["tree_json"] << "\nB: " << b.state()["tree_json"];
+}
+
+TEST_F(PanelInRviz, TwoPanelsEditingConcurrentlyConverge) {
+  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Two"}})["error"], "");
+  ASSERT_EQ(b_->send({{"op", "select"}, {"node", "Two"}})["error"], "");
+  // Both panels edit the same node without waiting for each other.
+  a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "1.25"}});
+  b_->send({{"op", "edit"}, {"field", "notes"}, {"value", "\"from B\""}});
+  a_->send({{"op", "edit"}, {"field", "executeAfter"}, {"value", "\"Beginning\""}});
+  ASSERT_TRUE(spinUntil([] {
+    const auto& two = node("Two")->definition();
+    return two.notes == "from B" && two.executeAfter == "Beginning" && numberField(node("Two"), "duration") == 1.25;
+  }, 5.0));
+  expectConverged(*a_, *b_, tree());
+}
+
+// Disabled until behavior_core's ReplicaTree re-requests a node whose pending write lost: a full
+// payload that arrives while the write is pending marks the robot's revision as held, so the loser
+// keeps its own value after the robot refused it (reported to the behavior_core owner). The same
+// happens to a refused rename.
+TEST_F(PanelInRviz, DISABLED_TwoPanelsRacingOnOneFieldConverge) {
+  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "One"}})["error"], "");
+  ASSERT_EQ(b_->send({{"op", "select"}, {"node", "One"}})["error"], "");
+  a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.4"}});
+  b_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.6"}});
+  ASSERT_TRUE(spinUntil([] {
+    double duration = numberField(node("One"), "duration");
+    return duration == 0.4 || duration == 0.6;
+  }, 5.0));
+  expectConverged(*a_, *b_, tree());
+  // The same bug keeps a refused rename ("Anchor" -> "Renamed", above) in the refused panel.
+  json state = b_->waitFor([](const json& s) {
+    for (const auto& row : s["rows"]) if (row["label"] == "Renamed") return false;
+    return true;
+  }, 5.0);
+  for (const auto& row : state["rows"]) EXPECT_NE(row["label"], "Renamed");
+}
+
+TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
+  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Group"}})["error"], "");
+  json state = a_->send({{"op", "insert_file"}, {"file", "Extra.json"}});
+  ASSERT_FALSE(state.value("refused", true)) << state["message"];
+  ASSERT_TRUE(spinUntil([] { return node("Extra done") != nullptr; }, 5.0));
+  state = a_->waitFor([](const json& s) {
+    for (const auto& row : s["rows"]) if (row["label"] == "Extra.json") return true;
+    return false;
+  }, 5.0);
+  bool shown = false;
+  for (const auto& row : state["rows"]) shown = shown || row["label"] == "Extra.json";
+  EXPECT_TRUE(shown) << state["rows"].dump();
+}
+
+TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
+  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().nextExecutionIndex == 0; }, 5.0));
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "auto"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().automaticExecution; }, 5.0));
+  ASSERT_TRUE(spinUntil([] { return node("Wait 1")->leaf.isExecuting; }, 5.0));
+  screenshot("panel_executing.png");
+  rviz_->stop(SIGKILL);
+  const int leaves = static_cast<int>(tree().leaves().size());
+  ASSERT_TRUE(spinUntil([&] { return tree().controls().nextExecutionIndex == leaves; }, 20.0))
+      << "next index " << tree().controls().nextExecutionIndex << " of " << leaves;
+  for (const NodeState* leaf : tree().leaves()) EXPECT_FALSE(leaf->leaf.hasFailed) << leaf->definition().name;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_panel_in_rviz");
+  return RUN_ALL_TESTS();
+}
