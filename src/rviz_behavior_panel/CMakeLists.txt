@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs roscpp rviz pluginlib std_msgs)
+find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs roscpp rviz pluginlib std_msgs tf2_ros)
 find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
 find_package(nlohmann_json 3 REQUIRED)
 set(CMAKE_AUTOMOC ON)

@@ -16,6 +16,7 @@
   <depend>rviz</depend>
   <depend>pluginlib</depend>
   <depend>std_msgs</depend>
+  <depend>tf2_ros</depend>
   <exec_depend>behavior_nodes_plugins</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

@@ -1,8 +1,15 @@
 #include "rviz_behavior_panel/behavior_panel.h"
 
+#include <algorithm>
+
 #include <QVBoxLayout>
 
+#include <rviz/visualization_manager.h>
+#include <rviz/frame_manager.h>
+#include <tf2_ros/buffer.h>
+
 #include "rviz_behavior_panel/behavior_panel_widget.h"
+#include "rviz_behavior_panel/node_inspector.h"
 #include "rviz_behavior_panel/panel_test_hook.h"
 
 namespace rviz_behavior_panel {
@@ -17,6 +24,14 @@ BehaviorPanel::~BehaviorPanel() = default;
 
 void BehaviorPanel::onInitialize() {
   initialized_ = true;
+  // Frame fields offer the frames of rviz's own tf buffer: whatever the robot and scene publish.
+  std::shared_ptr<tf2_ros::Buffer> buffer = vis_manager_->getFrameManager()->getTF2BufferPtr();
+  widget_->inspector()->setFrameSource([buffer] {
+    std::vector<std::string> frames;
+    if (buffer) buffer->_getFrameStrings(frames);
+    std::sort(frames.begin(), frames.end());
+    return frames;
+  });
   widget_->connectTo(executor_.toStdString());
   test_hook_ = PanelTestHook::createIfEnabled(*widget_, getName().toStdString());
 }

@@ -149,9 +149,8 @@ void BehaviorPanelWidget::onSnapshot() {
   if (!replica.synchronized()) return;  // a half-received tree is not shown; the last whole one stays
   const double start = steadySeconds();
   auto& tree = replica.tree();
-  if (!joined_ || replica.behaviorFile() != last_behavior_) {
+  if (!joined_) {
     unsaved_->markSaved(tree);
-    last_behavior_ = replica.behaviorFile();
     joined_ = true;
   }
   const auto& dirty = unsaved_->update(tree);

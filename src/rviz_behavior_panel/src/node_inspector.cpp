@@ -123,6 +123,7 @@ void NodeInspector::showNode(const NodeState* node, const BehaviorTree& tree) {
       nlohmann::ordered_json value;
       field->write(value);
       editor->showValue(value.dump());
+      if (field->spec().kind == behavior_core::FieldKind::FrameName && frames_) editor->setSuggestions(frames_());
       if (field->spec().kind != behavior_core::FieldKind::NodeReference) continue;
       if (field->name() == "executeAfter") {
         editor->setSuggestions(executeAfterChoices(*node, tree));

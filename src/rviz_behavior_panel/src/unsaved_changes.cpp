@@ -31,9 +31,13 @@ void UnsavedChanges::markSaved(const BehaviorTree& tree) {
 }
 
 const std::vector<const NodeDefinition*>& UnsavedChanges::update(const BehaviorTree& tree) {
-  if (tree.revision() == revision_ && tree.rootDefinition().get() == root_) return dirty_;
+  if (tree.rootDefinition().get() != root_) {
+    // A new root definition means a behavior was (re)loaded, by any operator: it is as on disk.
+    markSaved(tree);
+    return dirty_;
+  }
+  if (tree.revision() == revision_) return dirty_;
   revision_ = tree.revision();
-  root_ = tree.rootDefinition().get();
   dirty_.clear();
   for (const NodeDefinition* root : fileRoots(tree)) {
     auto saved = saved_.find(root->filePath());

@@ -303,6 +303,28 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   bool shown = false;
   for (const auto& row : state["rows"]) shown = shown || row["label"] == "Extra.json";
   EXPECT_TRUE(shown) << state["rows"].dump();
+  EXPECT_EQ(state["rows"][0]["label"], "Test.json *");  // unsaved changes are marked
+
+  // Save writes the edited tree; the mark goes away.
+  state = a_->send({{"op", "click"}, {"button", "save"}});
+  ASSERT_FALSE(state.value("refused", true)) << state["message"];
+  std::ifstream saved(behaviors_ / "Test.json");
+  std::string text((std::istreambuf_iterator<char>(saved)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"file\": \"Extra.json\""), std::string::npos) << text;
+  EXPECT_NE(text.find("Wait 1"), std::string::npos) << text;
+  state = a_->waitFor([](const json& s) { return s["rows"][0]["label"] == "Test.json"; }, 5.0);
+  EXPECT_EQ(state["rows"][0]["label"], "Test.json");
+
+  // Loading the saved file again gives the same tree.
+  std::size_t nodes = tree().nodes().size();
+  state = a_->send({{"op", "load"}, {"file", "Test.json"}});
+  ASSERT_FALSE(state.value("refused", true)) << state["message"];
+  ASSERT_TRUE(spinUntil([&] { return robot_->replica().synchronized() && node("Wait 1") && tree().nodes().size() == nodes; }, 10.0));
+  state = a_->waitFor([&](const json& s) { return s.value("synchronized", false) && s["rows"].size() == nodes; }, 10.0);
+  EXPECT_EQ(state["rows"].size(), nodes);
+  // The other panel sees the load too: nothing is unsaved.
+  state = b_->waitFor([](const json& s) { return s["rows"].size() > 0 && s["rows"][0]["label"] == "Test.json"; }, 5.0);
+  EXPECT_EQ(state["rows"][0]["label"], "Test.json");
 }
 
 TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
@@ -312,6 +334,13 @@ TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "auto"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return tree().controls().automaticExecution; }, 5.0));
   ASSERT_TRUE(spinUntil([] { return node("Wait 1")->leaf.isExecuting; }, 5.0));
+  json state = a_->waitFor([](const json& s) {
+    for (const auto& row : s["rows"]) if (row["status"].get<std::string>().rfind("executing", 0) == 0) return true;
+    return false;
+  }, 5.0);
+  bool shown = false;
+  for (const auto& row : state["rows"]) shown = shown || row["status"].get<std::string>().rfind("executing", 0) == 0;
+  EXPECT_TRUE(shown) << "the panel shows no executing leaf: " << state["rows"].dump();
   screenshot("panel_executing.png");
   rviz_->stop(SIGKILL);
   const int leaves = static_cast<int>(tree().leaves().size());

@@ -98,6 +98,12 @@ TEST_F(PanelModels, UnsavedChangesMarkTheEditedFileOnly) {
   TreeItemModel model;
   model.refresh(tree, 0.0, dirty);
   EXPECT_EQ(model.cellText(lever_leaf->parent()->id(), TreeItemModel::NameColumn), "examples/door/LeverOpening.json *");
+
+  // Another load (a new root definition) is what is on disk again.
+  LoadResult reloaded = BehaviorFiles(BEHAVIORS_DIR, registry).loadRelative("examples/DoorLike.json");
+  ASSERT_TRUE(reloaded.ok());
+  tree.reset(reloaded.root);
+  EXPECT_TRUE(unsaved.update(tree).empty());
 }
 
 TEST_F(PanelModels, SubtreeJsonKeepsFileReferencesAndParsesBack) {

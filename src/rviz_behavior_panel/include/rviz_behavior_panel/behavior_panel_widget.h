@@ -109,7 +109,6 @@ class BehaviorPanelWidget : public QWidget {
   bool awaiting_ack_ = false;
   bool last_refused_ = false;
   bool joined_ = false;
-  std::string last_behavior_;
   double last_update_s_ = 0.0;
 };
 

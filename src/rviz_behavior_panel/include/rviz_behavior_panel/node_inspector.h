@@ -3,6 +3,7 @@
 // its cannot-execute reason and its recent log. Editors are rebuilt only when the selection or
 // the node's type changes; otherwise fresh values are shown in place, so typing is never disturbed.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ class NodeInspector : public QWidget {
   // node may be null (nothing selected).
   void showNode(const behavior_core::NodeState* node, const behavior_core::BehaviorTree& tree);
   behavior_core::NodeId nodeId() const { return node_id_; }
+  // Frame names offered by FrameName editors (rviz passes its tf buffer's frames).
+  void setFrameSource(std::function<std::vector<std::string>()> frames) { frames_ = std::move(frames); }
   // The editor of one field of the shown node, or null.
   FieldEditor* editor(const std::string& field) const;
 
@@ -46,6 +49,7 @@ class NodeInspector : public QWidget {
   QPlainTextEdit* log_;
   std::vector<FieldEditor*> editors_;
   std::string log_text_;
+  std::function<std::vector<std::string>()> frames_;
 };
 
 }  // namespace rviz_behavior_panel

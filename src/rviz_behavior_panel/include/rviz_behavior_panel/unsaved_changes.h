@@ -1,7 +1,7 @@
 #pragma once
 // Which behavior files differ from what was last loaded or saved, for the '*' marks. The snapshot
 // does not say whether the robot's copy is saved, so this compares each file root's content with
-// the content this panel saw when it joined, loaded or saved.
+// the content this panel saw when it joined, loaded or saved, or when any operator loaded a behavior.
 
 #include <cstdint>
 #include <map>
