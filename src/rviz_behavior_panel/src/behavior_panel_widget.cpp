@@ -51,6 +51,9 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   view_->setUniformRowHeights(true);  // keeps layout cost flat for big trees
   view_->setSelectionMode(QAbstractItemView::SingleSelection);
   view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  view_->setDragDropMode(QAbstractItemView::DragDrop);
+  view_->setDefaultDropAction(Qt::MoveAction);
+  view_->setDropIndicatorShown(true);
   view_->header()->setStretchLastSection(true);
   view_->header()->setSectionResizeMode(TreeItemModel::NameColumn, QHeaderView::Interactive);
   view_->setColumnWidth(TreeItemModel::NameColumn, 230);
@@ -101,6 +104,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   connect(structure_, &StructureToolbar::copyRequested, this, &BehaviorPanelWidget::copySelected);
   connect(structure_, &StructureToolbar::pasteRequested, this, &BehaviorPanelWidget::paste);
   connect(inspector_, &NodeInspector::fieldEdited, this, &BehaviorPanelWidget::writeField);
+  connect(model_, &TreeItemModel::moveRequested, this, &BehaviorPanelWidget::moveNode);
 
   connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {
     if (refreshing_) return;  // a model reset clears the selection; the id is restored afterwards
@@ -144,7 +148,25 @@ void BehaviorPanelWidget::report(const std::string& text, bool refused) {
   else ROS_INFO_STREAM("[behavior panel] " << text);
 }
 
+bool BehaviorPanelWidget::reachable() {
+  if (!replica_) {
+    report("not connected to an executor", true);
+    return false;
+  }
+  // Service calls block this thread while they wait for the executor; without recent snapshots
+  // it is gone or unreachable, so say so at once instead of freezing rviz.
+  if (steadySeconds() - last_snapshot_s_ > 1.0) {
+    const double silent = steadySeconds() - last_snapshot_s_;
+    report("the executor " + executor_ + " is not reachable (" +
+               (silent > 1e8 ? std::string("no snapshot yet") : "no snapshot for " + std::to_string(static_cast<int>(silent)) + " s") +
+               ")", true);
+    return false;
+  }
+  return true;
+}
+
 void BehaviorPanelWidget::onSnapshot() {
+  last_snapshot_s_ = steadySeconds();
   auto& replica = replica_->replica();
   if (!replica.synchronized()) return;  // a half-received tree is not shown; the last whole one stays
   const double start = steadySeconds();
@@ -241,7 +263,7 @@ void BehaviorPanelWidget::makeNext(NodeId id) {
 }
 
 void BehaviorPanelWidget::save() {
-  if (!replica_) return report("not connected to an executor", true);
+  if (!reachable()) return;
   std::string message;
   bool ok = replica_->save(0, message);
   if (ok) {
@@ -253,7 +275,7 @@ void BehaviorPanelWidget::save() {
 }
 
 void BehaviorPanelWidget::load(const QString& file) {
-  if (!replica_) return report("not connected to an executor", true);
+  if (!reachable()) return;
   std::string message;
   bool ok = replica_->load(file.toStdString(), message);
   if (ok) {
@@ -265,7 +287,7 @@ void BehaviorPanelWidget::load(const QString& file) {
 }
 
 void BehaviorPanelWidget::refreshFileMenus() {
-  if (!replica_) return;
+  if (!reachable()) return;
   std::vector<std::string> files;
   std::string message;
   if (!replica_->listBehaviors(files, message)) return report(message, true);
@@ -297,7 +319,7 @@ void BehaviorPanelWidget::afterStructureEdit(bool ok, const std::string& message
 }
 
 void BehaviorPanelWidget::addNode(const QString& type) {
-  if (!replica_) return report("not connected to an executor", true);
+  if (!reachable()) return;
   auto definition = registry_->createDefinition(type.toStdString());
   if (!definition) return report("unknown node type '" + type.toStdString() + "'", true);
   const auto& tree = replica_->replica().tree();
@@ -314,7 +336,7 @@ void BehaviorPanelWidget::addNode(const QString& type) {
 }
 
 void BehaviorPanelWidget::insertFile(const QString& file) {
-  if (!replica_) return report("not connected to an executor", true);
+  if (!reachable()) return;
   NodeId parent = 0, added = 0;
   int index = -1;
   if (!insertAt(parent, index)) return report("no tree to insert into", true);
@@ -324,7 +346,7 @@ void BehaviorPanelWidget::insertFile(const QString& file) {
 }
 
 void BehaviorPanelWidget::deleteSelected() {
-  if (!replica_) return report("not connected to an executor", true);
+  if (!reachable()) return;
   if (selected_ == 0) return report("select a node to delete", true);
   std::string message;
   bool ok = replica_->remove(selected_, message);
@@ -369,9 +391,14 @@ void BehaviorPanelWidget::moveSelected(int direction) {
       break;
     }
   }
+  moveNode(node->id(), target, index);
+}
+
+void BehaviorPanelWidget::moveNode(uint node_id, uint new_parent_id, int index) {
+  if (!reachable()) return;
   std::string message;
-  bool ok = replica_->move(node->id(), target, index, message);
-  afterStructureEdit(ok, message, ok ? node->id() : 0);
+  bool ok = replica_->move(node_id, new_parent_id, index, message);
+  afterStructureEdit(ok, message, ok ? node_id : 0);
 }
 
 void BehaviorPanelWidget::copySelected() {
@@ -387,7 +414,7 @@ void BehaviorPanelWidget::copySelected() {
 }
 
 void BehaviorPanelWidget::paste() {
-  if (!replica_) return report("not connected to an executor", true);
+  if (!reachable()) return;
   if (clipboard_json_.empty() && clipboard_file_.empty()) return report("nothing copied", true);
   NodeId parent = 0, added = 0;
   int index = -1;

@@ -6,6 +6,7 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QMimeData>
 #include <QTreeView>
 
 #include <nlohmann/json.hpp>
@@ -87,6 +88,17 @@ void PanelTestHook::onCommand(const std_msgs::String::ConstPtr& command) {
     auto* node = replica ? replica->replica().findNode(in.value("node", "")) : nullptr;
     if (node) emit panel_.view()->doubleClicked(panel_.model().indexOfNode(node->id()));
     else error = "no node '" + in.value("node", "") + "'";
+  } else if (op == "drop") {
+    // What the view does when a row is dragged onto another: the model's own drop path.
+    auto* moved = replica ? replica->replica().findNode(in.value("node", "")) : nullptr;
+    auto* onto = replica ? replica->replica().findNode(in.value("onto", "")) : nullptr;
+    if (moved && onto) {
+      TreeItemModel& model = panel_.model();
+      std::unique_ptr<QMimeData> data(model.mimeData({model.indexOfNode(moved->id())}));
+      model.dropMimeData(data.get(), Qt::MoveAction, in.value("row", -1), 0, model.indexOfNode(onto->id()));
+    } else {
+      error = "no node '" + in.value("node", "") + "' or '" + in.value("onto", "") + "'";
+    }
   } else if (op == "load") {
     panel_.load(QString::fromStdString(in.value("file", "")));
   } else if (op == "insert_file") {

@@ -3,6 +3,7 @@
 #include <QBrush>
 #include <QColor>
 #include <QFont>
+#include <QMimeData>
 
 namespace rviz_behavior_panel {
 
@@ -42,6 +43,7 @@ void TreeItemModel::describe(const NodeState& node, double now, bool dirty, Row&
   row.kind = statusKind(node);
   row.texts[StatusColumn] = QString::fromStdString(statusText(node, node.isLeaf() ? progressOf(node, now) : -1.0));
   row.dirty = dirty;
+  row.control = !node.isLeaf();
   QString tooltip = QString::fromStdString(definition.name);
   if (!definition.filePath().empty()) tooltip += "\nfile: " + QString::fromStdString(definition.filePath());
   if (node.isLeaf()) tooltip += "\nexecute after: " + QString::fromStdString(definition.executeAfter);
@@ -93,6 +95,42 @@ bool TreeItemModel::refresh(const BehaviorTree& tree, double now, const std::vec
     emit dataChanged(first, first.siblingAtColumn(ColumnCount - 1));
   }
   return false;
+}
+
+namespace {
+const char* kNodeMime = "application/x-behavior-node-id";
+}
+
+Qt::ItemFlags TreeItemModel::flags(const QModelIndex& index) const {
+  if (!index.isValid()) return Qt::NoItemFlags;
+  const Row& row = rows_[index.internalId()];
+  Qt::ItemFlags flags = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+  if (row.parent >= 0) flags |= Qt::ItemIsDragEnabled;
+  if (row.control) flags |= Qt::ItemIsDropEnabled;
+  return flags;
+}
+
+QStringList TreeItemModel::mimeTypes() const { return {kNodeMime}; }
+
+QMimeData* TreeItemModel::mimeData(const QModelIndexList& indexes) const {
+  if (indexes.isEmpty()) return nullptr;
+  auto* data = new QMimeData;
+  data->setData(kNodeMime, QByteArray::number(nodeIdAt(indexes.first())));
+  return data;
+}
+
+bool TreeItemModel::dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int, const QModelIndex& parent) {
+  if (action != Qt::MoveAction || !data || !data->hasFormat(kNodeMime) || !parent.isValid()) return false;
+  bool ok = false;
+  NodeId id = data->data(kNodeMime).toUInt(&ok);
+  auto moved = row_of_.find(id);
+  if (!ok || moved == row_of_.end()) return false;
+  const Row& source = rows_[moved->second];
+  int index = row;  // -1: dropped onto the parent itself
+  // Qt counts the target row with the node still in place; the service counts without it.
+  if (index >= 0 && source.parent == static_cast<int>(parent.internalId()) && source.position < index) --index;
+  emit moveRequested(id, nodeIdAt(parent), index);
+  return false;  // nothing moves until the robot says so
 }
 
 QModelIndex TreeItemModel::indexOfNode(NodeId id, int column) const {

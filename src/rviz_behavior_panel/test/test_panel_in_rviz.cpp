@@ -305,6 +305,11 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   EXPECT_TRUE(shown) << state["rows"].dump();
   EXPECT_EQ(state["rows"][0]["label"], "Test.json *");  // unsaved changes are marked
 
+  // Dragging a row onto another control node moves it there, on the robot.
+  ASSERT_EQ(a_->send({{"op", "drop"}, {"node", "Two"}, {"onto", "Group"}, {"row", 0}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return node("Two")->parent() == node("Group"); }, 5.0)) << a_->state()["message"];
+  EXPECT_EQ(node("Group")->children().front().get(), node("Two"));
+
   // Save writes the edited tree; the mark goes away.
   state = a_->send({{"op", "click"}, {"button", "save"}});
   ASSERT_FALSE(state.value("refused", true)) << state["message"];

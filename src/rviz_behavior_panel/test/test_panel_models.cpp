@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QMimeData>
 #include <QSignalSpy>
 
 #include <behavior_core/behavior_files.h>
@@ -80,6 +81,35 @@ TEST_F(PanelModels, StatusChangesSignalOnlyChangedRowsAndLayoutChangesReset) {
   EXPECT_TRUE(model.refresh(tree, 3.0));
   EXPECT_EQ(reset.count(), 1);
   EXPECT_EQ(model.rowCountTotal(), static_cast<int>(tree.nodes().size()));
+}
+
+TEST_F(PanelModels, DropsAskForAMoveAndChangeNothing) {
+  TreeItemModel model;
+  model.refresh(tree, 0.0);
+  QSignalSpy moves(&model, &TreeItemModel::moveRequested);
+  const NodeState* walk = tree.findByName("Walk to door");
+  const NodeState* root = tree.root();
+  QMimeData* data = model.mimeData({model.indexOfNode(walk->id())});
+  ASSERT_NE(data, nullptr);
+  EXPECT_FALSE(model.flags(model.indexOfNode(root->id())) & Qt::ItemIsDragEnabled);
+  EXPECT_TRUE(model.flags(model.indexOfNode(root->id())) & Qt::ItemIsDropEnabled);
+  EXPECT_FALSE(model.flags(model.indexOfNode(walk->id())) & Qt::ItemIsDropEnabled);
+  // Dropped before the fourth child of its own parent: third once it is taken out.
+  EXPECT_FALSE(model.dropMimeData(data, Qt::MoveAction, 3, 0, model.indexOfNode(root->id())));
+  ASSERT_EQ(moves.count(), 1);
+  EXPECT_EQ(moves[0][0].toUInt(), walk->id());
+  EXPECT_EQ(moves[0][1].toUInt(), root->id());
+  EXPECT_EQ(moves[0][2].toInt(), 2);
+  // Onto another control node: last there.
+  const NodeState* lever = nullptr;
+  for (const NodeState* node : tree.nodes())
+    if (node->definition().filePath() == "examples/door/LeverOpening.json") lever = node;
+  model.dropMimeData(data, Qt::MoveAction, -1, 0, model.indexOfNode(lever->id()));
+  ASSERT_EQ(moves.count(), 2);
+  EXPECT_EQ(moves[1][1].toUInt(), lever->id());
+  EXPECT_EQ(moves[1][2].toInt(), -1);
+  EXPECT_EQ(model.rowCountTotal(), static_cast<int>(tree.nodes().size()));
+  delete data;
 }
 
 TEST_F(PanelModels, UnsavedChangesMarkTheEditedFileOnly) {

@@ -67,6 +67,7 @@ class BehaviorPanelWidget : public QWidget {
   void insertFile(const QString& file);
   void deleteSelected();
   void moveSelected(int direction);
+  void moveNode(uint node_id, uint new_parent_id, int index);
   void copySelected();
   void paste();
   void writeField(uint node_id, const QString& field, const QString& value_json);
@@ -81,6 +82,7 @@ class BehaviorPanelWidget : public QWidget {
 
  private:
   void onSnapshot();
+  bool reachable();
   void onRefusal(const std::string& field, const std::string& reason);
   void report(const std::string& text, bool refused);
   void writeRoot(int field, const std::string& value_json, const std::string& what);
@@ -110,6 +112,7 @@ class BehaviorPanelWidget : public QWidget {
   bool last_refused_ = false;
   bool joined_ = false;
   double last_update_s_ = 0.0;
+  double last_snapshot_s_ = -1e9;
 };
 
 }  // namespace rviz_behavior_panel

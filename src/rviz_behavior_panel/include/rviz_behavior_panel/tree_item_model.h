@@ -36,12 +36,25 @@ class TreeItemModel : public QAbstractItemModel {
   // The text shown in one cell, for tests and the test hook.
   QString cellText(behavior_core::NodeId id, Column column) const;
 
+  // Drag and drop moves nodes: a drop asks the robot (moveRequested) and changes nothing here; the
+  // next snapshot shows the move, or the panel shows why the robot refused it.
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  Qt::DropActions supportedDropActions() const override { return Qt::MoveAction; }
+  QStringList mimeTypes() const override;
+  QMimeData* mimeData(const QModelIndexList& indexes) const override;
+  bool dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column, const QModelIndex& parent) override;
+
   QModelIndex index(int row, int column, const QModelIndex& parent = QModelIndex()) const override;
   QModelIndex parent(const QModelIndex& child) const override;
   int rowCount(const QModelIndex& parent = QModelIndex()) const override;
   int columnCount(const QModelIndex& parent = QModelIndex()) const override { return ColumnCount; }
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
   QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+
+ signals:
+  // index: the position among new_parent's children once the node is taken out (-1: last),
+  // as the executor's move_node service counts.
+  void moveRequested(uint node_id, uint new_parent_id, int index);
 
  private:
   struct Row {
@@ -53,6 +66,7 @@ class TreeItemModel : public QAbstractItemModel {
     QString tooltip;
     StatusKind kind = StatusKind::None;
     bool dirty = false;
+    bool control = false;
   };
   bool sameLayout(const behavior_core::BehaviorTree& tree) const;
   void describe(const behavior_core::NodeState& node, double now, bool dirty, Row& row);
