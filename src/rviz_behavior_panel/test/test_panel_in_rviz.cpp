@@ -158,10 +158,14 @@ class PanelInRviz : public ::testing::Test {
   }
   // Both panels hold the robot's tree.
   static bool panelsReady() {
-    return a_->connected() && b_->connected() && a_->state().value("synchronized", false) &&
-           b_->state().value("synchronized", false);
+    if (!a_->connected() || !b_->connected()) return false;
+    json a = a_->state(), b = b_->state();
+    return a.is_object() && b.is_object() && a.value("synchronized", false) && b.value("synchronized", false);
   }
+  // Later tests need what the first one brought up; without it they fail at once, not one timeout each.
+  static bool ready() { return up_ && spinUntil(panelsReady, 10.0); }
 
+  static inline bool up_ = false;
   static inline std::string artifacts_;
   static inline fs::path behaviors_;
   static inline std::string display_;
@@ -176,6 +180,7 @@ TEST_F(PanelInRviz, ShowsTheLiveTreeWithFileRootsAndLeafIndices) {
   ASSERT_FALSE(display_.empty()) << "no Xvfb display could be started";
   ASSERT_TRUE(robot_->waitForSync(20.0));
   ASSERT_TRUE(spinUntil(panelsReady, 60.0)) << "rviz with the two panels did not come up";
+  up_ = true;
   json state = a_->waitFor([](const json& s) { return s["rows"].size() == 7; }, 10.0);
   ASSERT_EQ(state["rows"].size(), tree().nodes().size());
   EXPECT_EQ(state["rows"][0]["label"], "Test.json");
@@ -187,7 +192,7 @@ TEST_F(PanelInRviz, ShowsTheLiveTreeWithFileRootsAndLeafIndices) {
 }
 
 TEST_F(PanelInRviz, AddEditReorderAndAutomaticExecutionReachTheRobot) {
-  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   // Add a node of a registered type after "One".
   ASSERT_EQ(a_->send({{"op", "select"}, {"node", "One"}})["error"], "");
   json state = a_->send({{"op", "add"}, {"type", "Wait"}});
@@ -225,7 +230,7 @@ TEST_F(PanelInRviz, AddEditReorderAndAutomaticExecutionReachTheRobot) {
 }
 
 TEST_F(PanelInRviz, RefusedEditsShowTheRobotsReason) {
-  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   // "Tail" waits for "Anchor": renaming Anchor would leave a dangling reference, so the robot refuses.
   ASSERT_EQ(b_->send({{"op", "select"}, {"node", "Anchor"}})["error"], "");
   ASSERT_EQ(b_->send({{"op", "edit"}, {"field", "name"}, {"value", "\"Renamed\""}})["error"], "");
@@ -253,7 +258,7 @@ void expectConverged(PanelDriver& a, PanelDriver& b, BehaviorTree& tree) {
 }
 
 TEST_F(PanelInRviz, TwoPanelsEditingConcurrentlyConverge) {
-  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Two"}})["error"], "");
   ASSERT_EQ(b_->send({{"op", "select"}, {"node", "Two"}})["error"], "");
   // Both panels edit the same node without waiting for each other.
@@ -272,7 +277,7 @@ TEST_F(PanelInRviz, TwoPanelsEditingConcurrentlyConverge) {
 // keeps its own value after the robot refused it (reported to the behavior_core owner). The same
 // happens to a refused rename.
 TEST_F(PanelInRviz, DISABLED_TwoPanelsRacingOnOneFieldConverge) {
-  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "select"}, {"node", "One"}})["error"], "");
   ASSERT_EQ(b_->send({{"op", "select"}, {"node", "One"}})["error"], "");
   a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.4"}});
@@ -291,7 +296,7 @@ TEST_F(PanelInRviz, DISABLED_TwoPanelsRacingOnOneFieldConverge) {
 }
 
 TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
-  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Group"}})["error"], "");
   json state = a_->send({{"op", "insert_file"}, {"file", "Extra.json"}});
   ASSERT_FALSE(state.value("refused", true)) << state["message"];
@@ -333,7 +338,7 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
 }
 
 TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
-  ASSERT_TRUE(spinUntil(panelsReady, 30.0));
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return tree().controls().nextExecutionIndex == 0; }, 5.0));
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "auto"}})["error"], "");
