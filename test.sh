@@ -12,7 +12,7 @@ results=$WS_ROOT/build/test_results
 rm -rf "$results"
 # run_tests exits 0 even when tests fail; the results are read below.
 catkin_make run_tests -j1 || ws_log "run_tests reported a problem; counting results"
-test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-60}" "$results/fuzz/fuzz-behavior_json.xml" || true
+test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-60}" "$results/fuzz" || true
 
 set +e
 catkin_test_results --verbose "$results" > build/test_summary.txt 2>&1

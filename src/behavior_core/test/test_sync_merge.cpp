@@ -280,6 +280,7 @@ TEST_F(SyncMerge, MalformedSnapshotsLeaveTheReplicaAsItWas) {
   snapshot.child_counts.push_back(0);
   snapshot.status_bits.push_back(0);
   snapshot.definition_revisions.push_back(0);
+  snapshot.definition_ids.push_back(0);
   a.applySnapshot(snapshot, 0.0);
   EXPECT_EQ(fingerprint(a.tree()), before);
 
@@ -305,4 +306,21 @@ TEST(ModificationRecords, HigherNumberThenLaterStampThenWriterId) {
   EXPECT_FALSE(incomingWins({1, 5, 1.0}, {2, 5, 2.0}));
   EXPECT_TRUE(incomingWins({3, 5, 1.0}, {2, 5, 1.0}));
   EXPECT_FALSE(incomingWins({2, 5, 1.0}, {2, 5, 1.0}));
+}
+
+TEST_F(SyncMerge, ALayoutThatPutsANodeInsideItselfIsRefused) {
+  // Found by the sync fuzzer: a repeated id made a definition its own child.
+  pump(3);
+  std::string before = fingerprint(a.tree());
+  behavior_msgs::TreeSnapshot snapshot;
+  robot->buildSnapshot(snapshot, now += 0.033, "inline.json");
+  snapshot.ids = {snapshot.ids[0], snapshot.ids[0]};
+  snapshot.child_counts = {1, 1};
+  snapshot.status_bits = {0, 0};
+  snapshot.definition_revisions = {0, 0};
+  snapshot.definition_ids = {snapshot.definition_ids[0], snapshot.definition_ids[0]};
+  a.applySnapshot(snapshot, 0.0);
+  EXPECT_EQ(fingerprint(a.tree()), before);
+  pump(2);
+  EXPECT_TRUE(converged());
 }

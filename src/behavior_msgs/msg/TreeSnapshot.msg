@@ -23,7 +23,8 @@ string behavior_file        # the loaded file, relative to the behaviors root
 # Compact, depth-first.
 uint32[] ids
 uint16[] child_counts
-uint32[] definition_revisions
+uint32[] definition_ids          # nodes showing one shared definition have the same id
+uint16[] definition_revisions    # low 16 bits of NodePayload.definition_revision: a change shows
 uint8 STATUS_ACTIVE=1
 uint8 STATUS_NEXT=2
 uint8 STATUS_CAN_EXECUTE=4

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
@@ -37,7 +38,9 @@ void ReplicaTree::applySnapshot(const behavior_msgs::TreeSnapshot& snapshot, dou
     reset();  // a restarted executor: start over from its tree
     instance_id_ = snapshot.instance_id;
   }
-  if (snapshot.sequence <= last_sequence_) return;  // late or repeated
+  // TCPROS delivers one publisher's messages in order, so only a repeat is skipped; trusting a
+  // larger-is-newer rule would let one bad sequence number freeze the replica.
+  if (snapshot.sequence == last_sequence_) return;
   last_sequence_ = snapshot.sequence;
   behavior_file_ = snapshot.behavior_file;
 
@@ -79,11 +82,12 @@ void ReplicaTree::applySnapshot(const behavior_msgs::TreeSnapshot& snapshot, dou
     node.leaf.hasFailed = bits & behavior_msgs::TreeSnapshot::STATUS_FAILED;
     node.leaf.cannotExecuteReason = reasons_[node.id()];
     // A revision we do not hold means a full payload went missing: ask again.
-    std::uint32_t definition_id = definition_of_node_[node.id()];
+    std::uint32_t definition_id = snapshot.definition_ids[i];
     auto known = known_revision_.find(definition_id);
     bool pending_here = false;
     for (const auto& write : pending_) pending_here = pending_here || write.node_id == node.id();
-    if (!pending_here && (known == known_revision_.end() || known->second != snapshot.definition_revisions[i])) {
+    if (!pending_here && (known == known_revision_.end() ||
+                          static_cast<std::uint16_t>(known->second) != snapshot.definition_revisions[i])) {
       requests_.insert(node.id());
       synchronized_ = false;
     }
@@ -92,7 +96,8 @@ void ReplicaTree::applySnapshot(const behavior_msgs::TreeSnapshot& snapshot, dou
 
 void ReplicaTree::applyPayload(const behavior_msgs::NodePayload& payload, double offset) {
   NodeDefinition::Ptr& definition = definitions_[payload.definition_id];
-  if (!definition) {
+  if (!definition || definition->typeName() != payload.type) {
+    known_revision_.erase(payload.definition_id);
     definition = registry_.createDefinition(payload.type);
     if (!definition) {
       definitions_.erase(payload.definition_id);
@@ -139,48 +144,71 @@ void ReplicaTree::applyPayload(const behavior_msgs::NodePayload& payload, double
 bool ReplicaTree::applyTopology(const behavior_msgs::TreeSnapshot& snapshot) {
   const auto& ids = snapshot.ids;
   if (ids.size() != snapshot.child_counts.size() || ids.size() != snapshot.status_bits.size() ||
-      ids.size() != snapshot.definition_revisions.size())
+      ids.size() != snapshot.definition_revisions.size() || ids.size() != snapshot.definition_ids.size())
     return false;  // malformed: keep what we have
   if (ids.empty()) {
     if (tree_.root() != nullptr) tree_.reset(nullptr);
     return true;
   }
-  // Unchanged layout: nothing to do.
+  // Unchanged layout, each node showing the definition the robot says it shows: nothing to do.
   const auto& nodes = tree_.nodes();
   bool same = nodes.size() == ids.size();
-  for (std::size_t i = 0; same && i < ids.size(); ++i)
-    same = nodes[i]->id() == ids[i] && nodes[i]->children().size() == snapshot.child_counts[i];
+  for (std::size_t i = 0; same && i < ids.size(); ++i) {
+    auto definition_id = definition_of_node_.find(ids[i]);
+    auto definition = definition_id == definition_of_node_.end() ? definitions_.end() : definitions_.find(definition_id->second);
+    same = nodes[i]->id() == ids[i] && nodes[i]->children().size() == snapshot.child_counts[i] &&
+           definition_id != definition_of_node_.end() && definition_id->second == snapshot.definition_ids[i] &&
+           definition != definitions_.end() && definition->second.get() == &nodes[i]->definition();
+  }
   if (same) return true;
 
   // Every node needs its definition before the new layout is applied, all at once.
   bool complete = true;
-  for (std::uint32_t id : ids) {
-    auto definition = definition_of_node_.find(id);
-    if (definition == definition_of_node_.end() || !definitions_.count(definition->second)) {
-      requests_.insert(id);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    auto definition = definition_of_node_.find(ids[i]);
+    if (definition == definition_of_node_.end() || definition->second != snapshot.definition_ids[i] ||
+        !definitions_.count(definition->second)) {
+      requests_.insert(ids[i]);
       complete = false;
     }
   }
   if (!complete) return false;
 
-  // Rebuild child lists from the depth-first layout.
+  // Child lists from the depth-first layout, checked whole before any is applied: ids are unique,
+  // leaves have no children, a shared definition has the same children everywhere, and no
+  // definition contains itself.
+  std::unordered_map<NodeDefinition*, std::vector<NodeDefinition::Ptr>> child_lists;
+  std::unordered_set<std::uint32_t> seen_ids;
+  std::vector<NodeDefinition*> path;
   std::size_t position = 0;
   bool malformed = false;
   std::function<NodeDefinition::Ptr()> build = [&]() -> NodeDefinition::Ptr {
-    if (position >= ids.size()) {
+    if (position >= ids.size() || !seen_ids.insert(ids[position]).second) {
       malformed = true;
       return nullptr;
     }
     std::size_t here = position++;
     NodeDefinition::Ptr definition = definitions_[definition_of_node_[ids[here]]];
+    if (std::find(path.begin(), path.end(), definition.get()) != path.end() ||
+        (definition->isLeaf() && snapshot.child_counts[here] > 0)) {
+      malformed = true;
+      return nullptr;
+    }
+    path.push_back(definition.get());
     std::vector<NodeDefinition::Ptr> children;
     for (std::uint16_t c = 0; c < snapshot.child_counts[here] && !malformed; ++c) children.push_back(build());
-    if (definition->isLeaf() && !children.empty()) malformed = true;
-    if (!malformed && !definition->isLeaf()) definition->children() = std::move(children);
+    path.pop_back();
+    if (malformed || definition->isLeaf()) return definition;
+    auto [existing, inserted] = child_lists.try_emplace(definition.get(), children);
+    if (!inserted && existing->second != children) malformed = true;
     return definition;
   };
   NodeDefinition::Ptr root = build();
-  if (malformed || position != ids.size()) return false;
+  if (malformed || position != ids.size()) {
+    request_all_ = true;  // what we hold cannot be this layout: refresh every definition
+    return false;
+  }
+  for (auto& [definition, children] : child_lists) definition->children() = std::move(children);
   if (tree_.rootDefinition() != root) tree_.reset(root); else tree_.rebuild();
   if (!tree_.adoptIds(ids, snapshot.next_free_id)) return false;
   metadata_.prune(tree_);

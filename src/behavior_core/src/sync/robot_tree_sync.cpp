@@ -23,6 +23,7 @@ RobotTreeSync::RobotTreeSync(BehaviorTree& tree, std::uint64_t robot_id, std::ui
 
 void RobotTreeSync::topologyChanged(double now) {
   metadata_.prune(tree_);
+  for (auto it = published_.begin(); it != published_.end();) it = tree_.find(it->first) ? std::next(it) : published_.erase(it);
   metadata_.topology = nextRecord(metadata_.topology, robot_id_, now);
   for (NodeState* node : tree_.nodes()) metadata_.of(node->definition());
 }
@@ -145,6 +146,7 @@ void RobotTreeSync::buildSnapshot(behavior_msgs::TreeSnapshot& snapshot, double 
 
   snapshot.ids.resize(nodes.size());
   snapshot.child_counts.resize(nodes.size());
+  snapshot.definition_ids.resize(nodes.size());
   snapshot.definition_revisions.resize(nodes.size());
   snapshot.status_bits.resize(nodes.size());
   snapshot.full_payloads.clear();
@@ -154,7 +156,8 @@ void RobotTreeSync::buildSnapshot(behavior_msgs::TreeSnapshot& snapshot, double 
     std::uint8_t status = statusBits(node);
     snapshot.ids[i] = node.id();
     snapshot.child_counts[i] = static_cast<std::uint16_t>(node.children().size());
-    snapshot.definition_revisions[i] = records.revision;
+    snapshot.definition_ids[i] = records.id;
+    snapshot.definition_revisions[i] = static_cast<std::uint16_t>(records.revision);
     snapshot.status_bits[i] = status;
 
     Published& published = published_[node.id()];
