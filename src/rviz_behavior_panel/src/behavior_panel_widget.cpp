@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMenu>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTreeView>
@@ -111,6 +112,8 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
     selected_ = model_->nodeIdAt(current);
     if (replica_) inspector_->showNode(replica_->replica().tree().find(selected_), replica_->replica().tree());
   });
+  view_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(view_, &QTreeView::customContextMenuRequested, this, &BehaviorPanelWidget::showContextMenu);
   connect(view_, &QTreeView::doubleClicked, this, [this](const QModelIndex& index) { makeNext(model_->nodeIdAt(index)); });
   connect(view_, &QTreeView::collapsed, this, [this](const QModelIndex& index) {
     if (!refreshing_) collapsed_.insert(model_->nodeIdAt(index));
@@ -420,8 +423,35 @@ void BehaviorPanelWidget::paste() {
   int index = -1;
   if (!insertAt(parent, index)) return report("no tree to paste into", true);
   std::string message;
-  bool ok = replica_->add(parent, index, clipboard_json_, clipboard_file_, message, &added);
+  const auto& tree = replica_->replica().tree();
+  std::string json = clipboard_json_.empty() ? "" : renamedCopy(clipboard_json_, [&tree](const std::string& name) {
+    return tree.findByName(name) != nullptr;
+  });
+  bool ok = replica_->add(parent, index, json, clipboard_file_, message, &added);
   afterStructureEdit(ok, message, added);
+}
+
+// The row's actions where the operator points; the same slots as the toolbars.
+void BehaviorPanelWidget::showContextMenu(const QPoint& position) {
+  if (!replica_) return;
+  QModelIndex index = view_->indexAt(position);
+  if (index.isValid()) view_->setCurrentIndex(index);
+  const NodeState* node = replica_->replica().tree().find(selected_);
+  QMenu menu(this);
+  if (node && node->isLeaf()) menu.addAction("Make next", this, &BehaviorPanelWidget::makeSelectedNext);
+  QMenu* add = menu.addMenu("Add");
+  for (const auto& type : registry_->typeNames()) {
+    QString name = QString::fromStdString(type);
+    add->addAction(name, this, [this, name] { addNode(name); });
+  }
+  if (node) {
+    menu.addAction("Copy", this, &BehaviorPanelWidget::copySelected);
+    menu.addAction("Delete", this, &BehaviorPanelWidget::deleteSelected);
+  }
+  if (!clipboard_json_.empty() || !clipboard_file_.empty()) menu.addAction("Paste", this, &BehaviorPanelWidget::paste);
+  menu.addSeparator();
+  menu.addAction("Save", this, &BehaviorPanelWidget::save);
+  menu.exec(view_->viewport()->mapToGlobal(position));
 }
 
 bool BehaviorPanelWidget::event(QEvent* event) {

@@ -218,6 +218,24 @@ TEST_F(PanelInRviz, AddEditReorderAndAutomaticExecutionReachTheRobot) {
   ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return tree().controls().nextExecutionIndex == 0; }, 5.0));
 
+  // Concurrency off and on again.
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "concurrency"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return !tree().controls().concurrencyEnabled; }, 5.0));
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "concurrency"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().concurrencyEnabled; }, 5.0));
+  // A single step starts the next leaf and nothing after it.
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "step"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return node("Wait 1")->leaf.isExecuting; }, 5.0));
+  ASSERT_TRUE(spinUntil([] { return !node("Wait 1")->leaf.isExecuting; }, 5.0));
+  EXPECT_EQ(tree().controls().nextExecutionIndex, 1);
+  EXPECT_FALSE(node("One")->leaf.isExecuting);
+  // Reset failures is a root write the robot applies (and clears).
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "reset_failures"}})["error"], "");
+  state = a_->waitFor([](const json& s) { return s["message"] == "applied by the robot: reset failures"; }, 5.0);
+  EXPECT_EQ(state["message"], "applied by the robot: reset failures");
+  ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().nextExecutionIndex == 0; }, 5.0));
+
   // Automatic execution on, then stop.
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "auto"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return tree().controls().automaticExecution; }, 5.0));
@@ -314,6 +332,16 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   ASSERT_EQ(a_->send({{"op", "drop"}, {"node", "Two"}, {"onto", "Group"}, {"row", 0}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return node("Two")->parent() == node("Group"); }, 5.0)) << a_->state()["message"];
   EXPECT_EQ(node("Group")->children().front().get(), node("Two"));
+
+  // Copy and paste a subtree: the copy gets fresh names.
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Group"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "copy"}})["error"], "");
+  state = a_->send({{"op", "click"}, {"button", "paste"}});
+  ASSERT_FALSE(state.value("refused", true)) << state["message"];
+  ASSERT_TRUE(spinUntil([] { return node("Group copy") && node("Inner copy"); }, 5.0)) << a_->state()["message"];
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Group copy"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "delete"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return node("Group copy") == nullptr; }, 5.0)) << a_->state()["message"];
 
   // Save writes the edited tree; the mark goes away.
   state = a_->send({{"op", "click"}, {"button", "save"}});

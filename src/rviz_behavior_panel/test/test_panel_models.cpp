@@ -5,6 +5,10 @@
 #include <QMimeData>
 #include <QSignalSpy>
 
+#include <set>
+
+#include <nlohmann/json.hpp>
+
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/behavior_tree.h>
 #include <behavior_core/plugin_node_type_registry.h>
@@ -141,6 +145,22 @@ TEST_F(PanelModels, SubtreeJsonKeepsFileReferencesAndParsesBack) {
   EXPECT_NE(json.find("{\"file\":\"examples/door/LeverOpening.json\"}"), std::string::npos) << json;
   LoadResult parsed = BehaviorFiles(BEHAVIORS_DIR, registry).parse(json, "copy");
   EXPECT_TRUE(parsed.ok()) << formatProblems(parsed.problems);
+}
+
+TEST_F(PanelModels, PastedCopiesGetFreshNamesAndTheirReferencesFollow) {
+  const char* group = R"({"type":"Sequence","name":"Grasp","children":[
+    {"type":"Wait","name":"Reach","executeAfter":"Previous","duration":1.0},
+    {"type":"Wait","name":"Close","executeAfter":"Reach","duration":1.0},
+    {"type":"Wait","name":"Lift","executeAfter":"Walk to door","duration":1.0}]})";
+  std::set<std::string> names{"Grasp", "Reach", "Close", "Walk to door", "Reach copy"};
+  std::string copy = renamedCopy(group, [&](const std::string& name) { return names.count(name) > 0; });
+  nlohmann::json parsed = nlohmann::json::parse(copy);
+  EXPECT_EQ(parsed["name"], "Grasp copy");
+  EXPECT_EQ(parsed["children"][0]["name"], "Reach copy 2");
+  EXPECT_EQ(parsed["children"][1]["name"], "Close copy");
+  EXPECT_EQ(parsed["children"][1]["executeAfter"], "Reach copy 2");  // follows the copy
+  EXPECT_EQ(parsed["children"][2]["name"], "Lift");                   // free: kept
+  EXPECT_EQ(parsed["children"][2]["executeAfter"], "Walk to door");   // outside the copy: kept
 }
 
 TEST_F(PanelModels, InspectorGeneratesEditorsFromFieldDeclarations) {

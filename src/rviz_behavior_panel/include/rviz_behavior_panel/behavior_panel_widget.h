@@ -83,6 +83,7 @@ class BehaviorPanelWidget : public QWidget {
  private:
   void onSnapshot();
   bool reachable();
+  void showContextMenu(const QPoint& position);
   void onRefusal(const std::string& field, const std::string& reason);
   void report(const std::string& text, bool refused);
   void writeRoot(int field, const std::string& value_json, const std::string& what);
