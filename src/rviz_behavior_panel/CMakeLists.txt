@@ -76,6 +76,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_panel_models rviz_behavior_panel_models Qt5::Test)
   target_compile_definitions(test_panel_models PRIVATE BEHAVIORS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/behaviors")
 
+  # The panel widget's keyboard routing, offscreen, no master.
+  catkin_add_gtest(test_panel_shortcuts test/test_panel_shortcuts.cpp)
+  target_link_libraries(test_panel_shortcuts rviz_behavior_panel_widgets Qt5::Test)
+
   # Real roscore, real executor, real rviz under Xvfb driven through the panels' test hooks.
   find_package(rostest REQUIRED)
   set(PANEL_ARTIFACTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/screenshots)
