@@ -227,6 +227,8 @@ void BehaviorPanelWidget::writeRoot(int field, const std::string& value_json, co
   if (!replica_) return report("not connected to an executor", true);
   std::string error = replica_->setRootField(static_cast<RootField>(field), value_json);
   if (!error.empty()) return report("refused " + what + ": " + error, true);
+  // setRootField sent it at once: the last sequence is its first send.
+  refusals_->sent(0, behavior_core::sync::rootFieldName(static_cast<RootField>(field)), replica_->replica().lastSentSequence());
   awaiting_ack_ = true;
   pending_what_ = what;
   report("sent " + what + ", waiting for the robot", false);
@@ -237,6 +239,7 @@ void BehaviorPanelWidget::writeField(uint node_id, const QString& field, const Q
   std::string what = field.toStdString() + " = " + value_json.toStdString();
   std::string error = replica_->setField(node_id, field.toStdString(), value_json.toStdString());
   if (!error.empty()) return report("refused " + what + ": " + error, true);
+  refusals_->sent(node_id, field.toStdString(), replica_->replica().lastSentSequence());
   awaiting_ack_ = true;
   pending_what_ = what;
   report("sent " + what + ", waiting for the robot", false);

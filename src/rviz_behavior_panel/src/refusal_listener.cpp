@@ -7,13 +7,18 @@ RefusalListener::RefusalListener(ros::NodeHandle& handle, const std::string& exe
     : operator_id_(operator_id), callback_(std::move(callback)) {
   ros::NodeHandle executor_handle(handle, executor);
   subscriber_ = executor_handle.subscribe<behavior_msgs::EditRefusal>(
-      "edit_refusals", 50, [this](const behavior_msgs::EditRefusal::ConstPtr& refusal) {
-        if (refusal->sender_id != operator_id_) return;
-        // Unacknowledged writes are resent, and each resend is refused again: report a reason once.
-        if (refusal->sequence > last_sequence_ + 1 || refusal->reason != last_reason_) callback_(*refusal);
-        last_sequence_ = refusal->sequence;
-        last_reason_ = refusal->reason;
-      });
+      "edit_refusals", 50, [this](const behavior_msgs::EditRefusal::ConstPtr& refusal) { onRefusal(*refusal); });
+}
+
+void RefusalListener::sent(std::uint32_t node_id, const std::string& field, std::uint64_t sequence) {
+  first_send_[{node_id, field}] = sequence;
+}
+
+void RefusalListener::onRefusal(const behavior_msgs::EditRefusal& refusal) {
+  if (refusal.sender_id != operator_id_) return;
+  auto first = first_send_.find({refusal.node_id, refusal.field});
+  if (first != first_send_.end() && refusal.sequence != first->second) return;  // a resend: see the header
+  callback_(refusal);
 }
 
 }  // namespace rviz_behavior_panel
