@@ -12,33 +12,15 @@
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/dry_run.h>
 #include <behavior_core/node_type_registry.h>
+
+#include "control_types_registry.h"
 #include <behavior_core/tree_executor.h>
 
-#include "behavior_nodes_plugins/checkpoint_definition.h"
-#include "behavior_nodes_plugins/control_definitions.h"
-#include "behavior_nodes_plugins/goto_definition.h"
-#include "behavior_nodes_plugins/wait_definition.h"
-#include "checkpoint_executor.h"
-#include "goto_executor.h"
-#include "wait_executor.h"
 
 using namespace behavior_core;
-namespace nodes = behavior_nodes_plugins;
 
 namespace {
 
-const StaticNodeTypeRegistry& registry() {
-  static StaticNodeTypeRegistry instance = [] {
-    StaticNodeTypeRegistry r;
-    r.add<nodes::SequenceDefinition, ControlExecutor>("Sequence");
-    r.add<nodes::FallbackDefinition, ControlExecutor>("Fallback");
-    r.add<nodes::GotoDefinition, nodes::GotoExecutor>("Goto");
-    r.add<nodes::CheckpointDefinition, nodes::CheckpointExecutor>("Checkpoint");
-    r.add<nodes::WaitDefinition, nodes::WaitExecutor>("Wait");
-    return r;
-  }();
-  return instance;
-}
 
 // A behaviors root with a file to reference and one that references itself.
 const std::filesystem::path& root() {
@@ -55,7 +37,7 @@ const std::filesystem::path& root() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  BehaviorFiles files(root(), registry());
+  BehaviorFiles files(root(), controlTypesRegistry());
   LoadResult loaded = files.parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
   if (!loaded.ok()) {
     if (loaded.problems.empty()) std::abort();  // a refusal must say why
@@ -66,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!again.ok() || files.serialize(*again.root) != once) std::abort();
 
   FailurePlan plan;
-  BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(registry(), plan));
+  BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(controlTypesRegistry(), plan));
   TreeExecutor executor(tree);
   tree.controls().automaticExecution = true;
   for (int tick = 0; tick < 20; ++tick) executor.tick(tick / 60.0);

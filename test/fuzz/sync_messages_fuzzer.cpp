@@ -11,35 +11,17 @@
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/definition_fields.h>
 #include <behavior_core/node_type_registry.h>
+
+#include "control_types_registry.h"
 #include <behavior_core/sync/replica_tree.h>
 #include <behavior_core/sync/robot_tree_sync.h>
 #include <behavior_core/tree_validation.h>
 
-#include "behavior_nodes_plugins/checkpoint_definition.h"
-#include "behavior_nodes_plugins/control_definitions.h"
-#include "behavior_nodes_plugins/goto_definition.h"
-#include "behavior_nodes_plugins/wait_definition.h"
-#include "checkpoint_executor.h"
-#include "goto_executor.h"
-#include "wait_executor.h"
 
 using namespace behavior_core;
-namespace nodes = behavior_nodes_plugins;
 
 namespace {
 
-const StaticNodeTypeRegistry& registry() {
-  static StaticNodeTypeRegistry instance = [] {
-    StaticNodeTypeRegistry r;
-    r.add<nodes::SequenceDefinition, ControlExecutor>("Sequence");
-    r.add<nodes::FallbackDefinition, ControlExecutor>("Fallback");
-    r.add<nodes::GotoDefinition, nodes::GotoExecutor>("Goto");
-    r.add<nodes::CheckpointDefinition, nodes::CheckpointExecutor>("Checkpoint");
-    r.add<nodes::WaitDefinition, nodes::WaitExecutor>("Wait");
-    return r;
-  }();
-  return instance;
-}
 
 const char* kTree = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Wait", "name": "A", "duration": 0.5},
@@ -95,13 +77,13 @@ void garbleSnapshot(FuzzedDataProvider& input, behavior_msgs::TreeSnapshot& snap
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider input(data, size);
-  BehaviorFiles files(std::filesystem::temp_directory_path(), registry());
+  BehaviorFiles files(std::filesystem::temp_directory_path(), controlTypesRegistry());
   LoadResult loaded = files.parse(kTree, "fuzz");
   if (!loaded.ok()) std::abort();
   BehaviorTree tree(loaded.root);
   sync::RobotTreeSync robot(tree, 1, 99);
   robot.topologyChanged(1.0);
-  sync::ReplicaTree replica(registry(), 7);
+  sync::ReplicaTree replica(controlTypesRegistry(), 7);
   double now = 2.0;
   auto pump = [&](int periods) {
     for (int i = 0; i < periods; ++i) {

@@ -142,9 +142,14 @@ std::string FieldCodec<std::vector<double>>::read(const ordered_json& in, const 
 }
 
 Field* FieldSet::find(const std::string& name) const {
-  for (const auto& field : fields_)
-    if (field->name() == name) return field.get();
-  return nullptr;
+  std::size_t index = indexOf(name);
+  return index < fields_.size() ? fields_[index].get() : nullptr;
+}
+
+std::size_t FieldSet::indexOf(const std::string& name) const {
+  std::size_t index = 0;
+  while (index < fields_.size() && fields_[index]->name() != name) ++index;
+  return index;
 }
 
 }  // namespace behavior_core

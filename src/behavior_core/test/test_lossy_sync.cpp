@@ -7,6 +7,7 @@
 #include <behavior_msgs/AddNode.h>
 
 #include "ros_test_support.h"
+#include "tree_fingerprint.h"
 
 using namespace behavior_core;
 using namespace behavior_core::test_support;
@@ -18,12 +19,6 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Wait", "name": "Two", "duration": 1.0},
   {"type": "Checkpoint", "name": "Three"}]})";
 
-std::string fingerprint(const BehaviorTree& tree) {
-  std::string text = std::to_string(tree.controls().concurrencyEnabled) + "\n";
-  for (const NodeState* node : tree.nodes())
-    text += std::to_string(node->id()) + " " + fieldsToJson(node->definition()) + " " + std::to_string(node->children().size()) + "\n";
-  return text;
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <behavior_msgs/OperatorEdits.h>
 
 #include "ros_test_support.h"
+#include "tree_fingerprint.h"
 
 using namespace behavior_core;
 using namespace behavior_core::test_support;
@@ -23,13 +24,6 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Goto", "name": "Back", "target": "First"},
   {"type": "Wait", "name": "Last", "duration": 0.2}]})";
 
-std::string fingerprint(const BehaviorTree& tree) {
-  std::string text;
-  for (const NodeState* node : tree.nodes())
-    text += std::to_string(node->id()) + " " + node->definition().typeName() + " " + fieldsToJson(node->definition()) +
-            " " + std::to_string(node->children().size()) + "\n";
-  return text;
-}
 
 class SyncConvergence : public ::testing::Test {
  protected:

@@ -12,10 +12,12 @@
 #include <behavior_core/tree_editor.h>
 
 #include "temp_behaviors_root.h"
+#include "tree_fingerprint.h"
 #include "test_node_types.h"
 
 using namespace behavior_core;
 using namespace behavior_core::sync;
+using behavior_core::test_support::fingerprint;
 
 namespace {
 
@@ -26,15 +28,6 @@ const char* kTree = R"({"type": "Sequence", "name": "Root", "children": [
     {"type": "Jump", "name": "Again", "target": "A"}]},
   {"type": "Reach", "name": "C", "x": 0.3, "yawDeg": 0.0, "trajectoryDuration": 1.0, "side": "right"}]})";
 
-// Everything a replica must agree on: layout, ids, types, field values, root fields.
-std::string fingerprint(const BehaviorTree& tree) {
-  std::string text = "auto=" + std::to_string(tree.controls().automaticExecution) +
-                     " next=" + std::to_string(tree.controls().nextExecutionIndex) + "\n";
-  for (const NodeState* node : tree.nodes())
-    text += std::to_string(node->id()) + " " + node->definition().typeName() + " " + fieldsToJson(node->definition()) +
-            " children=" + std::to_string(node->children().size()) + "\n";
-  return text;
-}
 
 class SyncMerge : public ::testing::Test {
  protected:
@@ -128,6 +121,26 @@ TEST_F(SyncMerge, SameInstantWritesConvergeOnTheRule) {
   }
 }
 
+TEST_F(SyncMerge, TheLoserOfARaceTakesTheWinnersValue) {
+  // b's write reaches the robot first and wins; a's, with the same number and an earlier stamp,
+  // arrives later and is refused. a must end with b's value, not its own.
+  pump(3);
+  ASSERT_EQ(a.writeField(idOf("A"), "x", "0.3", now - 0.01), "");
+  ASSERT_EQ(b.writeField(idOf("A"), "x", "0.8", now), "");
+  behavior_msgs::OperatorEdits from_b, from_a;
+  ASSERT_TRUE(b.takeEdits(from_b));
+  EXPECT_TRUE(robot->applyEdits(from_b, 0.0, now).empty());
+  behavior_msgs::TreeSnapshot snapshot;
+  robot->buildSnapshot(snapshot, now += 0.033, "inline.json");
+  a.applySnapshot(snapshot, 0.0);  // carries b's value while a's write is still pending
+  EXPECT_DOUBLE_EQ(xOf(a.tree(), "A"), 0.3);
+  ASSERT_TRUE(a.takeEdits(from_a));
+  EXPECT_EQ(robot->applyEdits(from_a, 0.0, now).size(), 1u);
+  pump(3);
+  EXPECT_TRUE(converged());
+  EXPECT_DOUBLE_EQ(xOf(a.tree(), "A"), 0.8);
+}
+
 TEST_F(SyncMerge, TheLaterOfTwoRacingWritesWins) {
   pump(3);
   ASSERT_EQ(b.writeField(idOf("A"), "x", "0.9", now), "");
@@ -217,7 +230,7 @@ TEST_F(SyncMerge, BadWritesAreRefusedWithAReasonAndChangeNothing) {
   edits.sender_id = 100;
   edits.sequence = 1;
   edits.writes = {write(999, "x", "1.0", 5), write(idOf("A"), "isExecuting", "true", 5), write(idOf("A"), "x", "\"far\"", 5),
-                  write(idOf("A"), "nope", "1", 5), write(idOf("A"), "x", "{not json", 5), write(0, "automaticExecution", "3", 5),
+                  write(idOf("A"), "nope", "1", 5), write(idOf("A"), "x", "{not json", 6), write(0, "automaticExecution", "3", 5),
                   write(0, "bogus", "true", 5), write(idOf("B"), "name", "\"Renamed\"", 5), write(idOf("Again"), "target", "\"Missing\"", 5),
                   write(0, "nextExecutionIndex", "99", 5)};
   auto refused = robot->applyEdits(edits, 0.0, now);
@@ -237,16 +250,22 @@ TEST_F(SyncMerge, BadWritesAreRefusedWithAReasonAndChangeNothing) {
   EXPECT_TRUE(tree.controls().automaticExecution == false);
   EXPECT_EQ(static_cast<test_support::TestJump&>(tree.findByName("Again")->definition()).target, "A");
 
-  // A stale write: lower modification number than what the robot holds.
+  // A stale write: another writer's lower modification number than what the robot holds.
   edits.writes = {write(idOf("C"), "x", "0.9", 7)};
   edits.sequence = 2;
   EXPECT_TRUE(robot->applyEdits(edits, 0.0, now).empty());
-  edits.writes = {write(idOf("C"), "x", "0.1", 3)};
-  edits.sequence = 3;
-  auto stale = robot->applyEdits(edits, 0.0, now);
+  behavior_msgs::OperatorEdits other;
+  other.sender_id = 200;
+  other.sequence = 1;
+  other.writes = {write(idOf("C"), "x", "0.1", 3)};
+  other.writes[0].record.writer_id = 200;
+  auto stale = robot->applyEdits(other, 0.0, now);
   ASSERT_EQ(stale.size(), 1u);
   EXPECT_EQ(stale[0].reason, "stale write: modification 3 is older than 7");
   EXPECT_DOUBLE_EQ(xOf(tree, "C"), 0.9);
+  // Its resend, and a resend of the applied write, are dropped without a refusal.
+  EXPECT_TRUE(robot->applyEdits(other, 0.0, now).empty());
+  EXPECT_TRUE(robot->applyEdits(edits, 0.0, now).empty());
 
   // A write in someone else's name.
   edits.writes = {write(idOf("C"), "x", "0.2", 9)};

@@ -290,11 +290,9 @@ TEST_F(PanelInRviz, TwoPanelsEditingConcurrentlyConverge) {
   expectConverged(*a_, *b_, tree());
 }
 
-// Disabled until behavior_core's ReplicaTree re-requests a node whose pending write lost: a full
-// payload that arrives while the write is pending marks the robot's revision as held, so the loser
-// keeps its own value after the robot refused it (reported to the behavior_core owner). The same
-// happens to a refused rename.
-TEST_F(PanelInRviz, DISABLED_TwoPanelsRacingOnOneFieldConverge) {
+// The loser of a race must end with the winner's value (the replica refetches a node whose payload
+// arrived while its own write was pending).
+TEST_F(PanelInRviz, TwoPanelsRacingOnOneFieldConverge) {
   ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "select"}, {"node", "One"}})["error"], "");
   ASSERT_EQ(b_->send({{"op", "select"}, {"node", "One"}})["error"], "");

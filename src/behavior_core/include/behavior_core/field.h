@@ -122,6 +122,8 @@ class FieldSet {
 
   const std::vector<std::unique_ptr<Field>>& all() const { return fields_; }
   Field* find(const std::string& name) const;
+  // Position in declaration order (where sync records are kept), or all().size() when absent.
+  std::size_t indexOf(const std::string& name) const;
 
  private:
   std::vector<std::unique_ptr<Field>> fields_;

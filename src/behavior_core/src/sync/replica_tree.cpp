@@ -50,7 +50,7 @@ void ReplicaTree::applySnapshot(const behavior_msgs::TreeSnapshot& snapshot, dou
   }
   // The robot has applied or refused these; its state is now the truth for them.
   pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
-                                [this](const PendingWrite& write) { return write.sent_in != 0 && write.sent_in <= acked_; }),
+                                [this](const PendingWrite& write) { return write.first_sent_in != 0 && write.first_sent_in <= acked_; }),
                  pending_.end());
 
   for (const auto& payload : snapshot.full_payloads) applyPayload(payload, offset);
@@ -131,13 +131,16 @@ void ReplicaTree::applyPayload(const behavior_msgs::NodePayload& payload, double
   readFields(*definition, fields, false);
   for (auto& [field, value] : keep) field->read(value);
   definition->setFilePath(payload.file_path);
+  // With local values kept we do not hold this revision: once our writes are settled, the
+  // mismatch fetches the robot's values again (they win if the robot refused ours).
+  const std::uint32_t held = keep.empty() ? payload.definition_revision : ~0u;
 
   DefinitionRecords& records = metadata_.of(*definition);
   for (std::size_t i = 0; i < records.fields.size() && i < payload.field_records.size(); ++i)
     records.fields[i] = fromMessage(payload.field_records[i], offset);
   records.children = fromMessage(payload.children_record, offset);
   records.revision = payload.definition_revision;
-  known_revision_[payload.definition_id] = payload.definition_revision;
+  known_revision_[payload.definition_id] = held;
   tree_.markDefinitionsChanged();
 }
 
@@ -247,8 +250,7 @@ std::string ReplicaTree::writeField(NodeId node_id, const std::string& field_nam
   if (node == nullptr) return "no node with id " + std::to_string(node_id);
   if (isRobotOwnedField(field_name)) return "field '" + field_name + "' is robot-owned status and cannot be written";
   const auto& fields = node->definition().fields().all();
-  std::size_t index = 0;
-  while (index < fields.size() && fields[index]->name() != field_name) ++index;
+  const std::size_t index = node->definition().fields().indexOf(field_name);
   if (index == fields.size()) {
     std::string known;
     for (const auto& field : fields) known += (known.empty() ? "" : ", ") + field->name();
@@ -298,7 +300,7 @@ bool ReplicaTree::takeEdits(behavior_msgs::OperatorEdits& edits) {
     message.value_json = write.value_json;
     message.record = toMessage(write.record);
     edits.writes.push_back(std::move(message));
-    write.sent_in = sequence_;
+    if (write.first_sent_in == 0) write.first_sent_in = sequence_;
   }
   edits.full_payload_requests.assign(requests_.begin(), requests_.end());
   requests_.clear();

@@ -46,6 +46,11 @@ std::vector<Refusal> RobotTreeSync::applyEdits(const behavior_msgs::OperatorEdit
       refusals.push_back({write.node_id, write.field, "a write must carry its sender's writer id"});
       continue;
     }
+    // A write already decided (a resend of it, or an older one from the same writer) is dropped
+    // without a word: refusing a resend as stale would report a refusal of an applied edit.
+    std::uint32_t& decided = decided_[{edits.sender_id, write.node_id, write.field}];
+    if (incoming.number <= decided) continue;
+    decided = incoming.number;
     std::string reason = write.node_id == 0 ? applyRootWrite(write, incoming) : applyNodeWrite(write, incoming);
     if (!reason.empty()) refusals.push_back({write.node_id, write.field, reason});
   }
@@ -84,8 +89,7 @@ std::string RobotTreeSync::applyNodeWrite(const behavior_msgs::FieldWrite& write
   if (isRobotOwnedField(write.field)) return "field '" + write.field + "' is robot-owned status and cannot be written";
   NodeDefinition& definition = node->definition();
   const auto& fields = definition.fields().all();
-  std::size_t index = 0;
-  while (index < fields.size() && fields[index]->name() != write.field) ++index;
+  const std::size_t index = definition.fields().indexOf(write.field);
   if (index == fields.size()) return describe(*node) + " has no field '" + write.field + "'";
 
   DefinitionRecords& records = metadata_.of(definition);

@@ -57,7 +57,10 @@ class ReplicaTree {
     std::string field;
     std::string value_json;
     ModificationRecord record;
-    std::uint64_t sent_in = 0;
+    // Every message from the first that carries a write carries it until it is settled, and the
+    // robot acknowledges the highest sequence it applied: so an acknowledgement at or past the
+    // first send means the robot has decided on this write.
+    std::uint64_t first_sent_in = 0;
   };
   void reset();
   bool applyTopology(const behavior_msgs::TreeSnapshot& snapshot);

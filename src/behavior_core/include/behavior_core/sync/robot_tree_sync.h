@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -48,6 +49,8 @@ class RobotTreeSync {
   TreeSyncMetadata metadata_;
   std::array<std::string, kRootFieldCount> last_root_values_;
   std::map<std::uint64_t, std::uint64_t> acked_;  // operator -> last applied edits sequence
+  // (operator, node, field) -> the highest modification number decided for it.
+  std::map<std::tuple<std::uint64_t, std::uint32_t, std::string>, std::uint32_t> decided_;
   bool send_all_ = true;
   std::set<std::uint32_t> requested_;
   struct Published {
