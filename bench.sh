@@ -9,12 +9,14 @@ cd "$WS_ROOT"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 groups=("$@")
 if [ ${#groups[@]} -eq 0 ]; then
-  for script in scripts/bench/*.sh; do groups+=("$(basename "$script" .sh)"); done
+  for script in scripts/bench/*.sh; do
+    [ "$(basename "$script")" = private_ros.sh ] || groups+=("$(basename "$script" .sh)")
+  done
 fi
 for group in "${groups[@]}"; do
   script=scripts/bench/$group.sh
   if [ ! -f "$script" ]; then
-    echo "unknown benchmark group '$group' (known: $(ls scripts/bench | sed 's/\.sh$//' | xargs))" >&2
+    echo "unknown benchmark group '$group' (known: $(ls scripts/bench | grep -v private_ros | sed 's/\.sh$//' | xargs))" >&2
     exit 2
   fi
   echo "== $group"
