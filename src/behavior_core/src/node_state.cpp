@@ -21,6 +21,9 @@ std::vector<LogEntry> LogRing::entries() const {
   return out;
 }
 
+NodeState::NodeState(NodeId id, NodeDefinition::Ptr definition, NodeState* parent)
+    : id_(id), definition_(std::move(definition)), parent_(parent) {}
+
 NodeState::~NodeState() = default;
 
 void NodeState::setExecutor(std::unique_ptr<NodeExecutor> executor) { executor_ = std::move(executor); }

@@ -337,7 +337,8 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   state = a_->send({{"op", "click"}, {"button", "paste"}});
   ASSERT_FALSE(state.value("refused", true)) << state["message"];
   ASSERT_TRUE(spinUntil([] { return node("Group copy") && node("Inner copy"); }, 5.0)) << a_->state()["message"];
-  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Group copy"}})["error"], "");
+  // The robot has the copy; the panel shows it once the next snapshot reaches rviz.
+  ASSERT_TRUE(spinUntil([&] { return a_->send({{"op", "select"}, {"node", "Group copy"}})["error"] == ""; }, 5.0));
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "delete"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return node("Group copy") == nullptr; }, 5.0)) << a_->state()["message"];
 

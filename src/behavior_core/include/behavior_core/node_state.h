@@ -52,8 +52,8 @@ struct LeafStatus {
 
 class NodeState {
  public:
-  NodeState(NodeId id, NodeDefinition::Ptr definition, NodeState* parent)
-      : id_(id), definition_(std::move(definition)), parent_(parent) {}
+  // Out of line, with the destructor: NodeExecutor is only declared here.
+  NodeState(NodeId id, NodeDefinition::Ptr definition, NodeState* parent);
   ~NodeState();
   NodeState(const NodeState&) = delete;
   NodeState& operator=(const NodeState&) = delete;
