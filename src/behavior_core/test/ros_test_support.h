@@ -1,10 +1,6 @@
 #pragma once
 // For rostests: start and kill real executor processes, write test behaviors, wait on conditions.
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -13,7 +9,7 @@
 
 #include <ros/ros.h>
 
-extern char** environ;
+#include <behavior_core/testing/child_process.h>
 
 namespace behavior_core::test_support {
 
@@ -28,43 +24,7 @@ inline bool spinUntil(const std::function<bool()>& done, double timeout_s) {
   return done();
 }
 
-class ChildProcess {
- public:
-  explicit ChildProcess(std::vector<std::string> arguments) {
-    std::vector<char*> argv;
-    for (auto& argument : arguments) argv.push_back(argument.data());
-    argv.push_back(nullptr);
-    if (posix_spawnp(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~ChildProcess() { kill(SIGKILL); }
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-
-  bool running() const { return pid_ > 0; }
-  void kill(int signal) {
-    if (pid_ <= 0) return;
-    ::kill(pid_, signal);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-  }
-  // Waits for the process to exit by itself; its exit code, or -1 on timeout.
-  int wait(double timeout_s) {
-    ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::WallTime::now() < deadline) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      ros::WallDuration(0.01).sleep();
-    }
-    return -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-};
+using ChildProcess = behavior_core::testing::ChildProcess;
 
 // A behaviors root in /tmp holding the test behavior.
 class TestBehaviors {

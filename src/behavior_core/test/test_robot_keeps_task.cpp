@@ -40,11 +40,11 @@ TEST(RobotKeepsTask, KillingOperatorsDuringExecutionChangesNothingOnTheRobot) {
   ASSERT_EQ(cli("/keep_executor", {"auto", "on"})->wait(15.0), 0);
   auto watcher = cli("/keep_executor", {"watch"});
   ASSERT_TRUE(spinUntil([&] { return tree.findByName("One")->leaf.isExecuting; }, 3.0));
-  watcher->kill(SIGKILL);
+  watcher->stop(SIGKILL);
   // A third is killed in the middle of an edit.
   auto editor = cli("/keep_executor", {"set", "Four", "duration", "0.25"});
   ros::WallDuration(0.15).sleep();
-  editor->kill(SIGKILL);
+  editor->stop(SIGKILL);
 
   // The robot runs the whole sequence on its own.
   ASSERT_TRUE(spinUntil([&] { return tree.findByName("Four")->leaf.isExecuting; }, 6.0));
@@ -66,7 +66,7 @@ TEST(RobotKeepsTask, AnExecutorRestartIsSeenAndOperatorsResynchronize) {
   ASSERT_EQ(replica.setField(replica.replica().tree().findByName("Two")->id(), "duration", "2.0"), "");
   ASSERT_TRUE(replica.waitForApplied(3.0).empty());
 
-  executor->kill(SIGKILL);
+  executor->stop(SIGKILL);
   executor = startExecutor("restart_executor", behaviors);
   ASSERT_TRUE(spinUntil([&] { return replica.replica().robotInstance() != first_instance && replica.replica().synchronized(); }, 20.0));
   // The restarted executor loaded the file again: the unsaved edit is gone on every side.

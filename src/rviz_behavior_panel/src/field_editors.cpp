@@ -105,11 +105,11 @@ class NumberEditor : public FieldEditor {
   QDoubleSpinBox* box_;
 };
 
-class ChoiceEditor : public FieldEditor {
+// A combo box holding a text value; the two editors below differ in what it offers.
+class ComboBoxEditor : public FieldEditor {
  public:
-  ChoiceEditor(const FieldSpec& spec, QWidget* parent) : FieldEditor(spec, parent), box_(new QComboBox(this)) {
+  ComboBoxEditor(const FieldSpec& spec, QWidget* parent) : FieldEditor(spec, parent), box_(new QComboBox(this)) {
     tightLayout(this)->addWidget(box_);
-    for (const auto& choice : spec.choices) box_->addItem(QString::fromStdString(choice));
     connect(box_, qOverload<int>(&QComboBox::activated), this, [this] { commit(); });
   }
   std::string valueJson() const override { return json(box_->currentText().toStdString()).dump(); }
@@ -122,21 +122,24 @@ class ChoiceEditor : public FieldEditor {
     box_->setCurrentText(QString::fromStdString(parsed.get<std::string>()));
   }
 
- private:
   QComboBox* box_;
 };
 
-// Names of other nodes or frames: free text with the tree's (or tf's) names offered.
-class NameEditor : public FieldEditor {
+class ChoiceEditor : public ComboBoxEditor {
  public:
-  NameEditor(const FieldSpec& spec, QWidget* parent) : FieldEditor(spec, parent), box_(new QComboBox(this)) {
-    tightLayout(this)->addWidget(box_);
+  ChoiceEditor(const FieldSpec& spec, QWidget* parent) : ComboBoxEditor(spec, parent) {
+    for (const auto& choice : spec.choices) box_->addItem(QString::fromStdString(choice));
+  }
+};
+
+// Names of other nodes or frames: free text with the tree's (or tf's) names offered.
+class NameEditor : public ComboBoxEditor {
+ public:
+  NameEditor(const FieldSpec& spec, QWidget* parent) : ComboBoxEditor(spec, parent) {
     box_->setEditable(true);
     box_->setInsertPolicy(QComboBox::NoInsert);
-    connect(box_, qOverload<int>(&QComboBox::activated), this, [this] { commit(); });
     connect(box_->lineEdit(), &QLineEdit::editingFinished, this, [this] { commit(); });
   }
-  std::string valueJson() const override { return json(box_->currentText().toStdString()).dump(); }
   void setSuggestions(const std::vector<std::string>& suggestions) override {
     QStringList items;
     for (const auto& suggestion : suggestions) items << QString::fromStdString(suggestion);
@@ -149,17 +152,6 @@ class NameEditor : public FieldEditor {
     box_->addItems(items);
     box_->setCurrentText(text);
   }
-
- protected:
-  void setValue(const std::string& value) override {
-    json parsed = parse(value);
-    if (!parsed.is_string()) return;
-    QSignalBlocker block(box_);
-    box_->setCurrentText(QString::fromStdString(parsed.get<std::string>()));
-  }
-
- private:
-  QComboBox* box_;
 };
 
 class TextEditor : public FieldEditor {

@@ -18,12 +18,12 @@
 #include <behavior_core/plugin_node_type_registry.h>
 #include <behavior_core/ros/operator_replica.h>
 
-#include "child_process.h"
+#include <behavior_core/testing/child_process.h>
 #include "rviz_behavior_panel/subtree_json.h"
 
 using namespace behavior_core;
 using nlohmann::json;
-using rviz_behavior_panel::test::ChildProcess;
+using behavior_core::testing::ChildProcess;
 namespace fs = std::filesystem;
 
 namespace {

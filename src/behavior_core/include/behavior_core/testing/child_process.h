@@ -1,6 +1,6 @@
 #pragma once
-// A child process for rostests (Xvfb, rviz, the executor): started with extra environment,
-// killed by its own pid when the test is done.
+// A child process for rostests (an executor, a CLI, Xvfb, rviz): started with extra environment,
+// killed by its own pid when the test is done. ROS-free; shared by every package's rostests.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace rviz_behavior_panel::test {
+namespace behavior_core::testing {
 
 class ChildProcess {
  public:
@@ -61,4 +61,4 @@ class ChildProcess {
   pid_t pid_ = -1;
 };
 
-}  // namespace rviz_behavior_panel::test
+}  // namespace behavior_core::testing
