@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.10)
+project(humanoid_wbc)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs geometry_msgs behavior_msgs
+  tf2 tf2_ros tf2_eigen tf2_geometry_msgs kdl_parser)
+find_package(Eigen3 REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES humanoid_wbc
+  CATKIN_DEPENDS roscpp sensor_msgs geometry_msgs behavior_msgs
+  DEPENDS EIGEN3)
+
+# Core library: robot model, whole-body IK, command manager, walking. No ROS headers (kdl_parser
+# only for reading the URDF string).
+file(GLOB WALKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/*.cpp)
+set(CORE_SOURCES
+  src/body_parts.cpp)
+add_library(humanoid_wbc ${CORE_SOURCES} ${WALKING_SOURCES})
+target_include_directories(humanoid_wbc PUBLIC include ${EIGEN3_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(humanoid_wbc PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(humanoid_wbc ${orocos_kdl_LIBRARIES} ${catkin_LIBRARIES})
+
+install(TARGETS humanoid_wbc LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest per walking test file (the walking generator's own tests); none is fine.
+  file(GLOB WALKING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/walking/test_*.cpp)
+  foreach(test_file ${WALKING_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    catkin_add_gtest(walking_${test_name} ${test_file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    if(TARGET walking_${test_name})
+      target_link_libraries(walking_${test_name} humanoid_wbc ${GTEST_MAIN_LIBRARIES})
+      target_compile_definitions(walking_${test_name} PRIVATE
+        HUMANOID_WBC_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+    endif()
+  endforeach()
+endif()
