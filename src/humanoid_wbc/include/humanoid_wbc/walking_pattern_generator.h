@@ -4,6 +4,7 @@
 // trajectories and contact states. Pure math, no ROS: the controller feeds it footsteps in the
 // world frame and tracks what update() returns with its whole-body IK.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ class WalkingPatternGenerator {
  public:
   // dt: the control period (s) update() advances by.
   WalkingPatternGenerator(const WalkingParameters& parameters, double dt);
+  ~WalkingPatternGenerator();
+  WalkingPatternGenerator(WalkingPatternGenerator&&) noexcept;
+  WalkingPatternGenerator& operator=(WalkingPatternGenerator&&) noexcept;
 
   // Standing start from the measured sole poses and center of mass (world). Drops any queue.
   void reset(const Eigen::Isometry3d& left_sole, const Eigen::Isometry3d& right_sole,
@@ -84,6 +88,19 @@ class WalkingPatternGenerator {
   std::vector<FootstepEvent> takeEvents();  // events since the last call, in order
 
   const WalkingParameters& parameters() const;
+
+  // Extra read-only views (additions to the fixed interface).
+  // Sole velocity in the world frame (linear, then angular), zero for a foot in contact.
+  Eigen::Matrix<double, 6, 1> soleVelocity(FootSide side) const;
+  // The ZMP the plan asks for now (the preview controller's input; reference().zmp is the ZMP
+  // of the generated CoM, which tracks it).
+  Eigen::Vector2d plannedZmp() const;
+  double time() const;          // s since construction
+  int queuedStepCount() const;  // steps not yet lifted off
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace humanoid_wbc
