@@ -23,6 +23,7 @@ add_library(behavior_core
   src/definition_fields.cpp
   src/dry_run.cpp
   src/field.cpp
+  src/mirror.cpp
   src/node_definition.cpp
   src/node_state.cpp
   src/node_type_registry.cpp
@@ -82,7 +83,7 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
-  foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input)
+  foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
   endforeach()

@@ -19,6 +19,7 @@ const char* toString(FieldKind kind) {
     case FieldKind::NodeReference: return "node reference";
     case FieldKind::FrameName: return "frame name";
     case FieldKind::NumberList: return "number list";
+    case FieldKind::RecordList: return "record list";
   }
   return "unknown";
 }

@@ -20,6 +20,18 @@ enum class FieldKind {
   NodeReference,  // the name of another node in the tree
   FrameName,      // a tf2 frame id
   NumberList,
+  RecordList,     // a list of records with declared columns (FieldSpec::columns), e.g. footsteps
+};
+
+// What mirroring left and right does to a field (behavior_core/mirror.h). Default: names, node
+// references and frame names swap left/right, everything else is kept.
+enum class MirrorRule {
+  Default,
+  Keep,
+  SwapSides,   // text: left <-> right, Left <-> Right, LEFT <-> RIGHT
+  Negate,      // numbers and number lists: a y coordinate, a roll or yaw angle
+  JointTable,  // number list of joint angles: signs from the robot's mirror table group (mirror_group)
+  Pose,        // number list [x, y, z, rollDeg, pitchDeg, yawDeg]: reflected across the x-z plane
 };
 
 // Units decide rounding in files and the editor shown to the operator.
@@ -40,6 +52,9 @@ struct FieldSpec {
   std::string description;
   bool required = true;  // a file without it is invalid; optional fields keep their default
   bool omit_when_empty = false;  // empty text is left out of files (notes)
+  MirrorRule mirror = MirrorRule::Default;
+  std::string mirror_group;      // JointTable: the group in the robot's mirror table ("arm", "leg", ...)
+  std::vector<FieldSpec> columns;  // RecordList: one spec per column, in order
 
   FieldSpec& min(double v) { minimum = v; return *this; }
   FieldSpec& max(double v) { maximum = v; return *this; }
@@ -49,6 +64,8 @@ struct FieldSpec {
   FieldSpec& optional() { required = false; return *this; }
   FieldSpec& omitWhenEmpty() { omit_when_empty = true; return *this; }
   FieldSpec& as(FieldKind k) { kind = k; return *this; }
+  FieldSpec& mirrored(MirrorRule rule) { mirror = rule; return *this; }
+  FieldSpec& mirroredByTable(std::string group) { mirror = MirrorRule::JointTable; mirror_group = std::move(group); return *this; }
 };
 
 // Conversion of one member type to and from JSON. Specialize it to bind a new member type.
@@ -116,6 +133,7 @@ class FieldSet {
     spec.name = std::move(name);
     spec.kind = FieldCodec<T>::kind;
     spec.unit = unit;
+    if constexpr (FieldCodec<T>::kind == FieldKind::RecordList) spec.columns = FieldCodec<T>::columns();
     fields_.push_back(std::make_unique<BoundField<T>>(std::move(spec), member));
     return fields_.back()->spec();
   }
