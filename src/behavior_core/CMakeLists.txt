@@ -7,6 +7,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -63,7 +64,9 @@ add_executable(behavior_cli src/tool/behavior_cli.cpp)
 target_link_libraries(behavior_cli behavior_ros behavior_core_plugin_registry)
 
 add_executable(behavior_tool src/tool/behavior_tool.cpp)
-target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
+target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry yaml-cpp)
+target_compile_definitions(behavior_tool PRIVATE
+  BEHAVIOR_DEFAULT_MIRROR_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/humanoid_mirror.yaml")
 
 # ./bench.sh core
 add_executable(core_benchmark bench/core_benchmark.cpp)
@@ -96,7 +99,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(lossy_relay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(lossy_relay ${catkin_LIBRARIES})
   add_dependencies(lossy_relay ${catkin_EXPORTED_TARGETS})
-  foreach(feature sync_convergence robot_keeps_task lossy_sync)
+  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node)
     add_rostest_gtest(test_${feature} test/${feature}.test test/test_${feature}.cpp test/ros_gtest_main.cpp)
     target_link_libraries(test_${feature} behavior_ros behavior_core_plugin_registry)
     add_dependencies(test_${feature} behavior_executor behavior_cli lossy_relay)

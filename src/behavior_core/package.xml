@@ -14,6 +14,7 @@
   <depend>roslib</depend>
   <depend>behavior_msgs</depend>
   <depend>roscpp</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>

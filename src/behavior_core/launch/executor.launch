@@ -6,11 +6,14 @@
   <arg name="tick_rate" default="60.0"/>
   <arg name="sync_rate" default="30.0"/>
   <arg name="node_name" default="behavior_executor"/>
+  <!-- Joint sign table for ~mirror_node. -->
+  <arg name="mirror_table" default="$(find behavior_core)/../../config/robots/humanoid_mirror.yaml"/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
     <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
     <param name="auto" value="$(arg auto)"/>
     <param name="tick_rate" value="$(arg tick_rate)"/>
     <param name="sync_rate" value="$(arg sync_rate)"/>
+    <rosparam command="load" file="$(arg mirror_table)" ns="mirror_table"/>
   </node>
 </launch>

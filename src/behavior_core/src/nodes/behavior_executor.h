@@ -11,6 +11,7 @@
 #include <behavior_msgs/AddNode.h>
 #include <behavior_msgs/ListBehaviors.h>
 #include <behavior_msgs/LoadBehavior.h>
+#include <behavior_msgs/MirrorNode.h>
 #include <behavior_msgs/MoveNode.h>
 #include <behavior_msgs/OperatorEdits.h>
 #include <behavior_msgs/RemoveNode.h>
@@ -19,6 +20,7 @@
 
 #include "behavior_core/behavior_files.h"
 #include "behavior_core/behavior_tree.h"
+#include "behavior_core/mirror.h"
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/ros/peer_clock_sync.h"
 #include "behavior_core/sync/robot_tree_sync.h"
@@ -44,6 +46,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   bool onAdd(behavior_msgs::AddNode::Request& request, behavior_msgs::AddNode::Response& response);
   bool onRemove(behavior_msgs::RemoveNode::Request& request, behavior_msgs::RemoveNode::Response& response);
   bool onMove(behavior_msgs::MoveNode::Request& request, behavior_msgs::MoveNode::Response& response);
+  bool onMirror(behavior_msgs::MirrorNode::Request& request, behavior_msgs::MirrorNode::Response& response);
   bool onValidate(behavior_msgs::ValidateBehavior::Request& request, behavior_msgs::ValidateBehavior::Response& response);
 
   // ExecutionObserver: execution events go to rosconsole.
@@ -61,6 +64,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   std::unique_ptr<sync::RobotTreeSync> sync_;
   std::unique_ptr<TreeEditor> editor_;
   std::unique_ptr<PeerClockSync> clock_;
+  MirrorTable mirror_table_;
   std::string behavior_file_;
   std::deque<behavior_msgs::OperatorEdits::ConstPtr> inbox_;
 

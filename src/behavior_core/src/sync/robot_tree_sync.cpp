@@ -37,6 +37,14 @@ void RobotTreeSync::recordRobotWrites(double now) {
   }
 }
 
+void RobotTreeSync::recordRobotFieldWrite(const NodeDefinition& definition, std::size_t field_index, double now) {
+  DefinitionRecords& records = metadata_.of(definition);
+  if (field_index >= records.fields.size()) return;
+  records.fields[field_index] = nextRecord(records.fields[field_index], robot_id_, now);
+  ++records.revision;
+  tree_.markDefinitionsChanged();
+}
+
 std::vector<Refusal> RobotTreeSync::applyEdits(const behavior_msgs::OperatorEdits& edits, double offset, double now) {
   recordRobotWrites(now);  // so an operator's stale write cannot undo what the executor just did
   std::vector<Refusal> refusals;

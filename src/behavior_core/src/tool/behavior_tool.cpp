@@ -1,13 +1,16 @@
-// behavior_tool: validate, print and dry-run behavior files, for authors and CI.
+// behavior_tool: validate, print, dry-run and mirror behavior files, for authors and CI.
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "behavior_core/behavior_files.h"
 #include "behavior_core/behavior_tree.h"
 #include "behavior_core/dry_run.h"
+#include "behavior_core/mirror.h"
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/tree_outline.h"
 
@@ -20,6 +23,7 @@ int usage() {
   std::cerr << "usage: behavior_tool [--root DIR] validate FILE...\n"
                "       behavior_tool [--root DIR] print FILE\n"
                "       behavior_tool [--root DIR] dry-run FILE [--fail NAME[:COUNT]]... [--no-concurrency] [--max-time SEC]\n"
+               "       behavior_tool [--root DIR] mirror IN OUT [--mirror-table FILE]\n"
                "--root: the behaviors root file references resolve against (default: config/behaviors\n"
                "under the current directory when it exists, else the directory of the file given)\n";
   return 2;
@@ -46,6 +50,53 @@ bool parseFailure(const std::string& spec, FailurePlan& plan) {
   } catch (const std::exception&) {
     return false;
   }
+}
+
+// config/robots/<robot>_mirror.yaml: joint_groups: {group: [sign, ...]}.
+bool loadMirrorTable(const std::string& path, MirrorTable& table, std::string& error) {
+  try {
+    YAML::Node groups = YAML::LoadFile(path)["joint_groups"];
+    if (!groups || !groups.IsMap()) {
+      error = path + ": expected a map 'joint_groups' of group names to lists of signs";
+      return false;
+    }
+    for (const auto& group : groups) table.joint_signs[group.first.as<std::string>()] = group.second.as<std::vector<double>>();
+    return true;
+  } catch (const YAML::Exception& e) {
+    error = path + ": " + e.what();
+    return false;
+  }
+}
+
+int mirrorFile(const BehaviorFiles& files, const std::string& in, const std::string& out, const std::string& table_path) {
+  MirrorTable table;
+  std::string error;
+  if (!loadMirrorTable(table_path, table, error)) {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  std::string out_relative;
+  if (!files.relativeToRoot(out, out_relative, error)) {
+    std::cerr << out << ": " << error << "\n";
+    return 1;
+  }
+  LoadResult result = files.load(in);
+  if (!result.ok()) {
+    std::cerr << formatProblems(result.problems);
+    return 1;
+  }
+  std::vector<std::string> kept;
+  error = mirrorSubtree(*result.root, table, &kept);
+  if (!error.empty()) {
+    std::cerr << in << ": " << error << "\n";
+    return 1;
+  }
+  for (const auto& file : kept) std::cerr << "note: " << file << " is another file and was kept; mirror it on its own\n";
+  if (!writeFileAtomically(files.root() / out_relative, files.serialize(*result.root), error)) {
+    std::cerr << out << ": " << error << "\n";
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -91,6 +142,13 @@ int main(int argc, char** argv) {
     BehaviorTree tree(result.root);
     std::cout << formatOutline(tree);
     return 0;
+  }
+
+  if (command == "mirror") {
+    std::string table = BEHAVIOR_DEFAULT_MIRROR_TABLE;
+    if (rest.size() == 5 && rest[3] == "--mirror-table") table = rest[4];
+    else if (rest.size() != 3) return usage();
+    return mirrorFile(filesFor(file), file, rest[2], table);
   }
 
   if (command == "dry-run") {

@@ -32,6 +32,9 @@ class RobotTreeSync {
   void topologyChanged(double now);
   // Records changes the executor made to root fields since the last call as robot writes.
   void recordRobotWrites(double now);
+  // Records that the robot itself changed a declared field of this definition (a mirror, say),
+  // so replicas adopt the new value as a write by the robot.
+  void recordRobotFieldWrite(const NodeDefinition& definition, std::size_t field_index, double now);
   // Merges one message; operator_clock_offset is the operator's clock minus the robot's.
   std::vector<Refusal> applyEdits(const behavior_msgs::OperatorEdits& edits, double operator_clock_offset, double now);
   void buildSnapshot(behavior_msgs::TreeSnapshot& snapshot, double now, const std::string& behavior_file);
