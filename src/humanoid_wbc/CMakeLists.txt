@@ -10,6 +10,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs geometry_msgs behavio
   tf2 tf2_ros tf2_eigen tf2_geometry_msgs kdl_parser)
 find_package(Eigen3 REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -21,16 +22,55 @@ catkin_package(
 # only for reading the URDF string).
 file(GLOB WALKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/*.cpp)
 set(CORE_SOURCES
-  src/body_parts.cpp)
+  src/body_parts.cpp
+  src/robot_model.cpp
+  src/whole_body_ik.cpp
+  src/part_command.cpp
+  src/part_command_queue.cpp
+  src/motion_interpolation.cpp
+  src/part_executor.cpp
+  src/whole_body_controller.cpp)
+# Walking needs the generator and the stabilizer; without them the controller stands and refuses
+# footstep plans.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/walking_pattern_generator.cpp AND
+   EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/balance_stabilizer.cpp)
+  list(APPEND CORE_SOURCES src/locomotion_walking.cpp)
+else()
+  list(APPEND CORE_SOURCES src/locomotion_standing.cpp)
+endif()
 add_library(humanoid_wbc ${CORE_SOURCES} ${WALKING_SOURCES})
 target_include_directories(humanoid_wbc PUBLIC include ${EIGEN3_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-target_include_directories(humanoid_wbc PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(humanoid_wbc ${orocos_kdl_LIBRARIES} ${catkin_LIBRARIES})
+target_include_directories(humanoid_wbc PRIVATE ${catkin_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(humanoid_wbc ${orocos_kdl_LIBRARIES} ${catkin_LIBRARIES} ${urdfdom_LIBRARIES})
 
+# Thin ROS node.
+add_executable(wbc
+  src/nodes/wbc_main.cpp
+  src/nodes/wbc_node.cpp
+  src/nodes/wbc_parameters.cpp
+  src/nodes/message_conversion.cpp)
+target_include_directories(wbc PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(wbc humanoid_wbc ${catkin_LIBRARIES})
+add_dependencies(wbc ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS wbc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(TARGETS humanoid_wbc LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # Core gtests (no master).
+  catkin_add_gtest(test_humanoid_wbc_core
+    test/test_robot_model.cpp
+    test/test_whole_body_ik.cpp
+    test/test_part_command_queue.cpp
+    test/test_whole_body_controller.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  if(TARGET test_humanoid_wbc_core)
+    target_link_libraries(test_humanoid_wbc_core humanoid_wbc ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(test_humanoid_wbc_core PRIVATE
+      HUMANOID_WBC_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  endif()
   # One gtest per walking test file (the walking generator's own tests); none is fine.
   file(GLOB WALKING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/walking/test_*.cpp)
   foreach(test_file ${WALKING_TESTS})

@@ -1,0 +1,62 @@
+# Whole-body controller of the simulated humanoid (humanoid_wbc, private ~ of the wbc node).
+# Walking and balance parameters live in humanoid_walking.yaml.
+control_period: 0.002          # s; one tick per /joint_states message (500 Hz)
+gravity_compensation: true     # feed-forward gravity torques (feet carry the weight by support share)
+# Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
+# explicit-servo stability bound (kd * dt < link inertia). The legs are stiffer than the sim's
+# hold gains: with ankles below m g h (~650 N m/rad) the body sways on them, barely damped.
+gains:
+  - {match: hip, kp: 2500.0, kd: 60.0}
+  - {match: knee, kp: 2500.0, kd: 60.0}
+  - {match: ankle, kp: 3000.0, kd: 60.0}
+  - {match: spine, kp: 1000.0, kd: 30.0}
+  - {match: shoulder, kp: 200.0, kd: 4.0}
+  - {match: elbow, kp: 150.0, kd: 2.0}
+  - {match: wrist, kp: 20.0, kd: 0.1}
+  - {match: neck, kp: 30.0, kd: 0.3}
+  - {match: "", kp: 0.5, kd: 0.002}     # fingers
+# Idle posture of the arms, hands, spine and neck, the pose held until physics runs, and the
+# IK's posture reference (the legs follow the feet and the CoM). As humanoid.yaml's home pose.
+home_pose:
+  left_hip_pitch: -0.25
+  left_knee: 0.5
+  left_ankle_pitch: -0.25
+  right_hip_pitch: -0.25
+  right_knee: 0.5
+  right_ankle_pitch: -0.25
+  left_shoulder_roll: 0.15
+  right_shoulder_roll: -0.15
+  left_elbow: -0.4
+  right_elbow: -0.4
+ik:
+  damping: 1.0e-4
+  posture_weight: 1.0e-3
+  iterations: 1
+# IK weights (relative priorities); a command's nonzero weights replace its part's defaults.
+weights:
+  sole: 1000.0
+  sole_orientation: 300.0
+  com: 300.0
+  pelvis_height: 30.0
+  pelvis_orientation: 100.0
+  left_arm: {position: 10.0, orientation: 3.0}
+  right_arm: {position: 10.0, orientation: 3.0}
+  spine: {position: 0.0, orientation: 10.0}
+  neck: {position: 0.0, orientation: 10.0}
+  pelvis: {position: 30.0, orientation: 100.0}
+  left_leg: {position: 1000.0, orientation: 300.0}
+  right_leg: {position: 1000.0, orientation: 300.0}
+# Completion of commands (a command's nonzero tolerances replace these).
+tolerance:
+  position: 0.005              # m
+  orientation_deg: 1.0
+  joint_deg: 2.0               # jointspace: the largest joint error
+  hand_joint_deg: 90.0         # fingers stop on what they hold: a closed grasp completes
+settle_time: 1.0               # s after the duration to get within tolerance, else failed
+default_speed: 0.25            # m/s or rad/s for commands with duration 0
+min_duration: 0.3              # s
+status_period: 0.1             # s between reports while executing
+taskspace_integral_gain: 2.0   # 1/s: outer loop on the measured hand error after the motion
+max_taskspace_correction: 0.03 # m
+com_velocity_filter: 0.02      # s
+balance_enabled: true

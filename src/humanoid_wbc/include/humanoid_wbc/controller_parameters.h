@@ -1,0 +1,60 @@
+#pragma once
+// Parameters of the whole-body controller (config/robots/humanoid_wbc.yaml, private `~`).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "humanoid_wbc/balance_stabilizer.h"
+#include "humanoid_wbc/body_parts.h"
+#include "humanoid_wbc/walking_pattern_generator.h"
+#include "humanoid_wbc/whole_body_ik.h"
+
+namespace humanoid_wbc {
+
+struct JointGains {
+  std::string match;  // joint-name substring; the first match wins, "" matches all
+  double kp = 0.0;
+  double kd = 0.0;
+};
+
+struct PartWeights {
+  double position = 10.0;
+  double orientation = 3.0;
+};
+
+struct ControllerParameters {
+  double control_period = 0.002;  // s
+  std::vector<JointGains> gains;
+  std::map<std::string, double> home_pose;  // rad, joints not named are 0
+  bool gravity_compensation = true;
+  IkSettings ik;
+  // IK weights of the always-on tasks and the defaults of commanded parts.
+  double sole_weight = 1000.0;
+  double sole_orientation_weight = 300.0;
+  double com_weight = 300.0;
+  double pelvis_height_weight = 30.0;
+  double pelvis_orientation_weight = 100.0;
+  PartWeights part_weights[kBodyPartCount];
+  // Completion.
+  double position_tolerance = 0.005;        // m
+  double orientation_tolerance_deg = 1.0;   // deg
+  double joint_tolerance_deg = 2.0;         // jointspace commands: largest joint error
+  double hand_joint_tolerance_deg = 90.0;   // fingers stop on what they hold
+  double settle_time = 1.0;                 // s after the duration to get within tolerance
+  double default_speed = 0.25;              // m/s (and rad/s) for commands with duration 0
+  double min_duration = 0.3;                // s
+  double status_period = 0.1;               // s between repeated reports while executing
+  // Outer loop that removes the servos' steady-state error from taskspace goals (1/s).
+  double taskspace_integral_gain = 2.0;
+  double max_taskspace_correction = 0.03;   // m
+  double com_velocity_filter = 0.02;        // s time constant of the measured CoM velocity
+  WalkingParameters walking;
+  BalanceStabilizerParameters balance;
+  bool balance_enabled = true;
+};
+
+// Gains for a joint from the ordered substring list (0, 0 when none matches).
+JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joint);
+
+}  // namespace humanoid_wbc

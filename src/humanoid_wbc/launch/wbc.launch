@@ -1,0 +1,11 @@
+<!-- The whole-body controller (needs /robot_description and the robot's /joint_states, tf).
+     overrides: an optional YAML file loaded after the defaults (tests, tuning). -->
+<launch>
+  <arg name="config_dir" default="$(dirname)/../../../config"/>
+  <arg name="overrides" default=""/>
+  <node name="wbc" pkg="humanoid_wbc" type="wbc" output="screen" required="true">
+    <rosparam command="load" file="$(arg config_dir)/robots/humanoid_wbc.yaml"/>
+    <rosparam command="load" file="$(arg config_dir)/robots/humanoid_walking.yaml"/>
+    <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>
+  </node>
+</launch>

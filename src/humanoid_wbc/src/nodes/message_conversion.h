@@ -1,0 +1,21 @@
+#pragma once
+// behavior_msgs commands to the controller's core types; each returns why a message is invalid
+// (empty when it converted).
+
+#include <string>
+#include <vector>
+
+#include <behavior_msgs/BodyPartCommand.h>
+#include <behavior_msgs/FootstepPlan.h>
+
+#include "humanoid_wbc/part_executor.h"
+#include "humanoid_wbc/walking_pattern_generator.h"
+
+namespace humanoid_wbc {
+
+std::string fromMessage(const behavior_msgs::BodyPartCommand& msg, PartCommand* command);
+// Footstep poses are resolved to the world when the plan arrives.
+std::string fromMessage(const behavior_msgs::FootstepPlan& msg, const FrameResolver& resolver,
+                        std::vector<PlannedFootstep>* steps);
+
+}  // namespace humanoid_wbc

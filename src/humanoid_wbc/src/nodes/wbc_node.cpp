@@ -1,0 +1,219 @@
+#include "wbc_node.h"
+
+#include <chrono>
+
+#include <tf2_eigen/tf2_eigen.h>
+
+#include "message_conversion.h"
+#include "wbc_parameters.h"
+
+namespace humanoid_wbc {
+
+WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  pnh.param<std::string>("world_frame", world_frame_, "world");
+  pnh.param<std::string>("base_frame", base_frame_, "pelvis");
+  std::string urdf;
+  if (!nh.getParam("robot_description", urdf)) {
+    ROS_FATAL("wbc: /robot_description is not set");
+    return;
+  }
+  std::string error;
+  std::unique_ptr<RobotModel> model = RobotModel::fromUrdf(urdf, base_frame_, &error);
+  if (!model) {
+    ROS_FATAL("wbc: %s", error.c_str());
+    return;
+  }
+  controller_ = std::make_unique<WholeBodyController>(std::move(model), loadControllerParameters(pnh));
+  controller_->setFrameResolver([this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) {
+    return resolve(pose, world, why);
+  });
+  command_msg_.name = controller_->model().jointNames();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+  joint_command_pub_ = nh.advertise<behavior_msgs::JointCommand>("joint_commands", 10);
+  status_pub_ = nh.advertise<behavior_msgs::CommandStatus>("wbc/command_status", 100);
+  joint_state_sub_ = nh.subscribe("joint_states", 1, &WbcNode::onJointState, this, ros::TransportHints().tcpNoDelay());
+  command_sub_ = nh.subscribe("wbc/body_part_command", 50, &WbcNode::onBodyPartCommand, this);
+  footstep_sub_ = nh.subscribe("wbc/footsteps", 20, &WbcNode::onFootsteps, this);
+  stop_sub_ = nh.subscribe("wbc/stop", 20, &WbcNode::onStop, this);
+  control_thread_ = std::thread(&WbcNode::controlLoop, this);
+  ROS_INFO("wbc: %d joints, %.1f kg; waiting for /joint_states", controller_->model().jointCount(),
+           controller_->model().mass());
+}
+
+WbcNode::~WbcNode() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    shutting_down_ = true;
+  }
+  wake_.notify_all();
+  if (control_thread_.joinable()) control_thread_.join();
+  if (tick_count_ > 0)
+    ROS_INFO("wbc: %ld ticks, %.0f us per tick on average", tick_count_, tick_us_sum_ / tick_count_);
+}
+
+void WbcNode::onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_state_ = msg;
+  }
+  wake_.notify_one();
+}
+
+void WbcNode::onBodyPartCommand(const behavior_msgs::BodyPartCommand::ConstPtr& msg) {
+  PartCommand command;
+  std::string error = fromMessage(*msg, &command);
+  // Frames unknown to tf fail at once, naming the frame.
+  for (size_t i = 0; error.empty() && i < command.waypoints.size(); ++i) {
+    const std::string& frame = command.waypoints[i].frame_id;
+    if (!frame.empty() && !tf_buffer_._frameExists(frame) && frame != world_frame_)
+      error = "command '" + command.id + "': unknown frame '" + frame + "' (not in tf)";
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (error.empty()) {
+    inbox_.commands.push_back(command);
+  } else {
+    CommandStatusUpdate refusal;
+    refusal.command_id = msg->command_id;
+    refusal.state = CommandState::Failed;
+    refusal.reason = error;
+    inbox_.refusals.push_back(refusal);
+    ROS_WARN("wbc: %s", error.c_str());
+  }
+}
+
+void WbcNode::onFootsteps(const behavior_msgs::FootstepPlan::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  inbox_.plans.push_back(msg);
+}
+
+void WbcNode::onStop(const behavior_msgs::WbcStop::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  inbox_.stops.push_back(msg->command_ids);
+}
+
+bool WbcNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::string* error) const {
+  if (pose.frame_id == world_frame_) {
+    *world = pose.pose;
+    return true;
+  }
+  try {
+    const geometry_msgs::TransformStamped transform =
+        tf_buffer_.lookupTransform(world_frame_, pose.frame_id, ros::Time(0));
+    *world = tf2::transformToEigen(transform) * pose.pose;
+    return true;
+  } catch (const tf2::TransformException& e) {
+    *error = "unknown frame '" + pose.frame_id + "': " + e.what();
+    return false;
+  }
+}
+
+void WbcNode::controlLoop() {
+  while (true) {
+    sensor_msgs::JointState::ConstPtr state;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(100), [this] { return shutting_down_ || latest_state_; });
+      if (shutting_down_) return;
+      state = latest_state_;
+      latest_state_.reset();
+    }
+    if (state) tick(*state);
+  }
+}
+
+void WbcNode::applyInbox(Inbox& inbox) {
+  for (const CommandStatusUpdate& refusal : inbox.refusals) publishStatus(refusal);
+  for (const auto& ids : inbox.stops) controller_->stop(ids);
+  for (const PartCommand& command : inbox.commands) controller_->submit(command);
+  for (const auto& plan : inbox.plans) {
+    std::vector<PlannedFootstep> steps;
+    const std::string error = fromMessage(*plan, [this](const FramePose& pose, Eigen::Isometry3d* world,
+                                                        std::string* why) { return resolve(pose, world, why); },
+                                          &steps);
+    if (!error.empty()) {
+      CommandStatusUpdate refusal;
+      refusal.command_id = plan->command_id;
+      refusal.state = CommandState::Failed;
+      refusal.reason = error;
+      publishStatus(refusal);
+      continue;
+    }
+    controller_->submitFootsteps(plan->command_id, steps, plan->queue_mode == behavior_msgs::FootstepPlan::OVERRIDE);
+  }
+}
+
+void WbcNode::tick(const sensor_msgs::JointState& state) {
+  const auto start = std::chrono::steady_clock::now();
+  geometry_msgs::TransformStamped base;
+  try {
+    base = tf_buffer_.lookupTransform(world_frame_, base_frame_, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(2.0, "wbc: no base pose yet (%s)", e.what());
+    return;
+  }
+  const RobotModel& model = controller_->model();
+  if (state_to_model_.size() != state.name.size()) {
+    state_to_model_.clear();
+    for (const std::string& name : state.name) state_to_model_.push_back(model.jointIndex(name));
+  }
+  MeasuredState measured;
+  measured.time = state.header.stamp.toSec();
+  measured.base_pose = tf2::transformToEigen(base);
+  measured.q = Eigen::VectorXd::Zero(model.jointCount());
+  measured.qd = Eigen::VectorXd::Zero(model.jointCount());
+  for (size_t i = 0; i < state.name.size(); ++i) {
+    const int j = state_to_model_[i];
+    if (j < 0) continue;
+    if (i < state.position.size()) measured.q(j) = state.position[i];
+    if (i < state.velocity.size()) measured.qd(j) = state.velocity[i];
+  }
+
+  if (measured.time <= 0.0) {
+    // The simulator holds physics (and reports a not yet settled state) until the first
+    // command: hold the home pose until time runs, then start the controller from the real state.
+    JointTargets hold;
+    controller_->homeTargets(&hold);
+    publishTargets(hold, state.header.stamp);
+    return;
+  }
+  Inbox inbox;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::swap(inbox, inbox_);
+  }
+  applyInbox(inbox);
+  JointTargets targets;
+  controller_->update(measured, &targets);
+
+  publishTargets(targets, state.header.stamp);
+  for (const CommandStatusUpdate& update : controller_->takeStatusUpdates()) publishStatus(update);
+  tick_us_sum_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  ++tick_count_;
+}
+
+void WbcNode::publishTargets(const JointTargets& targets, const ros::Time& stamp) {
+  command_msg_.header.stamp = stamp;
+  const auto copy = [](const Eigen::VectorXd& v, std::vector<double>* out) { out->assign(v.data(), v.data() + v.size()); };
+  copy(targets.position, &command_msg_.position);
+  copy(targets.velocity, &command_msg_.velocity);
+  copy(targets.effort, &command_msg_.effort);
+  copy(targets.kp, &command_msg_.kp);
+  copy(targets.kd, &command_msg_.kd);
+  joint_command_pub_.publish(command_msg_);
+}
+
+void WbcNode::publishStatus(const CommandStatusUpdate& update) {
+  behavior_msgs::CommandStatus msg;
+  msg.header.stamp = ros::Time::now();
+  msg.command_id = update.command_id;
+  msg.status = static_cast<uint8_t>(update.state);
+  msg.position_error = update.position_error;
+  msg.orientation_error_deg = update.orientation_error_deg;
+  msg.reason = update.reason;
+  if (update.state == CommandState::Failed || update.state == CommandState::Aborted)
+    ROS_INFO("wbc: %s %s: %s", update.command_id.c_str(),
+             update.state == CommandState::Failed ? "failed" : "aborted", update.reason.c_str());
+  status_pub_.publish(msg);
+}
+
+}  // namespace humanoid_wbc

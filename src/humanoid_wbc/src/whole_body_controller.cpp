@@ -1,0 +1,288 @@
+#include "humanoid_wbc/whole_body_controller.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace humanoid_wbc {
+namespace {
+
+// Only x, y, z and yaw of a sole pose matter on flat ground.
+Eigen::Isometry3d flattened(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x = pose.linear().col(0);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = pose.translation();
+  out.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return out;
+}
+
+double yawOf(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x = pose.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+}  // namespace
+
+JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joint) {
+  for (const JointGains& entry : gains)
+    if (joint.find(entry.match) != std::string::npos) return entry;
+  return JointGains{};
+}
+
+WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, const ControllerParameters& parameters)
+    : parameters_(parameters), desired_(std::move(model)) {
+  measured_ = std::make_unique<RobotModel>(*desired_);
+  ik_ = std::make_unique<WholeBodyIk>(desired_.get(), parameters_.ik);
+  for (int p = 0; p < kBodyPartCount; ++p)
+    executors_.push_back(std::make_unique<PartExecutor>(static_cast<BodyPart>(p), *desired_, parameters_));
+  const int n = desired_->jointCount();
+  home_q_ = Eigen::VectorXd::Zero(n);
+  for (const auto& [name, value] : parameters_.home_pose) {
+    const int j = desired_->jointIndex(name);
+    if (j >= 0) home_q_(j) = value;
+  }
+  kp_.resize(n);
+  kd_.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const JointGains gains = gainsFor(parameters_.gains, desired_->jointNames()[j]);
+    kp_(j) = gains.kp;
+    kd_(j) = gains.kd;
+  }
+  sole_link_ = {desired_->linkIndex("left_sole_frame"), desired_->linkIndex("right_sole_frame")};
+  resolver_ = [](const FramePose& pose, Eigen::Isometry3d* world, std::string* error) {
+    if (pose.frame_id == "world") {
+      *world = pose.pose;
+      return true;
+    }
+    *error = "unknown frame '" + pose.frame_id + "'";
+    return false;
+  };
+  walking_ = Locomotion::create(parameters_);
+}
+
+WholeBodyController::~WholeBodyController() = default;
+
+bool WholeBodyController::walking() const { return walking_->isWalking(); }
+
+void WholeBodyController::initialize(const MeasuredState& measured) {
+  desired_base_ = measured.base_pose;
+  desired_q_ = measured.q;
+  previous_q_ = desired_q_;
+  desired_velocity_ = Eigen::VectorXd::Zero(desired_q_.size());
+  measured_->update(measured.base_pose, measured.q);
+  for (int side = 0; side < 2; ++side) sole_reference_[side] = flattened(measured_->linkPose(sole_link_[side]));
+  const double sole_z = 0.5 * (sole_reference_[0].translation().z() + sole_reference_[1].translation().z());
+  pelvis_height_above_soles_ = measured.base_pose.translation().z() - sole_z;
+  measured_com_ = measured_->com();
+  com_reference_ = measured_com_;
+  com_reference_.head<2>() = 0.5 * (sole_reference_[0].translation() + sole_reference_[1].translation()).head<2>();
+  for (BodyPart part : {BodyPart::LeftArm, BodyPart::RightArm, BodyPart::LeftHand, BodyPart::RightHand,
+                        BodyPart::Spine, BodyPart::Neck})
+    executor(part).holdJoints(home_q_);
+  walking_->reset(sole_reference_[0], sole_reference_[1], measured_com_);
+  initialized_ = true;
+}
+
+void WholeBodyController::submit(const PartCommand& command) {
+  const std::string problem = validateCommand(command);
+  CommandStatusUpdate refusal;
+  refusal.command_id = command.id;
+  refusal.state = CommandState::Failed;
+  if (!problem.empty()) {
+    refusal.reason = problem;
+    updates_.push_back(refusal);
+    return;
+  }
+  if ((command.part == BodyPart::LeftLeg || command.part == BodyPart::RightLeg) && walking()) {
+    refusal.reason = "command '" + command.id + "': " + bodyPartInfo(command.part).name + " is walking";
+    updates_.push_back(refusal);
+    return;
+  }
+  executor(command.part).queue().submit(command, &updates_);
+}
+
+void WholeBodyController::submitFootsteps(const std::string& command_id, const std::vector<PlannedFootstep>& steps,
+                                          bool override_queue) {
+  CommandStatusUpdate update;
+  update.command_id = command_id;
+  update.state = CommandState::Failed;
+  if (steps.empty()) {
+    update.reason = "footstep plan '" + command_id + "' has no footsteps";
+  } else if (executor(BodyPart::LeftLeg).drive() == PartExecutor::Drive::Frame ||
+             executor(BodyPart::RightLeg).drive() == PartExecutor::Drive::Frame) {
+    update.reason = "footstep plan '" + command_id + "': a leg holds a taskspace command (send HOLD or stop it)";
+  } else {
+    std::vector<PlannedFootstep> planned = steps;
+    for (PlannedFootstep& step : planned) step.command_id = command_id;
+    update.reason = walking_->addFootsteps(planned, override_queue);
+    if (!update.reason.empty()) update.reason = "footstep plan '" + command_id + "': " + update.reason;
+    if (update.reason.empty()) {
+      update.state = CommandState::Queued;
+      pending_plans_.push_back(command_id);
+    }
+  }
+  updates_.push_back(update);
+}
+
+void WholeBodyController::stop(const std::vector<std::string>& command_ids) {
+  std::vector<std::string> ids = command_ids;
+  if (ids.empty()) ids.push_back("");
+  for (const std::string& id : ids) {
+    const std::string reason = id.empty() ? "stopped (stop all)" : "stopped";
+    for (auto& part : executors_) part->abort(now_, id, reason, *desired_, &updates_);
+    const bool plan_named =
+        id.empty() || std::find(pending_plans_.begin(), pending_plans_.end(), id) != pending_plans_.end();
+    if (plan_named && walking_->isWalking()) walking_->stop(reason);
+  }
+}
+
+void WholeBodyController::updateWalking(const MeasuredState& measured) {
+  const WalkingReference& reference =
+      walking_->update(measured_com_, measured_com_velocity_, parameters_.balance_enabled);
+  for (int side = 0; side < 2; ++side) {
+    sole_reference_[side] = reference.sole[side];
+    sole_contact_[side] = reference.in_contact[side];
+  }
+  left_share_ = reference.left_support_share;
+  com_reference_ = reference.com_position;
+  for (const FootstepEvent& event : walking_->takeEvents()) {
+    CommandStatusUpdate update;
+    update.command_id = event.command_id;
+    if (event.kind == FootstepEvent::Kind::StepStarted && event.step_index == 0) {
+      update.state = CommandState::Executing;
+    } else if (event.kind == FootstepEvent::Kind::PlanCompleted) {
+      update.state = CommandState::Completed;
+    } else if (event.kind == FootstepEvent::Kind::PlanAborted) {
+      update.state = CommandState::Aborted;
+      update.reason = event.reason;
+    } else {
+      continue;
+    }
+    if (update.state != CommandState::Executing)
+      pending_plans_.erase(std::remove(pending_plans_.begin(), pending_plans_.end(), event.command_id),
+                           pending_plans_.end());
+    updates_.push_back(update);
+  }
+  (void)measured;
+}
+
+void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_to_model) {
+  tasks_.clear();
+  task_owner_.clear();
+  const int n = desired_->jointCount();
+  fixed_.assign(n, false);
+  fixed_position_ = desired_q_;
+  const bool leg_commanded[2] = {executor(BodyPart::LeftLeg).drive() == PartExecutor::Drive::Frame,
+                                 executor(BodyPart::RightLeg).drive() == PartExecutor::Drive::Frame};
+  for (int side = 0; side < 2; ++side) {
+    if (leg_commanded[side]) continue;
+    IkTask sole;
+    sole.link = sole_link_[side];
+    sole.target = sole_reference_[side];
+    sole.position_weight.setConstant(parameters_.sole_weight);
+    sole.orientation_weight.setConstant(parameters_.sole_orientation_weight);
+    tasks_.push_back(sole);
+    task_owner_.push_back(-1);
+  }
+  IkTask com;
+  com.link = -1;
+  com.target.translation() = com_reference_;
+  // A lifted leg puts the weight on the other foot.
+  if (leg_commanded[0] != leg_commanded[1])
+    com.target.translation().head<2>() = sole_reference_[leg_commanded[0] ? 1 : 0].translation().head<2>();
+  com.position_weight << parameters_.com_weight, parameters_.com_weight, 0.0;
+  tasks_.push_back(com);
+  task_owner_.push_back(-1);
+  if (executor(BodyPart::Pelvis).drive() == PartExecutor::Drive::None) {
+    IkTask pelvis;
+    pelvis.link = 0;
+    const double sole_z = 0.5 * (sole_reference_[0].translation().z() + sole_reference_[1].translation().z());
+    const double yaw0 = yawOf(sole_reference_[0]), yaw1 = yawOf(sole_reference_[1]);
+    const double yaw = yaw0 + 0.5 * std::remainder(yaw1 - yaw0, 2 * M_PI);
+    pelvis.target.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pelvis.target.translation().z() = sole_z + pelvis_height_above_soles_;
+    pelvis.position_weight.z() = parameters_.pelvis_height_weight;
+    pelvis.orientation_weight.setConstant(parameters_.pelvis_orientation_weight);
+    tasks_.push_back(pelvis);
+    task_owner_.push_back(-1);
+  }
+  for (auto& part : executors_) {
+    // Legs, pelvis: world goals as they are (the feet are the world anchor); upper body: goals
+    // relative to the measured pelvis, so the hands land where asked despite base offsets.
+    const BodyPart p = part->part();
+    const bool anchored = p == BodyPart::LeftLeg || p == BodyPart::RightLeg || p == BodyPart::Pelvis;
+    part->contribute(now, anchored ? Eigen::Isometry3d::Identity() : world_to_model, &tasks_, &task_owner_, &fixed_,
+                     &fixed_position_);
+  }
+}
+
+void WholeBodyController::update(const MeasuredState& measured, JointTargets* targets) {
+  if (!initialized_) initialize(measured);
+  const double dt = parameters_.control_period;
+  now_ = measured.time;
+  measured_->update(measured.base_pose, measured.q);
+  const Eigen::Vector3d com = measured_->com();
+  const double blend = dt / (dt + parameters_.com_velocity_filter);
+  measured_com_velocity_ += blend * ((com - measured_com_) / dt - measured_com_velocity_);
+  measured_com_ = com;
+  updateWalking(measured);
+
+  desired_->update(desired_base_, desired_q_);
+  const Eigen::Isometry3d world_to_model = desired_base_ * measured.base_pose.inverse();
+  for (auto& part : executors_) part->startPending(now_, *desired_, world_to_model, resolver_, &updates_);
+  buildTasks(now_, world_to_model);
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<IkTaskError> errors =
+      ik_->solve(tasks_, fixed_, fixed_position_, home_q_, dt, &desired_base_, &desired_q_);
+  solve_us_ = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+
+  desired_->update(desired_base_, desired_q_);
+  for (auto& part : executors_) {
+    const IkTaskError* error = nullptr;
+    for (size_t t = 0; t < task_owner_.size(); ++t)
+      if (task_owner_[t] == static_cast<int>(part->part())) error = &errors[t];
+    part->evaluate(now_, *measured_, *desired_, error, &updates_);
+  }
+  fillTargets(targets);
+}
+
+void WholeBodyController::fillTargets(JointTargets* targets) {
+  const int n = desired_->jointCount();
+  const double dt = parameters_.control_period;
+  targets->position = desired_q_;
+  // Smoothed: the IK's per-tick steps are noisy at the servo's derivative gain.
+  desired_velocity_ += 0.2 * ((desired_q_ - previous_q_) / dt - desired_velocity_);
+  previous_q_ = desired_q_;
+  targets->velocity = desired_velocity_;
+  targets->effort = Eigen::VectorXd::Zero(n);
+  if (parameters_.gravity_compensation) {
+    const double weight = desired_->mass() * 9.81;
+    std::vector<std::pair<int, Eigen::Vector3d>> forces;
+    const double share[2] = {left_share_, 1.0 - left_share_};
+    for (int side = 0; side < 2; ++side)
+      if (sole_contact_[side] && share[side] > 0)
+        forces.emplace_back(sole_link_[side], Eigen::Vector3d(0, 0, share[side] * weight));
+    targets->effort = desired_->gravityTorques(forces);
+    targets->effort = targets->effort.cwiseMax(-desired_->effortLimits()).cwiseMin(desired_->effortLimits());
+  }
+  targets->kp = kp_;
+  targets->kd = kd_;
+}
+
+void WholeBodyController::homeTargets(JointTargets* targets) const {
+  const int n = desired_->jointCount();
+  targets->position = home_q_;
+  targets->velocity = Eigen::VectorXd::Zero(n);
+  targets->effort = Eigen::VectorXd::Zero(n);
+  targets->kp = kp_;
+  targets->kd = kd_;
+}
+
+std::vector<CommandStatusUpdate> WholeBodyController::takeStatusUpdates() {
+  std::vector<CommandStatusUpdate> out;
+  out.swap(updates_);
+  return out;
+}
+
+}  // namespace humanoid_wbc

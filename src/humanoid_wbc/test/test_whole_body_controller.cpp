@@ -1,0 +1,131 @@
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "humanoid_wbc/whole_body_controller.h"
+#include "test_support.h"
+
+namespace humanoid_wbc {
+namespace {
+
+// The controller in a loop with a perfect robot: measured = desired joints, base where the IK
+// has it. Tests the command logic; the simulator rostests test the physics.
+class ControllerLoop : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto model = test::humanoidModel();
+    const ControllerParameters parameters = test::testParameters(*model);
+    state.q = test::homePose(*model);
+    state.qd = Eigen::VectorXd::Zero(model->jointCount());
+    model->update(Eigen::Isometry3d::Identity(), state.q);
+    // Soles on the floor (z = 0).
+    state.base_pose.translation().z() = -model->linkPose(model->linkIndex("left_sole_frame")).translation().z();
+    controller = std::make_unique<WholeBodyController>(std::move(model), parameters);
+    tick();
+  }
+  void tick() {
+    JointTargets targets;
+    controller->update(state, &targets);
+    state.q = targets.position;
+    state.base_pose = controller->model().basePose();
+    state.time += 0.002;
+    for (const auto& update : controller->takeStatusUpdates()) last[update.command_id] = update;
+  }
+  // Runs until the command reaches a final state or `seconds` pass.
+  CommandStatusUpdate runUntilDone(const std::string& id, double seconds) {
+    for (double t = 0; t < seconds; t += 0.002) {
+      tick();
+      auto it = last.find(id);
+      if (it != last.end() && it->second.state >= CommandState::Completed) return it->second;
+    }
+    return last[id];
+  }
+  PartCommand palmGoal(const std::string& id, BodyPart part, const Eigen::Vector3d& offset) {
+    const RobotModel& model = controller->model();
+    PartCommand command;
+    command.id = id;
+    command.part = part;
+    command.mode = CommandMode::Taskspace;
+    FramePose goal;
+    goal.frame_id = "world";
+    goal.pose = model.linkPose(model.linkIndex(bodyPartInfo(part).control_frame));
+    goal.pose.translation() += offset;
+    command.waypoints = {goal};
+    command.duration = 1.0;
+    return command;
+  }
+  MeasuredState state;
+  std::unique_ptr<WholeBodyController> controller;
+  std::map<std::string, CommandStatusUpdate> last;
+};
+
+TEST_F(ControllerLoop, ReachableHandTargetCompletesWithinTolerance) {
+  controller->submit(palmGoal("reach", BodyPart::LeftArm, {0.15, 0.0, 0.15}));
+  const CommandStatusUpdate status = runUntilDone("reach", 4.0);
+  EXPECT_EQ(status.state, CommandState::Completed) << status.reason;
+  EXPECT_LT(status.position_error, 0.005);
+  EXPECT_LT(status.orientation_error_deg, 1.0);
+}
+
+TEST_F(ControllerLoop, UnreachableTargetFailsWithTheRemainingError) {
+  controller->submit(palmGoal("far", BodyPart::RightArm, {1.2, -0.3, 0.0}));
+  const CommandStatusUpdate status = runUntilDone("far", 5.0);
+  ASSERT_EQ(status.state, CommandState::Failed);
+  EXPECT_GT(status.position_error, 0.3);
+  EXPECT_NE(status.reason.find("position error"), std::string::npos) << status.reason;
+  EXPECT_NE(status.reason.find("out of reach"), std::string::npos) << status.reason;
+}
+
+TEST_F(ControllerLoop, OverrideAbortsTheHeldCommandAndQueueWaits) {
+  controller->submit(palmGoal("first", BodyPart::LeftArm, {0.1, 0.0, 0.1}));
+  tick();
+  PartCommand second = palmGoal("second", BodyPart::LeftArm, {0.1, 0.1, 0.1});
+  controller->submit(second);
+  PartCommand third = palmGoal("third", BodyPart::LeftArm, {0.05, 0.0, 0.0});
+  third.queue = true;
+  controller->submit(third);
+  tick();
+  EXPECT_EQ(last["first"].state, CommandState::Aborted);
+  EXPECT_EQ(last["first"].reason, "replaced by second");
+  EXPECT_EQ(last["third"].state, CommandState::Queued);
+  EXPECT_EQ(runUntilDone("second", 4.0).state, CommandState::Completed);
+  EXPECT_EQ(runUntilDone("third", 4.0).state, CommandState::Completed);
+}
+
+TEST_F(ControllerLoop, JointspaceNeckAndUnknownFrameAndStop) {
+  PartCommand neck;
+  neck.id = "look";
+  neck.part = BodyPart::Neck;
+  neck.joint_positions = {0.3, 0.2};
+  neck.duration = 0.5;
+  controller->submit(neck);
+  PartCommand bad = palmGoal("bad", BodyPart::RightArm, {0, 0, 0});
+  bad.waypoints[0].frame_id = "no_such_frame";
+  controller->submit(bad);
+  tick();
+  EXPECT_EQ(last["bad"].state, CommandState::Failed);
+  EXPECT_NE(last["bad"].reason.find("no_such_frame"), std::string::npos);
+  EXPECT_EQ(runUntilDone("look", 3.0).state, CommandState::Completed);
+  const int yaw = controller->model().jointIndex("neck_yaw");
+  EXPECT_NEAR(state.q(yaw), 0.3, 1e-6);
+
+  controller->submit(palmGoal("long", BodyPart::LeftArm, {0.1, 0.0, 0.1}));
+  tick();
+  controller->stop({});
+  tick();
+  EXPECT_EQ(last["long"].state, CommandState::Aborted);
+}
+
+TEST_F(ControllerLoop, InvalidCommandsFailAtOnceNamingTheProblem) {
+  PartCommand wrong;
+  wrong.id = "wrong";
+  wrong.part = BodyPart::LeftArm;
+  wrong.joint_positions = {0.1, 0.2};
+  controller->submit(wrong);
+  tick();
+  EXPECT_EQ(last["wrong"].state, CommandState::Failed);
+  EXPECT_NE(last["wrong"].reason.find("expected 7 joint_positions"), std::string::npos) << last["wrong"].reason;
+}
+
+}  // namespace
+}  // namespace humanoid_wbc
