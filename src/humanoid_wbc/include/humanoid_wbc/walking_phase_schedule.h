@@ -30,7 +30,11 @@ struct QueuedStep {
   double transfer_duration = 0.0;
   double swing_height = 0.0;
   int step_index = 0;  // within its plan
-  std::shared_ptr<WalkingPlanRecord> plan;
+  std::shared_ptr<WalkingPlanRecord> plan;  // none for a ghost
+  // A ghost step shifts the weight and holds it like a real step would, but its foot never lifts
+  // (no events either). A stop or an override puts one where the old plan's next step was, so
+  // the ZMP reference stays what the preview already followed and changes only later.
+  bool ghost = false;
 };
 
 struct WalkingPhase {
@@ -44,7 +48,9 @@ struct WalkingPhase {
   Eigen::Vector2d zmp_to = Eigen::Vector2d::Zero();
   double share_from = 0.5;
   double share_to = 0.5;
-  bool final_transfer = false;  // a transfer back between the feet, no step after it
+  // A transfer toward the stance of the step at the cursor (then that step swings); otherwise a
+  // transfer back between the feet (then it stands, or a transfer toward a newly queued step).
+  bool prepares_step = false;
   // s at the start of a transfer during which the ZMP stays at zmp_from. A transfer that begins
   // now (from standing, or re-planned) holds first, so the preview control sees the ZMP move
   // ahead of time instead of having to jerk the CoM at once.
@@ -68,13 +74,15 @@ struct WalkingCursor {
 double shareOfStance(FootSide stance);  // 1 when the left foot carries all the weight
 
 // A double-support transfer starting at `start` from (zmp, share) toward the stance of
-// queue[cursor.step] (or back between the feet when the queue is done).
+// queue[cursor.step] (or back between the feet when the queue is done); a non-positive duration
+// takes the final transfer duration.
 WalkingPhase transferPhase(const WalkingCursor& cursor, const std::deque<QueuedStep>& queue,
                            const WalkingParameters& parameters, double start,
                            const Eigen::Vector2d& zmp, double share, double duration);
 
 // Replaces cursor.phase by the one that follows it; a landing swing also moves the foot and
-// advances cursor.step.
+// advances cursor.step. A step queued while the weight went back between the feet starts with a
+// transfer of at least initial_transfer_duration.
 void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedStep>& queue,
                   WalkingCursor& cursor);
 

@@ -19,6 +19,8 @@ constexpr double kHeightBandwidth = 6.0;   // rad/s of the CoM height's critical
 constexpr double kTimeTolerance = 1e-9;
 // Share of a transfer that starts now (not foreseen by the preview) spent holding the ZMP.
 constexpr double kUnforeseenHoldFraction = 0.5;
+// A ghost step holds the weight for this share of the swing it stands in for.
+constexpr double kGhostHoldFraction = 0.5;
 
 int previewSubsteps(double dt) {
   return std::max(1, static_cast<int>(std::lround(kPreviewPeriod / dt)));
@@ -55,6 +57,11 @@ struct WalkingPatternGenerator::Impl {
 
   double now() const { return static_cast<double>(ticks) * dt; }
   bool swinging() const { return cursor.phase.kind == WalkingPhase::Kind::Swing; }
+  // A foot in the air (a ghost step's foot stays down).
+  bool footInAir() const { return swinging() && !queue.front().ghost; }
+  bool realStepQueued() const {
+    return std::any_of(queue.begin(), queue.end(), [](const QueuedStep& s) { return !s.ghost; });
+  }
 
   QueuedStep resolve(const PlannedFootstep& step, int index,
                      const std::shared_ptr<WalkingPlanRecord>& plan) const {
@@ -87,7 +94,7 @@ struct WalkingPatternGenerator::Impl {
   std::vector<std::shared_ptr<WalkingPlanRecord>> unfinishedPlans() const {
     std::vector<std::shared_ptr<WalkingPlanRecord>> plans = awaiting_completion;
     for (const QueuedStep& step : queue)
-      if (std::find(plans.begin(), plans.end(), step.plan) == plans.end())
+      if (step.plan && std::find(plans.begin(), plans.end(), step.plan) == plans.end())
         plans.push_back(step.plan);
     return plans;
   }
@@ -114,8 +121,8 @@ struct WalkingPatternGenerator::Impl {
     right = feet[1];
   }
 
-  // A transfer toward the (new) front step beginning now from the current ZMP reference; from
-  // standing it takes at least initial_transfer_duration so the CoM can get going.
+  // A transfer toward the (new) front step beginning now from the current ZMP reference; the
+  // ZMP holds first, so the preview sees the shift coming.
   void restartTransfer(double duration) {
     const double t = now();
     const Eigen::Vector2d zmp = cursor.phase.zmpAt(t);
@@ -124,20 +131,30 @@ struct WalkingPatternGenerator::Impl {
     cursor.phase.hold = kUnforeseenHoldFraction * cursor.phase.duration;
   }
 
+  // Drops the steps after the one in the air (or the ghost holding the weight). When the ZMP reference would change sooner than
+  // the preview expects (the dropped step's stance differs from next_stance's, or there is no next
+  // step), a ghost of the dropped step keeps the weight going where it was going for a while.
+  void dropQueuedSteps(const FootSide* next_stance) {
+    const std::size_t keep = swinging() ? 1 : 0;
+    if (queue.size() <= keep) return;
+    QueuedStep ghost = queue[keep];
+    for (std::size_t i = keep; i < queue.size(); ++i)
+      if (queue[i].plan) --queue[i].plan->steps_left;
+    queue.resize(keep);
+    if (next_stance && *next_stance == otherSide(ghost.side)) return;
+    Eigen::Isometry3d feet[2] = {sole[0], sole[1]};
+    for (const QueuedStep& kept : queue) feet[static_cast<int>(kept.side)] = kept.target;
+    ghost.target = feet[static_cast<int>(ghost.side)];
+    ghost.swing_duration *= kGhostHoldFraction;
+    ghost.plan = nullptr;
+    ghost.ghost = true;
+    queue.push_back(ghost);
+  }
+
   void startTransferForNewSteps() {
-    const WalkingPhase& phase = cursor.phase;
-    if (queue.empty()) return;
+    if (queue.empty() || cursor.phase.kind != WalkingPhase::Kind::Standing) return;
     const QueuedStep& first = queue.front();
-    const double initial = std::max(first.transfer_duration, parameters.initial_transfer_duration);
-    if (phase.kind == WalkingPhase::Kind::Standing || phase.final_transfer) {
-      completeAwaiting();  // their last steps landed and walking goes on
-      restartTransfer(initial);
-      return;
-    }
-    if (phase.kind == WalkingPhase::Kind::Transfer) {
-      const Eigen::Vector2d stance = cursor.foot[static_cast<int>(otherSide(first.side))];
-      if ((stance - phase.zmp_to).norm() > 1e-9) restartTransfer(initial);
-    }
+    restartTransfer(std::max(first.transfer_duration, parameters.initial_transfer_duration));
   }
 
   void advanceTo(double t) {
@@ -145,13 +162,14 @@ struct WalkingPatternGenerator::Impl {
            t >= cursor.phase.end() - kTimeTolerance) {
       const WalkingPhase finished = cursor.phase;
       advancePhase(parameters, queue, cursor);
-      if (finished.kind == WalkingPhase::Kind::Transfer && !finished.final_transfer) {
+      if (finished.kind == WalkingPhase::Kind::Transfer && finished.prepares_step) {
         const QueuedStep& step = queue.front();
+        if (step.ghost) continue;
         const int side = static_cast<int>(step.side);
         swing = SwingTrajectory(sole[side], step.target, step.swing_duration, step.swing_height);
         emit(FootstepEvent::Kind::StepStarted, *step.plan, step.step_index);
       } else if (finished.kind == WalkingPhase::Kind::Transfer) {
-        completeAwaiting();
+        completeAwaiting();  // the ZMP is back between the feet
       } else if (finished.kind == WalkingPhase::Kind::Swing) {
         land();
       }
@@ -163,12 +181,13 @@ struct WalkingPatternGenerator::Impl {
     queue.pop_front();
     cursor.step = 0;
     sole[static_cast<int>(step.side)] = step.target;
+    if (step.ghost) return;
     emit(FootstepEvent::Kind::StepLanded, *step.plan, step.step_index);
     WalkingPlanRecord& plan = *step.plan;
     --plan.steps_left;
     ++plan.steps_landed;
     if (plan.steps_left > 0 || plan.aborted) return;
-    if (queue.empty())
+    if (!realStepQueued())
       awaiting_completion.push_back(step.plan);
     else
       emit(FootstepEvent::Kind::PlanCompleted, plan, plan.steps_landed);
@@ -217,7 +236,7 @@ struct WalkingPatternGenerator::Impl {
       reference.sole[side] = sole[side];
       reference.in_contact[side] = true;
     }
-    if (swinging()) {
+    if (footInAir()) {
       const int side = static_cast<int>(queue.front().side);
       reference.sole[side] = swing.pose(t - cursor.phase.start);
       reference.in_contact[side] = false;
@@ -295,14 +314,13 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
   };
 
   if (override_queue) {
-    const std::size_t keep = m.swinging() ? 1 : 0;
     std::vector<std::shared_ptr<WalkingPlanRecord>> dropped;
-    for (std::size_t i = keep; i < m.queue.size(); ++i) {
-      --m.queue[i].plan->steps_left;
-      if (std::find(dropped.begin(), dropped.end(), m.queue[i].plan) == dropped.end())
+    for (std::size_t i = m.swinging() ? 1 : 0; i < m.queue.size(); ++i)
+      if (m.queue[i].plan &&
+          std::find(dropped.begin(), dropped.end(), m.queue[i].plan) == dropped.end())
         dropped.push_back(m.queue[i].plan);
-    }
-    m.queue.resize(keep);
+    const FootSide next_stance = otherSide(steps.front().side);
+    m.dropQueuedSteps(&next_stance);
     const std::string new_id = steps.front().command_id;
     for (const auto& plan : dropped) {
       const bool continued = std::any_of(steps.begin(), steps.end(), [&](const PlannedFootstep& s) {
@@ -323,12 +341,8 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
 void WalkingPatternGenerator::stop(const std::string& reason) {
   Impl& m = *impl_;
   for (const auto& plan : m.unfinishedPlans()) m.abort(plan, reason);
-  const std::size_t keep = m.swinging() ? 1 : 0;
-  for (std::size_t i = keep; i < m.queue.size(); ++i) --m.queue[i].plan->steps_left;
-  m.queue.resize(keep);
   m.awaiting_completion.clear();
-  if (m.cursor.phase.kind == WalkingPhase::Kind::Transfer && !m.cursor.phase.final_transfer)
-    m.restartTransfer(m.parameters.final_transfer_duration);
+  m.dropQueuedSteps(nullptr);
 }
 
 const WalkingReference& WalkingPatternGenerator::update() {
@@ -361,7 +375,7 @@ const WalkingParameters& WalkingPatternGenerator::parameters() const { return im
 
 Eigen::Matrix<double, 6, 1> WalkingPatternGenerator::soleVelocity(FootSide side) const {
   const Impl& m = *impl_;
-  if (!m.swinging() || m.queue.front().side != side) return Eigen::Matrix<double, 6, 1>::Zero();
+  if (!m.footInAir() || m.queue.front().side != side) return Eigen::Matrix<double, 6, 1>::Zero();
   return m.swing.velocity(m.now() - m.cursor.phase.start);
 }
 
@@ -372,7 +386,10 @@ Eigen::Vector2d WalkingPatternGenerator::plannedZmp() const {
 double WalkingPatternGenerator::time() const { return impl_->now(); }
 
 int WalkingPatternGenerator::queuedStepCount() const {
-  return static_cast<int>(impl_->queue.size()) - (impl_->swinging() ? 1 : 0);
+  const auto& queue = impl_->queue;
+  const int waiting = static_cast<int>(std::count_if(queue.begin(), queue.end(),
+                                                     [](const QueuedStep& s) { return !s.ghost; }));
+  return waiting - (impl_->footInAir() ? 1 : 0);
 }
 
 }  // namespace humanoid_wbc

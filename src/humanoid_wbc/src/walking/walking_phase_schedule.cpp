@@ -1,5 +1,7 @@
 #include "humanoid_wbc/walking_phase_schedule.h"
 
+#include <algorithm>
+
 #include "humanoid_wbc/swing_trajectory.h"
 #include "humanoid_wbc/walking_footstep_feasibility.h"
 
@@ -39,13 +41,12 @@ WalkingPhase transferPhase(const WalkingCursor& cursor, const std::deque<QueuedS
     const FootSide stance = otherSide(queue[cursor.step].side);
     phase.zmp_to = cursor.foot[static_cast<int>(stance)];
     phase.share_to = shareOfStance(stance);
-    phase.duration = duration;
+    phase.prepares_step = true;
   } else {
     phase.zmp_to = 0.5 * (cursor.foot[0] + cursor.foot[1]);
     phase.share_to = 0.5;
-    phase.final_transfer = true;
-    phase.duration = duration > 0.0 ? duration : parameters.final_transfer_duration;
   }
+  phase.duration = duration > 0.0 ? duration : parameters.final_transfer_duration;
   return phase;
 }
 
@@ -56,7 +57,14 @@ void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedSt
     case WalkingPhase::Kind::Standing:
       return;
     case WalkingPhase::Kind::Transfer: {
-      if (finished.final_transfer || cursor.step >= queue.size()) {
+      if (cursor.step < queue.size() && !finished.prepares_step) {
+        const double duration = std::max(queue[cursor.step].transfer_duration,
+                                          parameters.initial_transfer_duration);
+        cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to,
+                                     finished.share_to, duration);
+        return;
+      }
+      if (cursor.step >= queue.size()) {
         WalkingPhase standing;
         standing.start = finished.end();
         standing.zmp_from = standing.zmp_to = finished.zmp_to;

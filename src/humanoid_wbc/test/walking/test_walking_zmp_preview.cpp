@@ -120,6 +120,68 @@ TEST_F(ZmpPreviewPlans, DefaultParametersWalkToo) {
   walk(straightPlan(1.0, 0.3, parameters.nominal_step_width));
 }
 
+// Re-planning at any moment (an override to other steps, a stop) never kicks the ZMP out.
+TEST_F(ZmpPreviewPlans, OverridesAndStopsAtAnyMomentKeepTheZmpInside) {
+  const double w = parameters.nominal_step_width;
+  int replanned = 0;
+  for (double at = 0.1; at < 4.0; at += 0.23) {
+    for (int variant = 0; variant < 3; ++variant) {
+      WalkingPatternGenerator generator(parameters, kDt);
+      resetStanding(generator);
+      ASSERT_EQ(generator.addFootsteps(straightPlan(2.0, 0.35, w), false), "");
+      std::vector<WalkingReference> run;
+      for (double t = 0.0; t < at; t += kDt) run.push_back(generator.update());
+      if (variant == 2) {
+        generator.stop("test");
+      } else {
+        const WalkingReference now = generator.reference();
+        const double x = std::max(now.sole[0].translation().x(), now.sole[1].translation().x());
+        const FootSide first = variant == 0 ? FootSide::Left : FootSide::Right;
+        std::vector<PlannedFootstep> plan;
+        plan.push_back(step(first, solePose(x + 0.2, first == FootSide::Left ? w / 2 : -w / 2), "new"));
+        const FootSide second = first == FootSide::Left ? FootSide::Right : FootSide::Left;
+        plan.push_back(step(second, solePose(x + 0.2, second == FootSide::Left ? w / 2 : -w / 2), "new"));
+        const std::string why = generator.addFootsteps(plan, true);
+        if (!why.empty()) continue;  // e.g. the foot in the air lands where this one would cross
+      }
+      ++replanned;
+      const auto rest = runToRest(generator);
+      run.insert(run.end(), rest.begin(), rest.end());
+      const ZmpStatistics stats = checkZmp(run, parameters, 0.005);
+      EXPECT_EQ(stats.outside_samples, 0)
+          << "re-planned at " << at << " s, variant " << variant << ", worst margin "
+          << stats.worst_inside_margin;
+      expectRestBetweenFeet(run.back(), parameters);
+    }
+  }
+  EXPECT_GT(replanned, 40);
+}
+
+class ZmpPreviewControlPeriods : public ::testing::TestWithParam<double> {};
+
+TEST_P(ZmpPreviewControlPeriods, WalksAtOtherControlRates) {
+  const double dt = GetParam();
+  const WalkingParameters parameters = robotWalkingParameters();
+  WalkingPatternGenerator generator(parameters, dt);
+  resetStanding(generator);
+  ASSERT_EQ(generator.addFootsteps(straightPlan(1.0, 0.3, parameters.nominal_step_width), false), "");
+  double max_jump = 0.0, max_zmp_error = 0.0;
+  Eigen::Vector3d last = generator.reference().com_position;
+  for (double t = 0.0; t < 12.0; t += dt) {
+    const WalkingReference& r = generator.update();
+    max_jump = std::max(max_jump, (r.com_position - last).norm());
+    last = r.com_position;
+    max_zmp_error = std::max(max_zmp_error, (r.zmp - generator.plannedZmp()).norm());
+  }
+  EXPECT_FALSE(generator.isWalking());
+  EXPECT_NEAR(generator.time(), std::round(12.0 / dt) * dt, 1.5 * dt);
+  EXPECT_LT(max_jump, 0.6 * dt);  // below 0.6 m/s
+  EXPECT_LT(max_zmp_error, 0.06);
+  EXPECT_NEAR(generator.reference().com_position.x(), 1.0, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Periods, ZmpPreviewControlPeriods, ::testing::Values(0.001, 0.004, 0.005, 0.02));
+
 TEST(ZmpPreviewController, IntegralActionRemovesSteadyStateError) {
   ZmpPreviewController controller(0.01, 0.95, 9.81, 1.6);
   controller.reset(Eigen::Vector2d::Zero());
