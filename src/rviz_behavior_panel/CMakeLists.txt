@@ -5,15 +5,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs roscpp rviz pluginlib std_msgs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msgs interactive_markers roscpp rviz pluginlib
+  std_msgs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
 find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
 find_package(nlohmann_json 3 REQUIRED)
 set(CMAKE_AUTOMOC ON)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rviz_behavior_panel_widgets
-  CATKIN_DEPENDS behavior_core behavior_msgs roscpp rviz std_msgs
+  LIBRARIES rviz_behavior_panel_scene rviz_behavior_panel_widgets
+  CATKIN_DEPENDS behavior_core behavior_msgs geometry_msgs interactive_markers roscpp rviz std_msgs tf2 visualization_msgs
 )
 
 include_directories(include)
@@ -35,6 +36,19 @@ add_library(rviz_behavior_panel_models
 )
 target_link_libraries(rviz_behavior_panel_models Qt5::Widgets nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
 
+# The 3D authoring scene from the nodes' fields: markers and gizmo math. No Qt, no rviz, no ROS node.
+add_library(rviz_behavior_panel_scene
+  include/rviz_behavior_panel/authoring_geometry.h
+  include/rviz_behavior_panel/scene_markers.h
+  include/rviz_behavior_panel/gizmo_pose.h
+  src/authoring_geometry.cpp
+  src/scene_markers.cpp
+  src/gizmo_pose.cpp
+)
+set_target_properties(rviz_behavior_panel_scene PROPERTIES AUTOMOC OFF)
+target_link_libraries(rviz_behavior_panel_scene nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
+add_dependencies(rviz_behavior_panel_scene ${catkin_EXPORTED_TARGETS})
+
 # The panel widget over an OperatorReplica: ROS, but no rviz, so the benchmark can run it alone.
 add_library(rviz_behavior_panel_widgets
   include/rviz_behavior_panel/execution_toolbar.h
@@ -47,8 +61,12 @@ add_library(rviz_behavior_panel_widgets
   src/panel_test_hook.cpp
   include/rviz_behavior_panel/refusal_listener.h
   src/refusal_listener.cpp
+  include/rviz_behavior_panel/scene_publisher.h
+  include/rviz_behavior_panel/pose_gizmo.h
+  src/scene_publisher.cpp
+  src/pose_gizmo.cpp
 )
-target_link_libraries(rviz_behavior_panel_widgets rviz_behavior_panel_models ${catkin_LIBRARIES})
+target_link_libraries(rviz_behavior_panel_widgets rviz_behavior_panel_models rviz_behavior_panel_scene ${catkin_LIBRARIES})
 add_dependencies(rviz_behavior_panel_widgets ${catkin_EXPORTED_TARGETS})
 
 # The rviz plugin: the panel and its export, nothing else.
@@ -63,7 +81,7 @@ target_link_libraries(rviz_behavior_panel rviz_behavior_panel_widgets ${catkin_L
 add_executable(panel_benchmark bench/panel_benchmark.cpp)
 target_link_libraries(panel_benchmark rviz_behavior_panel_widgets)
 
-install(TARGETS rviz_behavior_panel rviz_behavior_panel_models rviz_behavior_panel_widgets panel_benchmark
+install(TARGETS rviz_behavior_panel rviz_behavior_panel_models rviz_behavior_panel_scene rviz_behavior_panel_widgets panel_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -80,6 +98,17 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_panel_shortcuts test/test_panel_shortcuts.cpp)
   target_link_libraries(test_panel_shortcuts rviz_behavior_panel_widgets Qt5::Test)
 
+  # Node types that use the scene's field names (pose goals, footsteps, screw axes), for the tests
+  # only: test/fixture/panel_test_nodes is a package the tests put on ROS_PACKAGE_PATH.
+  add_library(panel_scene_test_nodes test/scene_test_node_types.cpp)
+  set_target_properties(panel_scene_test_nodes PROPERTIES AUTOMOC OFF)
+  target_link_libraries(panel_scene_test_nodes ${catkin_LIBRARIES})
+
+  # Markers and gizmo writes from field declarations, no master.
+  catkin_add_gtest(test_scene_markers test/test_scene_markers.cpp)
+  set_target_properties(test_scene_markers PROPERTIES AUTOMOC OFF)
+  target_link_libraries(test_scene_markers rviz_behavior_panel_scene panel_scene_test_nodes)
+
   # Real roscore, real executor, real rviz under Xvfb driven through the panels' test hooks.
   find_package(rostest REQUIRED)
   set(PANEL_ARTIFACTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/screenshots)
@@ -87,4 +116,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/panel_in_rviz.test ARGS artifacts:=${PANEL_ARTIFACTS} DEPENDENCIES test_panel_in_rviz)
   target_link_libraries(test_panel_in_rviz rviz_behavior_panel_models behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
   add_dependencies(test_panel_in_rviz rviz_behavior_panel panel_benchmark)
+
+  # The 3D scene in a real rviz: markers from the test node types' fields, gizmo feedback, mirroring.
+  catkin_add_executable_with_gtest(test_scene_in_rviz test/test_scene_in_rviz.cpp)
+  add_rostest(test/scene_in_rviz.test ARGS artifacts:=${PANEL_ARTIFACTS} DEPENDENCIES test_scene_in_rviz)
+  set_target_properties(test_scene_in_rviz PROPERTIES AUTOMOC OFF)
+  target_compile_definitions(test_scene_in_rviz PRIVATE FIXTURE_PACKAGES="${CMAKE_CURRENT_SOURCE_DIR}/test/fixture")
+  target_link_libraries(test_scene_in_rviz behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
+  add_dependencies(test_scene_in_rviz rviz_behavior_panel panel_scene_test_nodes)
 endif()

@@ -12,11 +12,16 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>behavior_core</depend>
   <depend>behavior_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>interactive_markers</depend>
   <depend>roscpp</depend>
   <depend>rviz</depend>
   <depend>pluginlib</depend>
   <depend>std_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_geometry_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>behavior_nodes_plugins</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

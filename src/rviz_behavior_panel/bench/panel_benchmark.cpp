@@ -1,8 +1,9 @@
 // ./bench.sh panel: the UI-thread cost of one sync update of the panel for a big tree. Runs the
 // real panel widget (offscreen) against a running executor, with automatic execution on so leaf
 // statuses change every snapshot, and times each update: model refresh, unsaved marks, inspector,
-// summary (panel_update_ms); the tree view's repaint (panel_paint_ms); and the whole spin that
-// delivered the snapshot: the replica's merge, the update and the repaint (panel_ui_thread_ms).
+// summary, 3D scene markers and gizmo (panel_update_ms; the scene alone: panel_scene_ms); the tree
+// view's repaint (panel_paint_ms); and the whole spin that delivered the snapshot: the replica's
+// merge, the update and the repaint (panel_ui_thread_ms).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <behavior_core/ros/operator_replica.h>
 
 #include "rviz_behavior_panel/behavior_panel_widget.h"
+#include "rviz_behavior_panel/scene_publisher.h"
 #include "rviz_behavior_panel/tree_item_model.h"
 
 using rviz_behavior_panel::BehaviorPanelWidget;
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
 
   // rviz spins the global queue from a Qt timer on the UI thread; so does this.
   // A spin that delivered a snapshot also holds the replica's merge: that is the whole UI-thread cost.
-  std::vector<double> update_ms, paint_ms, spin_ms;
+  std::vector<double> update_ms, scene_ms, paint_ms, spin_ms;
   bool started = false;
   bool snapshot_in_spin = false;
   QTimer spinner;
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
     }
     snapshot_in_spin = true;
     update_ms.push_back(panel.lastUpdateSeconds() * 1e3);
+    scene_ms.push_back(panel.lastSceneSeconds() * 1e3);
     auto paint_start = std::chrono::steady_clock::now();  // inside the spin: counted there too
     panel.view()->viewport()->repaint();
     paint_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - paint_start).count());
@@ -88,8 +91,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const int nodes = panel.model().rowCountTotal();
+  const std::size_t markers = panel.scene() ? panel.scene()->markers().shown().size() : 0;
   std::printf("BENCH panel_update_ms nodes=%d updates=%zu p95=%.3f max=%.3f value=%.3f\n", nodes, update_ms.size(),
               percentile(update_ms, 0.95), percentile(update_ms, 1.0), mean(update_ms));
+  std::printf("BENCH panel_scene_ms nodes=%d markers=%zu what=markers+gizmo(part of panel_update_ms) p95=%.3f value=%.3f\n", nodes,
+              markers, percentile(scene_ms, 0.95), mean(scene_ms));
   std::printf("BENCH panel_paint_ms nodes=%d p95=%.3f value=%.3f\n", nodes, percentile(paint_ms, 0.95), mean(paint_ms));
   std::printf("BENCH panel_ui_thread_ms nodes=%d what=merge+refresh+paint p95=%.3f value=%.3f\n", nodes,
               percentile(spin_ms, 0.95), mean(spin_ms));

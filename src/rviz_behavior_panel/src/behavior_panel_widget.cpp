@@ -19,6 +19,7 @@
 #include "rviz_behavior_panel/execution_toolbar.h"
 #include "rviz_behavior_panel/node_inspector.h"
 #include "rviz_behavior_panel/refusal_listener.h"
+#include "rviz_behavior_panel/scene_publisher.h"
 #include "rviz_behavior_panel/structure_toolbar.h"
 #include "rviz_behavior_panel/subtree_json.h"
 #include "rviz_behavior_panel/tree_item_model.h"
@@ -40,6 +41,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
     : QWidget(parent),
       registry_(std::make_unique<behavior_core::PluginNodeTypeRegistry>()),
       unsaved_(std::make_unique<UnsavedChanges>()),
+      scene_options_(std::make_unique<SceneOptions>()),
       model_(new TreeItemModel(this)),
       view_(new QTreeView(this)),
       inspector_(new NodeInspector(this)),
@@ -104,13 +106,16 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   connect(structure_, &StructureToolbar::moveRequested, this, &BehaviorPanelWidget::moveSelected);
   connect(structure_, &StructureToolbar::copyRequested, this, &BehaviorPanelWidget::copySelected);
   connect(structure_, &StructureToolbar::pasteRequested, this, &BehaviorPanelWidget::paste);
+  connect(structure_, &StructureToolbar::mirrorRequested, this, &BehaviorPanelWidget::mirrorSelected);
   connect(inspector_, &NodeInspector::fieldEdited, this, &BehaviorPanelWidget::writeField);
   connect(model_, &TreeItemModel::moveRequested, this, &BehaviorPanelWidget::moveNode);
 
   connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {
     if (refreshing_) return;  // a model reset clears the selection; the id is restored afterwards
     selected_ = model_->nodeIdAt(current);
-    if (replica_) inspector_->showNode(replica_->replica().tree().find(selected_), replica_->replica().tree());
+    if (!replica_) return;
+    inspector_->showNode(replica_->replica().tree().find(selected_), replica_->replica().tree());
+    if (scene_) scene_->update(replica_->replica().tree(), selected_);
   });
   view_->setContextMenuPolicy(Qt::CustomContextMenu);
   connect(view_, &QTreeView::customContextMenuRequested, this, &BehaviorPanelWidget::showContextMenu);
@@ -126,13 +131,20 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
 
 BehaviorPanelWidget::~BehaviorPanelWidget() = default;
 
+void BehaviorPanelWidget::setSceneOptions(const SceneOptions& options) { *scene_options_ = options; }
+
 void BehaviorPanelWidget::connectTo(const std::string& executor) {
+  scene_.reset();
   refusals_.reset();
   replica_.reset();
   executor_ = executor;
   joined_ = false;
   ros::NodeHandle handle;
   replica_ = std::make_unique<behavior_core::OperatorReplica>(handle, executor, *registry_);
+  // The gizmo's writes are the inspector's writes: same path, same report.
+  scene_ = std::make_unique<ScenePublisher>(handle, *scene_options_, [this](NodeId id, const std::string& field, const std::string& value) {
+    writeField(id, QString::fromStdString(field), QString::fromStdString(value));
+  });
   replica_->setSnapshotCallback([this] { onSnapshot(); });
   refusals_ = std::make_unique<RefusalListener>(handle, executor, replica_->id(), [this](const behavior_msgs::EditRefusal& refusal) {
     std::string what = refusal.node_id == 0 ? "root field '" + refusal.field + "'" : "'" + refusal.field + "'";
@@ -192,6 +204,9 @@ void BehaviorPanelWidget::onSnapshot() {
   execution_->showControls(tree.controls());
   execution_->setUnsaved(unsaved_->any());
   inspector_->showNode(tree.find(selected_), tree);
+  const double scene_start = steadySeconds();
+  scene_->update(tree, selected_);
+  last_scene_s_ = steadySeconds() - scene_start;
 
   const auto& controls = tree.controls();
   int executing = 0, failed = 0;
@@ -434,6 +449,16 @@ void BehaviorPanelWidget::paste() {
   afterStructureEdit(ok, message, added);
 }
 
+void BehaviorPanelWidget::mirrorSelected() {
+  if (!reachable()) return;
+  const NodeState* node = replica_->replica().tree().find(selected_);
+  if (node == nullptr) return report("select a node to mirror", true);
+  const std::string name = node->definition().name;
+  std::string message;
+  bool ok = replica_->mirror(selected_, message);
+  afterStructureEdit(ok, message.empty() && ok ? "mirrored '" + name + "'" : message, ok ? selected_ : 0);
+}
+
 // The row's actions where the operator points; the same slots as the toolbars.
 void BehaviorPanelWidget::showContextMenu(const QPoint& position) {
   if (!replica_) return;
@@ -449,6 +474,7 @@ void BehaviorPanelWidget::showContextMenu(const QPoint& position) {
   }
   if (node) {
     menu.addAction("Copy", this, &BehaviorPanelWidget::copySelected);
+    menu.addAction("Mirror", this, &BehaviorPanelWidget::mirrorSelected);
     menu.addAction("Delete", this, &BehaviorPanelWidget::deleteSelected);
   }
   if (!clipboard_json_.empty() || !clipboard_file_.empty()) menu.addAction("Paste", this, &BehaviorPanelWidget::paste);

@@ -35,7 +35,8 @@ StructureToolbar::StructureToolbar(QWidget* parent) : QWidget(parent) {
   auto* outdent = button(this, "outdent", "Outdent", "Move the selected node out of its parent");
   auto* copy = button(this, "copy", "Copy", "Copy the selected subtree");
   auto* paste = button(this, "paste", "Paste", "Paste the copied subtree after the selection");
-  for (QWidget* widget : std::initializer_list<QWidget*>{add, insert, remove, up, down, indent, outdent, copy, paste})
+  auto* mirror = button(this, "mirror", "Mirror", "Mirror the selected subtree left <-> right (sides, names, poses)");
+  for (QWidget* widget : std::initializer_list<QWidget*>{add, insert, remove, up, down, indent, outdent, copy, paste, mirror})
     layout->addWidget(widget);
   layout->addStretch();
 
@@ -43,6 +44,7 @@ StructureToolbar::StructureToolbar(QWidget* parent) : QWidget(parent) {
   connect(remove, &QToolButton::clicked, this, &StructureToolbar::deleteRequested);
   connect(copy, &QToolButton::clicked, this, &StructureToolbar::copyRequested);
   connect(paste, &QToolButton::clicked, this, &StructureToolbar::pasteRequested);
+  connect(mirror, &QToolButton::clicked, this, &StructureToolbar::mirrorRequested);
   connect(up, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Up)); });
   connect(down, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Down)); });
   connect(indent, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Indent)); });

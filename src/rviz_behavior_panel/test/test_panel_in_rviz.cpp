@@ -19,12 +19,15 @@
 #include <behavior_core/ros/operator_replica.h>
 
 #include <behavior_core/testing/child_process.h>
+#include "panel_driver.h"
 #include "rviz_behavior_panel/subtree_json.h"
 
 using namespace behavior_core;
 using nlohmann::json;
 using behavior_core::testing::ChildProcess;
 namespace fs = std::filesystem;
+using panel_testing::PanelDriver;
+using panel_testing::spinUntil;
 
 namespace {
 
@@ -42,64 +45,16 @@ const char* kExtra = R"({"type": "Sequence", "name": "Extra", "children": [{"typ
 
 std::string rvizConfig() {
   std::string panels;
+  // Two panels in one rviz: each its own marker and gizmo topics.
   for (const char* name : {"Behavior A", "Behavior B"})
-    panels += std::string("  - Class: rviz_behavior_panel/BehaviorTree\n    Name: ") + name + "\n    Executor: " + kExecutor + "\n";
+    panels += std::string("  - Class: rviz_behavior_panel/BehaviorTree\n    Name: ") + name + "\n    Executor: " + kExecutor +
+              "\n    Marker Topic: /panel_test/" + (name[9] == 'A' ? "a" : "b") + "/markers\n    Gizmo Topic: /panel_test/" +
+              (name[9] == 'A' ? "a" : "b") + "/gizmo\n";
   return "Panels:\n" + panels +
          "Visualization Manager:\n  Class: \"\"\n  Displays:\n    - Class: rviz/Grid\n      Name: Grid\n      Enabled: true\n"
          "  Global Options:\n    Fixed Frame: world\n"
          "Window Geometry:\n  Height: 1000\n  Width: 1600\n";
 }
-
-bool spinUntil(const std::function<bool()>& done, double timeout_s) {
-  ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    if (done()) return true;
-    ros::WallDuration(0.005).sleep();
-  }
-  return done();
-}
-
-// One panel's test hook: send a command, get the panel's state after it.
-class PanelDriver {
- public:
-  explicit PanelDriver(const std::string& topic_name) {
-    ros::NodeHandle handle("/behavior_panel_test/" + topic_name);
-    commands_ = handle.advertise<std_msgs::String>("command", 10);
-    states_ = handle.subscribe<std_msgs::String>("state", 10, [this](const std_msgs::String::ConstPtr& message) {
-      json parsed = json::parse(message->data, nullptr, false);
-      if (parsed.is_object()) last_ = parsed;
-    });
-  }
-  bool connected() const { return commands_.getNumSubscribers() > 0 && states_.getNumPublishers() > 0; }
-
-  // The state after the command, or null on timeout.
-  json send(json command, double timeout_s = 5.0) {
-    command["seq"] = ++sequence_;
-    std_msgs::String message;
-    message.data = command.dump();
-    commands_.publish(message);
-    int expected = sequence_;
-    if (!spinUntil([&] { return last_.is_object() && last_.value("seq", 0) == expected; }, timeout_s)) return nullptr;
-    return last_;
-  }
-  json state() { return send({{"op", "state"}}); }
-  // Polls the panel until its state satisfies done.
-  json waitFor(const std::function<bool(const json&)>& done, double timeout_s) {
-    json state;
-    spinUntil([&] {
-      state = this->state();
-      return state.is_object() && done(state);
-    }, timeout_s);
-    return state;
-  }
-
- private:
-  ros::Publisher commands_;
-  ros::Subscriber states_;
-  json last_;
-  int sequence_ = 0;
-};
 
 double numberField(const NodeState* node, const std::string& field) {
   json fields = json::parse(fieldsToJson(node->definition()));

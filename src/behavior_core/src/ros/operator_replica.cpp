@@ -5,6 +5,7 @@
 #include <behavior_msgs/AddNode.h>
 #include <behavior_msgs/ListBehaviors.h>
 #include <behavior_msgs/LoadBehavior.h>
+#include <behavior_msgs/MirrorNode.h>
 #include <behavior_msgs/MoveNode.h>
 #include <behavior_msgs/OperatorEdits.h>
 #include <behavior_msgs/RemoveNode.h>
@@ -126,6 +127,14 @@ bool OperatorReplica::move(NodeId node, NodeId new_parent, int index, std::strin
   service.request.new_parent_id = new_parent;
   service.request.index = index;
   if (!call("move_node", service, message)) return false;
+  message = service.response.message;
+  return service.response.success;
+}
+
+bool OperatorReplica::mirror(NodeId node, std::string& message) {
+  behavior_msgs::MirrorNode service;
+  service.request.node_id = node;
+  if (!call("mirror_node", service, message)) return false;
   message = service.response.message;
   return service.response.success;
 }

@@ -1,6 +1,8 @@
 #pragma once
-// The rviz panel: hosts a BehaviorPanelWidget and stores which executor it follows in the rviz
-// config ("Executor", default /behavior_executor).
+// The rviz panel: hosts a BehaviorPanelWidget and stores in the rviz config which executor it
+// follows ("Executor", default /behavior_executor) and where its 3D scene goes ("Marker Topic",
+// default /behavior_markers; "Gizmo Topic", default /behavior_gizmo; empty turns one off). A second
+// operator's rviz on the same master gives its panel other topics.
 
 #include <memory>
 
@@ -22,10 +24,14 @@ class BehaviorPanel : public rviz::Panel {
   void save(rviz::Config config) const override;
 
  private:
+  void connectWidget();
+
   BehaviorPanelWidget* widget_;
   std::unique_ptr<PanelTestHook> test_hook_;
   QString executor_ = "/behavior_executor";
-  bool initialized_ = false;
+  QString marker_topic_ = "/behavior_markers";
+  QString gizmo_topic_ = "/behavior_gizmo";
+  bool connected_ = false;
 };
 
 }  // namespace rviz_behavior_panel

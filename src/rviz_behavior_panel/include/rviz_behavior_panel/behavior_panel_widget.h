@@ -30,6 +30,8 @@ class StructureToolbar;
 class TreeItemModel;
 class UnsavedChanges;
 class RefusalListener;
+class ScenePublisher;
+struct SceneOptions;
 
 class BehaviorPanelWidget : public QWidget {
   Q_OBJECT
@@ -39,6 +41,9 @@ class BehaviorPanelWidget : public QWidget {
 
   // Follows the executor node with that name (e.g. "/behavior_executor"), replacing any replica.
   void connectTo(const std::string& executor);
+  // Where the 3D scene goes (marker and gizmo topics, tf); used by the next connectTo.
+  void setSceneOptions(const SceneOptions& options);
+  ScenePublisher* scene() const { return scene_.get(); }
   const std::string& executor() const { return executor_; }
 
   behavior_core::OperatorReplica* replica() const { return replica_.get(); }
@@ -50,6 +55,8 @@ class BehaviorPanelWidget : public QWidget {
   bool lastMessageWasRefusal() const { return last_refused_; }
   // Seconds the last sync update took on this thread (model, marks, inspector), for the benchmark.
   double lastUpdateSeconds() const { return last_update_s_; }
+  // The part of it the 3D scene took (markers and gizmo).
+  double lastSceneSeconds() const { return last_scene_s_; }
   bool selectNode(behavior_core::NodeId id);
   behavior_core::NodeId selectedNode() const { return selected_; }
 
@@ -70,6 +77,7 @@ class BehaviorPanelWidget : public QWidget {
   void moveNode(uint node_id, uint new_parent_id, int index);
   void copySelected();
   void paste();
+  void mirrorSelected();
   void writeField(uint node_id, const QString& field, const QString& value_json);
 
  signals:
@@ -95,6 +103,8 @@ class BehaviorPanelWidget : public QWidget {
   std::unique_ptr<behavior_core::OperatorReplica> replica_;
   std::unique_ptr<RefusalListener> refusals_;
   std::unique_ptr<UnsavedChanges> unsaved_;
+  std::unique_ptr<SceneOptions> scene_options_;
+  std::unique_ptr<ScenePublisher> scene_;
   std::string executor_;
   TreeItemModel* model_;
   QTreeView* view_;
@@ -113,6 +123,7 @@ class BehaviorPanelWidget : public QWidget {
   bool last_refused_ = false;
   bool joined_ = false;
   double last_update_s_ = 0.0;
+  double last_scene_s_ = 0.0;
   double last_snapshot_s_ = -1e9;
 };
 

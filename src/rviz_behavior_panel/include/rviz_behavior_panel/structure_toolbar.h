@@ -1,7 +1,7 @@
 #pragma once
 // Structure editing: add a node of any registered type (the menu lists the plugin registry, so a
 // third-party type shows up without panel changes), insert a behavior file, delete, reorder, move
-// into the previous sibling or out of the parent, copy and paste. Emits intents only.
+// into the previous sibling or out of the parent, copy and paste, mirror left/right. Emits intents only.
 
 #include <string>
 #include <vector>
@@ -30,6 +30,7 @@ class StructureToolbar : public QWidget {
   void moveRequested(int direction);  // a MoveDirection
   void copyRequested();
   void pasteRequested();
+  void mirrorRequested();
 
  private:
   QMenu* add_menu_;

@@ -46,6 +46,8 @@ class OperatorReplica {
            NodeId* new_id = nullptr);
   bool remove(NodeId node, std::string& message);
   bool move(NodeId node, NodeId new_parent, int index, std::string& message);
+  // Mirrors the node's subtree left <-> right on the robot (behavior_msgs/MirrorNode).
+  bool mirror(NodeId node, std::string& message);
   bool load(const std::string& file, std::string& message);
   bool save(NodeId node, std::string& message);
   bool listBehaviors(std::vector<std::string>& files, std::string& message);

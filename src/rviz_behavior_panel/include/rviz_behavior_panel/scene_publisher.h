@@ -1,0 +1,39 @@
+#pragma once
+// The panel's 3D authoring scene over ROS: turns the replica's tree into the markers rviz's
+// MarkerArray display shows (only what changed is sent; a display that subscribes later gets
+// everything at once) and keeps the pose gizmo on the selected node. Called on the UI thread.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <ros/ros.h>
+
+#include "rviz_behavior_panel/pose_gizmo.h"
+#include "rviz_behavior_panel/scene_markers.h"
+
+namespace rviz_behavior_panel {
+
+struct SceneOptions {
+  std::string marker_topic = "/behavior_markers";  // empty: no markers
+  std::string gizmo_topic = "/behavior_gizmo";     // empty: no gizmo
+  FrameLookup frame_lookup;                        // relates frames for execute-after arrows
+  std::function<std::string()> fixed_frame;        // the view's frame; "world" when unset
+};
+
+class ScenePublisher {
+ public:
+  ScenePublisher(ros::NodeHandle& handle, const SceneOptions& options, PoseGizmo::FieldWriter writer);
+  ~ScenePublisher();
+
+  void update(const behavior_core::BehaviorTree& tree, behavior_core::NodeId selected);
+  const SceneMarkers& markers() const { return markers_; }
+
+ private:
+  SceneOptions options_;
+  SceneMarkers markers_;
+  ros::Publisher publisher_;
+  std::unique_ptr<PoseGizmo> gizmo_;
+};
+
+}  // namespace rviz_behavior_panel

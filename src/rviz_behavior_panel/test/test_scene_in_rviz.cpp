@@ -1,0 +1,327 @@
+// The 3D authoring scene in a real rviz under Xvfb, against a real executor whose tree holds a
+// walk, a hand pose goal and a screw motion (test-only node types with the scene's field names):
+// the panel's MarkerArray shows them in their frames, the selected node gets the gizmo, gizmo
+// feedback changes the robot's fields, and mirroring a subtree goes through ~mirror_node.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <ros/ros.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <visualization_msgs/InteractiveMarkerFeedback.h>
+#include <visualization_msgs/InteractiveMarkerInit.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <behavior_core/definition_fields.h>
+#include <behavior_core/plugin_node_type_registry.h>
+#include <behavior_core/ros/operator_replica.h>
+#include <behavior_core/testing/child_process.h>
+
+#include "panel_driver.h"
+
+using namespace behavior_core;
+using behavior_core::testing::ChildProcess;
+using nlohmann::json;
+using panel_testing::PanelDriver;
+using panel_testing::spinUntil;
+using visualization_msgs::Marker;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kExecutor = "/scene_test_executor";
+const char* kMarkers = "/scene_test/markers";
+const char* kGizmo = "/scene_test/gizmo";
+
+const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
+  {"type": "panel_test_nodes/Walk", "name": "Approach", "parentFrame": "door", "footsteps": [
+    {"side": "left", "x": -1.2, "y": 0.1, "z": 0, "yawDeg": 0}, {"side": "right", "x": -0.9, "y": -0.1, "z": 0, "yawDeg": 0},
+    {"side": "left", "x": -0.6, "y": 0.1, "z": 0, "yawDeg": 10}, {"side": "right", "x": -0.6, "y": -0.15, "z": 0, "yawDeg": 10}]},
+  {"type": "Sequence", "name": "Grasp right", "children": [
+    {"type": "panel_test_nodes/HandPose", "name": "Reach right handle", "side": "right", "parentFrame": "door",
+     "x": -0.25, "y": -0.35, "z": 1.0, "rollDeg": 0, "pitchDeg": 0, "yawDeg": 0},
+    {"type": "panel_test_nodes/Screw", "name": "Turn right handle", "side": "right", "objectFrame": "handle",
+     "executeAfter": "Reach right handle", "screwAxisPose": [0, 0, 0, 0, 0, 0], "translation": 0.05, "rotationDeg": -60}]},
+  {"type": "Wait", "name": "Settle", "duration": 0.2}]})";
+
+std::string rvizConfig() {
+  return std::string("Panels:\n  - Class: rviz_behavior_panel/BehaviorTree\n    Name: Scene panel\n    Executor: ") + kExecutor +
+         "\n    Marker Topic: " + kMarkers + "\n    Gizmo Topic: " + kGizmo +
+         "\nVisualization Manager:\n  Class: \"\"\n  Displays:\n"
+         "    - Class: rviz/Grid\n      Name: Grid\n      Enabled: true\n"
+         "    - Class: rviz/MarkerArray\n      Name: Behavior markers\n      Enabled: true\n      Marker Topic: " + kMarkers + "\n"
+         "    - Class: rviz/InteractiveMarkers\n      Name: Gizmo\n      Enabled: true\n      Update Topic: " + kGizmo + "/update\n"
+         "      Show Descriptions: true\n"
+         // The gizmo's controls show only while the Interact tool is active.
+         "  Tools:\n    - Class: rviz/Interact\n      Hide Inactive Objects: true\n    - Class: rviz/MoveCamera\n"
+         "  Global Options:\n    Fixed Frame: world\n    Background Color: 48; 48; 48\n"
+         "  Views:\n    Current:\n      Class: rviz/Orbit\n      Distance: 3.2\n"
+         "      Focal Point: {X: 1.0, Y: -0.1, Z: 0.5}\n      Pitch: 0.5\n      Yaw: 3.8\n"
+         "Window Geometry:\n  Height: 1000\n  Width: 1600\n";
+}
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, double x, double y, double z) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = x;
+  t.transform.translation.y = y;
+  t.transform.translation.z = z;
+  t.transform.rotation.w = 1.0;
+  return t;
+}
+
+class SceneInRviz : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ros::NodeHandle private_handle("~");
+    artifacts_ = private_handle.param<std::string>("artifacts", "/tmp/rviz_behavior_panel_screenshots");
+    fs::create_directories(artifacts_);
+    behaviors_ = fs::temp_directory_path() / ("scene_rostest_" + std::to_string(::getpid()));
+    fs::create_directories(behaviors_);
+    std::ofstream(behaviors_ / "Scene.json") << kBehavior;
+    std::ofstream(behaviors_ / "scene_test.rviz") << rvizConfig();
+
+    for (int number = 97; number < 200; ++number) {
+      if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
+      display_ = ":" + std::to_string(number);
+      xvfb_ = std::make_unique<ChildProcess>(std::vector<std::string>{"Xvfb", display_, "-screen", "0", "1600x1000x24", "-nolisten", "tcp"});
+      if (spinUntil([&] { return fs::exists("/tmp/.X11-unix/X" + std::to_string(number)); }, 10.0)) break;
+      xvfb_.reset();
+      display_.clear();
+    }
+    // The door stands 1.5 m ahead of the world origin; its handle 35 cm right of the door frame, 1 m up.
+    tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+    tf_->sendTransform({transform("world", "door", 1.5, 0, 0), transform("door", "handle", 0, -0.35, 1.0)});
+
+    executor_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+        "rosrun", "behavior_core", "behavior_executor", std::string("__name:=") + (kExecutor + 1),
+        "_behaviors_dir:=" + behaviors_.string(), "_behavior:=Scene.json"});
+    rviz_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{"rviz", "-d", (behaviors_ / "scene_test.rviz").string(), "__name:=scene_test_rviz"},
+        std::vector<std::string>{"DISPLAY=" + display_, "LIBGL_ALWAYS_SOFTWARE=1", "BEHAVIOR_PANEL_TEST_HOOKS=1"});
+    handle_ = std::make_unique<ros::NodeHandle>();
+    registry_ = std::make_unique<PluginNodeTypeRegistry>();
+    robot_ = std::make_unique<OperatorReplica>(*handle_, kExecutor, *registry_);
+    panel_ = std::make_unique<PanelDriver>("scene_panel");
+    markers_ = handle_->subscribe(kMarkers, 50, &SceneInRviz::onMarkers);
+    gizmo_ = handle_->subscribe(std::string(kGizmo) + "/update_full", 5, &SceneInRviz::onGizmo);
+    feedback_ = handle_->advertise<visualization_msgs::InteractiveMarkerFeedback>(std::string(kGizmo) + "/feedback", 10);
+  }
+  static void TearDownTestSuite() {
+    panel_.reset();
+    robot_.reset();
+    rviz_.reset();
+    executor_.reset();
+    xvfb_.reset();
+    registry_.reset();
+    tf_.reset();
+    fs::remove_all(behaviors_);
+  }
+
+  // What the MarkerArray display holds after each message.
+  static void onMarkers(const visualization_msgs::MarkerArray::ConstPtr& array) {
+    for (const auto& marker : array->markers) {
+      if (marker.action == Marker::DELETE) shown_.erase({marker.ns, marker.id});
+      else shown_[{marker.ns, marker.id}] = marker;
+    }
+  }
+  static void onGizmo(const visualization_msgs::InteractiveMarkerInit::ConstPtr& init) { gizmo_state_ = *init; }
+
+  static BehaviorTree& tree() { return robot_->replica().tree(); }
+  static const NodeState* node(const std::string& name) { return tree().findByName(name); }
+  static json fields(const std::string& name) { return json::parse(fieldsToJson(node(name)->definition())); }
+  static std::vector<Marker> markersOf(const std::string& ns) {
+    std::vector<Marker> out;
+    for (const auto& [key, marker] : shown_)
+      if (key.first == ns) out.push_back(marker);
+    return out;
+  }
+  static std::vector<Marker> markersOf(const std::string& ns, int type) {
+    std::vector<Marker> out;
+    for (const auto& marker : markersOf(ns))
+      if (marker.type == type) out.push_back(marker);
+    return out;
+  }
+  static std::string ns(const std::string& name) { return "node/" + std::to_string(node(name)->id()); }
+  // rviz draws a few frames a second under software GL on a busy machine: the screenshot (an
+  // artifact to look at, no assertion reads it) waits until the panel shows `shown` and then a moment more.
+  static void screenshot(const std::string& name, const std::function<bool(const json&)>& shown = {}) {
+    if (shown) panel_->waitFor(shown, 5.0);
+    spinUntil([] { return false; }, 2.0);
+    std::string path = (fs::path(artifacts_) / name).string();
+    ChildProcess shot({"import", "-display", display_, "-window", "root", path});
+    EXPECT_EQ(shot.wait(20.0), 0) << "screenshot " << path;
+  }
+  static bool ready() {
+    return up_ && spinUntil([] { return panel_->connected() && panel_->state().value("synchronized", false); }, 10.0);
+  }
+  // The hand's triad: its x arrow starts at the goal.
+  static bool handTriadAt(const std::string& name, double x, double y, double z) {
+    auto arrows = markersOf(ns(name), Marker::ARROW);
+    if (arrows.empty() || arrows[0].points.size() != 2) return false;
+    const auto& p = arrows[0].points[0];
+    return arrows[0].header.frame_id == "door" && std::abs(p.x - x) < 1e-6 && std::abs(p.y - y) < 1e-6 && std::abs(p.z - z) < 1e-6;
+  }
+
+  static inline bool up_ = false;
+  static inline std::string artifacts_, display_;
+  static inline fs::path behaviors_;
+  static inline std::unique_ptr<ChildProcess> xvfb_, executor_, rviz_;
+  static inline std::unique_ptr<ros::NodeHandle> handle_;
+  static inline std::unique_ptr<tf2_ros::StaticTransformBroadcaster> tf_;
+  static inline std::unique_ptr<PluginNodeTypeRegistry> registry_;
+  static inline std::unique_ptr<OperatorReplica> robot_;
+  static inline std::unique_ptr<PanelDriver> panel_;
+  static inline ros::Subscriber markers_, gizmo_;
+  static inline ros::Publisher feedback_;
+  static inline std::map<std::pair<std::string, int>, Marker> shown_;
+  static inline visualization_msgs::InteractiveMarkerInit gizmo_state_;
+};
+
+TEST_F(SceneInRviz, MarkersShowTheGoalsInTheFramesTheirFieldsName) {
+  ASSERT_FALSE(display_.empty()) << "no Xvfb display could be started";
+  ASSERT_TRUE(robot_->waitForSync(20.0)) << "the executor did not load Scene.json (are the test node types found?)";
+  ASSERT_TRUE(spinUntil([] { return panel_->connected() && panel_->state().value("synchronized", false); }, 60.0))
+      << "rviz with the panel did not come up";
+  up_ = true;
+  ASSERT_TRUE(spinUntil([] { return markersOf(ns("Approach"), Marker::CUBE).size() == 4 && !markersOf("execute_after").empty(); }, 10.0))
+      << shown_.size() << " markers";
+
+  auto soles = markersOf(ns("Approach"), Marker::CUBE);
+  for (const auto& sole : soles) EXPECT_EQ(sole.header.frame_id, "door");
+  EXPECT_NEAR(soles[0].pose.position.x, -1.2, 1e-6);
+  EXPECT_NEAR(soles[3].pose.position.y, -0.15, 1e-6);
+  EXPECT_NE(soles[0].color, soles[1].color) << "left and right are told apart";
+  int numbers = 0;
+  for (const auto& text : markersOf(ns("Approach"), Marker::TEXT_VIEW_FACING)) numbers += text.text.size() == 1;
+  EXPECT_EQ(numbers, 4);
+
+  EXPECT_TRUE(handTriadAt("Reach right handle", -0.25, -0.35, 1.0));
+  EXPECT_EQ(markersOf(ns("Reach right handle"), Marker::ARROW).size(), 3u);
+
+  auto axis = markersOf(ns("Turn right handle"), Marker::ARROW);
+  auto helix = markersOf(ns("Turn right handle"), Marker::LINE_STRIP);
+  ASSERT_EQ(axis.size(), 1u);
+  ASSERT_EQ(helix.size(), 1u);
+  EXPECT_EQ(axis[0].header.frame_id, "handle");
+  EXPECT_EQ(helix[0].header.frame_id, "handle");
+  EXPECT_NEAR(helix[0].points.back().x, 0.05, 1e-6);  // swept along the axis by the translation
+
+  std::set<std::string> frames;
+  for (const auto& text : markersOf("frames", Marker::TEXT_VIEW_FACING)) frames.insert(text.text);
+  EXPECT_EQ(frames, (std::set<std::string>{"door", "handle"}));
+
+  // Walk -> hand (previous) in door; hand -> screw (named) drawn in handle, through tf.
+  auto links = markersOf("execute_after", Marker::ARROW);
+  EXPECT_TRUE(spinUntil([] { return markersOf("execute_after", Marker::ARROW).size() == 2; }, 5.0)) << links.size();
+  bool through_tf = false;
+  for (const auto& link : markersOf("execute_after", Marker::ARROW))
+    through_tf = through_tf || (link.header.frame_id == "handle" && link.points.size() == 2 && link.points[0].x < -0.15);
+  EXPECT_TRUE(through_tf) << "the hand -> screw arrow starts at the hand goal, 25 cm before the handle";
+  screenshot("scene_markers.png");
+}
+
+TEST_F(SceneInRviz, SelectingAPoseGoalHighlightsItAndShowsTheGizmo) {
+  ASSERT_TRUE(ready()) << "rviz, the panel or the executor are not up (see the first test)";
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach right handle"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return markersOf(ns("Reach right handle"), Marker::CUBE).size() >= 4; }, 5.0))
+      << "the selected goal is drawn as a hand";
+  ASSERT_TRUE(spinUntil([] { return gizmo_state_.markers.size() == 1; }, 5.0));
+  const auto& gizmo = gizmo_state_.markers[0];
+  EXPECT_EQ(gizmo.header.frame_id, "door");
+  EXPECT_NEAR(gizmo.pose.position.x, -0.25, 1e-6);
+  EXPECT_NEAR(gizmo.pose.position.z, 1.0, 1e-6);
+  EXPECT_EQ(gizmo.controls.size(), 6u);
+
+  // A node without a pose goal has no gizmo.
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Approach"}})["error"], "");
+  EXPECT_TRUE(spinUntil([] { return gizmo_state_.markers.empty(); }, 5.0));
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach right handle"}})["error"], "");
+  EXPECT_TRUE(spinUntil([] { return gizmo_state_.markers.size() == 1; }, 5.0));
+  screenshot("scene_selected_gizmo.png", [](const json& s) { return s.value("selected", 0u) == node("Reach right handle")->id(); });
+}
+
+TEST_F(SceneInRviz, DraggingTheGizmoWritesThePoseFieldsOnTheRobot) {
+  ASSERT_TRUE(ready()) << "rviz, the panel or the executor are not up (see the first test)";
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach right handle"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return gizmo_state_.markers.size() == 1 && feedback_.getNumSubscribers() > 0; }, 5.0));
+  // What rviz sends while the operator drags: pose updates, then mouse-up; 10 cm along x, turned 30 deg.
+  visualization_msgs::InteractiveMarkerFeedback feedback;
+  feedback.client_id = "/scene_test/drag";
+  feedback.marker_name = gizmo_state_.markers[0].name;
+  feedback.control_name = "move_x";
+  feedback.header.frame_id = "door";
+  feedback.pose = gizmo_state_.markers[0].pose;
+  feedback.event_type = visualization_msgs::InteractiveMarkerFeedback::MOUSE_DOWN;
+  feedback_.publish(feedback);
+  feedback.event_type = visualization_msgs::InteractiveMarkerFeedback::POSE_UPDATE;
+  feedback.pose.position.x = -0.2;
+  feedback_.publish(feedback);
+  feedback.pose.position.x = -0.15;
+  tf2::Quaternion turned;
+  turned.setRPY(0, 0, 30 * M_PI / 180);
+  feedback.pose.orientation.x = turned.x();
+  feedback.pose.orientation.y = turned.y();
+  feedback.pose.orientation.z = turned.z();
+  feedback.pose.orientation.w = turned.w();
+  feedback.event_type = visualization_msgs::InteractiveMarkerFeedback::MOUSE_UP;
+  feedback_.publish(feedback);
+
+  ASSERT_TRUE(spinUntil([] {
+    json f = fields("Reach right handle");
+    return f["x"] == -0.15 && f["yawDeg"] == 30.0;
+  }, 5.0)) << fields("Reach right handle").dump();
+  json f = fields("Reach right handle");
+  EXPECT_EQ(f["y"], -0.35);
+  EXPECT_EQ(f["z"], 1.0);
+  EXPECT_EQ(f["rollDeg"], 0.0);
+  EXPECT_EQ(f["parentFrame"], "door");
+  json state = panel_->waitFor([](const json& s) { return s["message"].get<std::string>().find("applied by the robot") != std::string::npos; }, 5.0);
+  EXPECT_NE(state["message"].get<std::string>().find("applied by the robot: yawDeg = 30"), std::string::npos) << state["message"];
+  EXPECT_TRUE(spinUntil([] { return handTriadAt("Reach right handle", -0.15, -0.35, 1.0); }, 5.0)) << "the markers follow the edit";
+  screenshot("scene_after_gizmo_drag.png", [](const json& s) { return s["message"].get<std::string>().find("applied") != std::string::npos; });
+}
+
+TEST_F(SceneInRviz, MirroringASubtreeGoesThroughTheExecutorAndShowsRefusals) {
+  ASSERT_TRUE(ready()) << "rviz, the panel or the executor are not up (see the first test)";
+  // The screw waits for "Reach right handle": mirroring the hand alone would rename it away.
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach right handle"}})["error"], "");
+  json state = panel_->send({{"op", "click"}, {"button", "mirror"}}, 10.0);
+  ASSERT_TRUE(state.value("refused", false)) << state["message"];
+  EXPECT_NE(state["message"].get<std::string>().find("dangling reference"), std::string::npos) << state["message"];
+  EXPECT_NE(node("Reach right handle"), nullptr);
+
+  // The whole grasp mirrors: sides, names and the reference between them swap; y flips.
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Grasp right"}})["error"], "");
+  state = panel_->send({{"op", "click"}, {"button", "mirror"}}, 10.0);
+  ASSERT_FALSE(state.value("refused", true)) << state["message"];
+  ASSERT_TRUE(spinUntil([] { return node("Reach left handle") != nullptr && node("Turn left handle") != nullptr; }, 5.0));
+  json hand = fields("Reach left handle");
+  EXPECT_EQ(hand["side"], "left");
+  EXPECT_EQ(hand["y"], 0.35);
+  EXPECT_EQ(node("Turn left handle")->definition().executeAfter, "Reach left handle");
+  EXPECT_TRUE(spinUntil([] { return handTriadAt("Reach left handle", -0.15, 0.35, 1.0); }, 5.0));
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach left handle"}})["error"], "");
+  screenshot("scene_after_mirror.png", [](const json& s) { return s.value("selected", 0u) == node("Reach left handle")->id(); });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  // The test-only node types: a package folder the executor, rviz and this process all find.
+  const char* path = std::getenv("ROS_PACKAGE_PATH");
+  std::string fixture = std::string(FIXTURE_PACKAGES) + (path ? std::string(":") + path : std::string());
+  setenv("ROS_PACKAGE_PATH", fixture.c_str(), 1);
+  ros::init(argc, argv, "test_scene_in_rviz");
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,254 @@
+// The 3D scene from field declarations: geometry read by field names, markers in the fields' frames,
+// only changes published, and the gizmo's field writes. No master, no rviz.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include "rviz_behavior_panel/gizmo_pose.h"
+#include "rviz_behavior_panel/scene_markers.h"
+#include "scene_test_node_types.h"
+
+using namespace rviz_behavior_panel;
+using behavior_core::BehaviorTree;
+using behavior_core::NodeDefinition;
+using visualization_msgs::Marker;
+
+namespace {
+
+class SceneTree : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto root = std::make_shared<behavior_core::ControlDefinition>();
+    root->name = "Root";
+    hand_ = std::make_shared<panel_test_nodes::HandPoseDefinition>();
+    hand_->name = "Reach";
+    hand_->parentFrame = "door";
+    hand_->x = 0.4;
+    hand_->y = -0.1;
+    hand_->z = 1.0;
+    hand_->yawDeg = 90;
+    walk_ = std::make_shared<panel_test_nodes::WalkDefinition>();
+    walk_->name = "Walk";
+    walk_->footsteps = {{"left", 0.3, 0.1, 0, 0}, {"right", 0.6, -0.1, 0, 45}, {"left", 0.9, 0.1, 0.05, 0}};
+    screw_ = std::make_shared<panel_test_nodes::ScrewDefinition>();
+    screw_->name = "Turn";
+    screw_->objectFrame = "handle";
+    screw_->screwAxisPose = {0.1, 0, 0, 0, 0, 90};  // axis along the handle frame's y
+    screw_->translation = 0.2;
+    screw_->rotationDeg = 180;
+    screw_->executeAfter = "Reach";
+    auto plain = std::make_shared<panel_test_nodes::TimedDefinition>();
+    plain->name = "Plain";
+    root->children() = {walk_, hand_, plain, screw_};
+    tree_ = std::make_unique<BehaviorTree>(root);
+  }
+  const behavior_core::NodeState& node(const std::string& name) { return *tree_->findByName(name); }
+  std::vector<NodeGeometry> scene(behavior_core::NodeId selected = 0) { return readSceneGeometry(*tree_, selected, "world"); }
+
+  std::shared_ptr<panel_test_nodes::HandPoseDefinition> hand_;
+  std::shared_ptr<panel_test_nodes::WalkDefinition> walk_;
+  std::shared_ptr<panel_test_nodes::ScrewDefinition> screw_;
+  std::unique_ptr<BehaviorTree> tree_;
+};
+
+int count(const std::vector<Marker>& markers, int type) {
+  int n = 0;
+  for (const auto& m : markers) n += m.type == type;
+  return n;
+}
+
+TEST_F(SceneTree, GeometryComesFromTheFieldNames) {
+  auto hand = readGeometry(node("Reach"), "world");
+  ASSERT_TRUE(hand && hand->pose);
+  EXPECT_EQ(hand->pose->frame, "door");
+  EXPECT_DOUBLE_EQ(hand->pose->x, 0.4);
+  EXPECT_DOUBLE_EQ(hand->pose->yaw_deg, 90);
+  EXPECT_EQ(hand->side, "left");
+  EXPECT_EQ(hand->label, "1 Reach");
+  auto walk = readGeometry(node("Walk"), "world");
+  ASSERT_TRUE(walk);
+  ASSERT_EQ(walk->footsteps.size(), 3u);
+  EXPECT_FALSE(walk->footsteps[1].left);
+  EXPECT_DOUBLE_EQ(walk->footsteps[1].yaw_deg, 45);
+  EXPECT_EQ(walk->footstep_frame, "world");
+  auto screw = readGeometry(node("Turn"), "world");
+  ASSERT_TRUE(screw && screw->screw);
+  EXPECT_EQ(screw->screw->frame, "handle");
+  EXPECT_DOUBLE_EQ(screw->screw->rotation_deg, 180);
+  EXPECT_FALSE(readGeometry(node("Plain"), "world"));
+  EXPECT_FALSE(readGeometry(node("Root"), "world"));
+
+  auto all = scene(node("Reach").id());
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_TRUE(all[1].selected);
+  EXPECT_EQ(all[1].execute_after, node("Walk").id());  // Previous: the walk before it
+  EXPECT_FALSE(all[1].execute_after_named);
+  EXPECT_EQ(all[2].execute_after, node("Reach").id());  // named
+  EXPECT_TRUE(all[2].execute_after_named);
+}
+
+TEST_F(SceneTree, PoseGoalIsATriadInItsParentFrameAndAHandWhenSelected) {
+  auto idle = nodeMarkers(*readGeometry(node("Reach"), "world"));
+  ASSERT_EQ(count(idle, Marker::ARROW), 3);
+  EXPECT_EQ(count(idle, Marker::CUBE), 0);
+  for (const auto& marker : idle) {
+    EXPECT_EQ(marker.header.frame_id, "door");
+    EXPECT_EQ(marker.ns, nodeNamespace(node("Reach").id()));
+  }
+  // The x arrow starts at the goal and points along the goal's x: yaw 90 turns it onto the frame's y.
+  const Marker& x_axis = idle[0];
+  ASSERT_EQ(x_axis.points.size(), 2u);
+  EXPECT_NEAR(x_axis.points[0].x, 0.4, 1e-9);
+  EXPECT_NEAR(x_axis.points[0].z, 1.0, 1e-9);
+  EXPECT_NEAR(x_axis.points[1].x, 0.4, 1e-9);
+  EXPECT_GT(x_axis.points[1].y, x_axis.points[0].y + 0.05);
+
+  auto geometry = *readGeometry(node("Reach"), "world");
+  geometry.selected = true;
+  auto selected = nodeMarkers(geometry);
+  EXPECT_GE(count(selected, Marker::CUBE), 4);  // palm and fingers: the goal the robot is going to
+  for (const auto& marker : selected) {
+    if (marker.type == Marker::CUBE) {
+      EXPECT_LT(marker.color.a, 0.6) << "goals are translucent";
+    }
+  }
+  geometry.selected = false;
+  geometry.status = GeometryStatus::Executing;
+  EXPECT_GE(count(nodeMarkers(geometry), Marker::CUBE), 4);
+}
+
+TEST_F(SceneTree, FootstepsAreNumberedSoleBoxesColoredBySide) {
+  auto markers = nodeMarkers(*readGeometry(node("Walk"), "world"));
+  std::vector<Marker> soles, numbers;
+  for (const auto& m : markers) (m.type == Marker::CUBE ? soles : numbers).push_back(m);
+  ASSERT_EQ(soles.size(), 3u);
+  EXPECT_NEAR(soles[1].pose.position.x, 0.6, 1e-9);
+  EXPECT_NEAR(soles[1].pose.position.y, -0.1, 1e-9);
+  EXPECT_NEAR(soles[0].scale.x, 0.22, 1e-9);
+  double roll, pitch, yaw;
+  tf2::Matrix3x3(tf2::Quaternion(soles[1].pose.orientation.x, soles[1].pose.orientation.y, soles[1].pose.orientation.z,
+                                 soles[1].pose.orientation.w))
+      .getRPY(roll, pitch, yaw);
+  EXPECT_NEAR(yaw, M_PI / 4, 1e-9);
+  EXPECT_EQ(soles[0].color, soles[2].color);
+  EXPECT_NE(soles[0].color, soles[1].color);
+  int texts = 0;
+  for (const auto& m : numbers)
+    if (m.type == Marker::TEXT_VIEW_FACING && m.text == std::to_string(texts + 1)) ++texts;
+  EXPECT_EQ(texts, 3);
+}
+
+TEST_F(SceneTree, ScrewIsAnAxisArrowAndAHelixSweptFromItsStart) {
+  auto markers = nodeMarkers(*readGeometry(node("Turn"), "world"));
+  const Marker* axis = nullptr;
+  const Marker* helix = nullptr;
+  for (const auto& m : markers) {
+    EXPECT_EQ(m.header.frame_id, "handle");
+    if (m.type == Marker::ARROW) axis = &m;
+    if (m.type == Marker::LINE_STRIP) helix = &m;
+  }
+  ASSERT_TRUE(axis && helix);
+  EXPECT_NEAR(axis->points[0].x, 0.1, 1e-9);
+  EXPECT_NEAR(axis->points[1].x, 0.1, 1e-9);  // yaw 90: the axis runs along the frame's y
+  EXPECT_GT(axis->points[1].y, 0.25);
+  ASSERT_GT(helix->points.size(), 10u);
+  const auto& first = helix->points.front();
+  const auto& last = helix->points.back();
+  EXPECT_NEAR(first.y, 0.0, 1e-9);  // starts at the axis' start, a radius off it
+  EXPECT_NEAR(last.y, 0.2, 1e-9);   // advanced by the translation
+  EXPECT_NEAR(std::hypot(first.x - 0.1, first.z), std::hypot(last.x - 0.1, last.z), 1e-9);
+  EXPECT_NEAR(first.x - 0.1, -(last.x - 0.1), 1e-9);  // half a turn
+}
+
+TEST_F(SceneTree, ExecuteAfterArrowsLinkGoalsAcrossFrames) {
+  auto all = scene();
+  // Without tf the hand (door) and the screw (handle) cannot be related; the walk and the hand neither.
+  EXPECT_TRUE(dependencyArrows(all, {}).empty());
+  FrameLookup lookup = [](const std::string& target, const std::string& source, tf2::Transform& out) {
+    if (target == "handle" && source == "door") {
+      out = tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(-1, 0, 0));
+      return true;
+    }
+    return false;
+  };
+  auto arrows = dependencyArrows(all, lookup);
+  ASSERT_EQ(arrows.size(), 1u);
+  EXPECT_EQ(arrows[0].header.frame_id, "handle");
+  ASSERT_EQ(arrows[0].points.size(), 2u);
+  // From the hand goal (0.4, -0.1, 1.0 in door = -0.6, -0.1, 1.0 in handle) toward the axis start.
+  EXPECT_LT(arrows[0].points[0].x, -0.4);
+  EXPECT_GT(arrows[0].points[1].x, -0.1);
+}
+
+TEST_F(SceneTree, OnlyChangesArePublishedAndGoneMarkersDeleted) {
+  SceneMarkers markers;
+  auto first = markers.update(scene(), {}, "world");
+  EXPECT_FALSE(first.markers.empty());
+  const std::size_t shown = markers.shown().size();
+  EXPECT_EQ(first.markers.size(), shown);
+  // Referenced frames get a triad and a name; the fixed frame does not.
+  int frame_names = 0;
+  for (const auto& [key, marker] : markers.shown())
+    if (key.first == kFramesNamespace && marker.type == Marker::TEXT_VIEW_FACING) {
+      ++frame_names;
+      EXPECT_TRUE(marker.text == "door" || marker.text == "handle") << marker.text;
+    }
+  EXPECT_EQ(frame_names, 2);
+
+  EXPECT_TRUE(markers.update(scene(), {}, "world").markers.empty());
+
+  hand_->x = 0.5;  // one field of one node
+  auto moved = markers.update(scene(), {}, "world");
+  ASSERT_FALSE(moved.markers.empty());
+  for (const auto& m : moved.markers) EXPECT_EQ(m.ns, nodeNamespace(node("Reach").id()));
+
+  walk_->footsteps.pop_back();
+  auto fewer = markers.update(scene(), {}, "world");
+  int deleted = 0;
+  for (const auto& m : fewer.markers) deleted += m.action == Marker::DELETE;
+  EXPECT_EQ(deleted, 2);  // the last sole and its number
+  EXPECT_EQ(markers.shown().size(), shown - 2);
+
+  auto cleared = markers.clear();
+  EXPECT_EQ(cleared.markers.size(), shown - 2);
+  EXPECT_TRUE(markers.shown().empty());
+}
+
+TEST(GizmoPose, DraggingWritesOnlyTheFieldsThatChanged) {
+  PoseGoal goal{"door", 0.4, -0.1, 1.0, 0, 0, 90};
+  geometry_msgs::Pose pose = toPoseMessage(goal);
+  EXPECT_TRUE(changedPoseFields(goal, pose).empty());
+
+  pose.position.x = 0.5234;
+  auto changed = changedPoseFields(goal, pose);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].first, "x");
+  EXPECT_DOUBLE_EQ(changed[0].second, 0.523);  // rounded like files
+
+  tf2::Quaternion turned;
+  turned.setRPY(0, 0, -30 * M_PI / 180);
+  pose = toPoseMessage(goal);
+  pose.orientation.x = turned.x();
+  pose.orientation.y = turned.y();
+  pose.orientation.z = turned.z();
+  pose.orientation.w = turned.w();
+  changed = changedPoseFields(goal, pose);
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0].first, "yawDeg");
+  EXPECT_NEAR(changed[0].second, -30, 1e-9);
+  EXPECT_DOUBLE_EQ(withFields(goal, changed).yaw_deg, changed[0].second);
+
+  // The same rotation written another way (roll 180, pitch 180, yaw -90) is no change.
+  PoseGoal flipped{"door", 0.4, -0.1, 1.0, 180, 180, -90};
+  EXPECT_TRUE(changedPoseFields(flipped, toPoseMessage(goal)).empty());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
