@@ -52,11 +52,16 @@ struct WalkingReference {
   double left_support_share = 0.5;  // 0..1: the share of the weight the left foot should carry
 };
 
+// StepStarted: the foot lifts off; StepLanded: it touches down on the planned pose. PlanCompleted:
+// the plan's last step landed and the weight is back between the feet (or, when another plan's
+// steps follow at once, at that landing). PlanAborted: stop(), an override by another plan, or
+// reset(); a step of it still in the air lands afterwards (StepLanded, no PlanCompleted).
 struct FootstepEvent {
   enum class Kind { StepStarted, StepLanded, PlanCompleted, PlanAborted };
   Kind kind = Kind::StepStarted;
   std::string command_id;
-  int step_index = 0;   // within its plan
+  int step_index = 0;   // within its plan (the index in addFootsteps' vector); for PlanCompleted
+                        // and PlanAborted the number of its steps that have landed
   std::string reason;   // PlanAborted only
 };
 
@@ -74,10 +79,14 @@ class WalkingPatternGenerator {
 
   // Appends steps (or replaces the queued ones when override_queue; a step in the air finishes).
   // Returns an empty string, or why the plan is infeasible (which step, which limit), in which
-  // case nothing is queued.
+  // case nothing is queued. Each step is checked against the sole it will stand on. Steps of a
+  // side need not alternate. From standing the first weight shift takes at least
+  // initial_transfer_duration. An override whose first step needs the other stance than the step
+  // it replaces first finishes that weight shift (the foot stays down), so the CoM never jerks.
   std::string addFootsteps(const std::vector<PlannedFootstep>& steps, bool override_queue);
 
-  // The step in the air finishes, the rest are dropped (PlanAborted with reason), then it stands.
+  // The step in the air finishes, the rest are dropped (PlanAborted with reason), then it stands:
+  // the weight goes where the next step would have put it, then back between the feet.
   void stop(const std::string& reason);
 
   // Advances by dt and returns the reference for the new time.

@@ -73,6 +73,36 @@ TEST_F(Stabilizer, DcmFeedbackRecoversFromAPush) {
   EXPECT_LE(largest_offset, parameters.max_com_offset + 1e-12);
 }
 
+// A position-controlled robot that reaches the corrected CoM one tick later: the DCM error of a
+// push decays, the correction returns to zero, and the ZMP implied by the commanded CoM motion
+// (cart-table model) stays in the support polygon.
+TEST_F(Stabilizer, CorrectionSettlesWhenTheRobotFollowsIt) {
+  BalanceStabilizer stabilizer(parameters, walking, kDt);
+  const WalkingReference r = standingReference(walking);
+  Eigen::Vector3d measured = r.com_position + Eigen::Vector3d(0.02, -0.01, 0.0);
+  Eigen::Vector3d velocity(0.1, 0.05, 0.0);
+  std::vector<Eigen::Vector3d> commanded;
+  for (double t = 0.0; t < 5.0; t += kDt) {
+    const auto& out = stabilizer.update(r, measured, velocity);
+    EXPECT_TRUE(insidePolygon(stabilizer.supportPolygon(r), out.commanded_zmp));
+    commanded.push_back(out.com_position);
+    velocity = (out.com_position - measured) / kDt;
+    measured = out.com_position;
+  }
+  EXPECT_LT(stabilizer.output().dcm_error.norm(), 1e-4);
+  EXPECT_LT((commanded.back() - r.com_position).norm(), 1e-3);
+  BalanceStabilizerParameters exact = parameters;
+  exact.zmp_margin = 0.0;
+  const auto polygon = BalanceStabilizer(exact, walking, kDt).supportPolygon(r);
+  const double h_over_g = walking.com_height / walking.gravity;
+  for (std::size_t i = 1; i + 1 < commanded.size(); ++i) {
+    const Eigen::Vector2d acceleration =
+        (commanded[i + 1] - 2.0 * commanded[i] + commanded[i - 1]).head<2>() / (kDt * kDt);
+    const Eigen::Vector2d zmp = commanded[i].head<2>() - h_over_g * acceleration;
+    EXPECT_TRUE(insidePolygon(polygon, zmp)) << i << ": " << zmp.transpose();
+  }
+}
+
 TEST_F(Stabilizer, ZmpIsClampedToTheStanceSoleInSingleSupport) {
   BalanceStabilizer stabilizer(parameters, walking, kDt);
   WalkingReference r = standingReference(walking);
