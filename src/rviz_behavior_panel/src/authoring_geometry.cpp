@@ -74,6 +74,16 @@ std::optional<ScrewGoal> readScrew(const NodeDefinition& definition) {
   return screw;
 }
 
+std::optional<ShapeVolume> readShape(const NodeDefinition& definition) {
+  const std::string kind = text(definition, "shape");
+  if (kind != "sphere" && kind != "capsule") return std::nullopt;
+  ShapeVolume shape;
+  shape.capsule = kind == "capsule";
+  if (!number(definition, "radius", shape.radius) || shape.radius <= 0) return std::nullopt;
+  if (shape.capsule) number(definition, "length", shape.length);
+  return shape;
+}
+
 }  // namespace
 
 std::optional<NodeGeometry> readGeometry(const NodeState& node, const std::string& default_frame) {
@@ -90,12 +100,19 @@ std::optional<NodeGeometry> readGeometry(const NodeState& node, const std::strin
   std::string frame = has_parent ? text(definition, "parentFrame") : std::string();
   if (frame.empty()) frame = default_frame;
   if (has_parent) geometry.pose = readPose(definition, frame);
+  if (has_parent && fields.find("shape") != nullptr) {
+    geometry.shape = readShape(definition);
+    if (geometry.shape && !geometry.pose) {
+      geometry.pose = PoseGoal{frame};  // at the frame's origin
+      geometry.pose_editable = false;
+    }
+  }
   if (has_steps) {
     geometry.footsteps = readFootsteps(definition);
     geometry.footstep_frame = frame;
   }
   if (has_screw) geometry.screw = readScrew(definition);
-  if (geometry.empty()) return std::nullopt;
+  if (geometry.empty()) return std::nullopt;  // a shape always comes with a pose
   geometry.side = text(definition, "side");
   geometry.label = node.isLeaf() ? std::to_string(node.leaf.index) + " " + definition.name : definition.name;
   if (node.leaf.hasFailed) geometry.status = GeometryStatus::Failed;

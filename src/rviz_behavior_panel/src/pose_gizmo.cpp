@@ -53,7 +53,7 @@ PoseGizmo::PoseGizmo(const std::string& topic_ns, FieldWriter writer)
 PoseGizmo::~PoseGizmo() = default;
 
 void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
-  const bool wanted = selected && selected->pose;
+  const bool wanted = selected && selected->pose && selected->pose_editable;
   if (!wanted) {
     if (node_ != 0) {
       server_->erase(kMarkerName);

@@ -28,6 +28,7 @@ const Color kLeftFoot{0.85f, 0.3f, 0.3f, 1.0f};
 const Color kRightFoot{0.3f, 0.75f, 0.35f, 1.0f};
 const Color kScrewAxis{1.0f, 0.6f, 0.1f, 1.0f};
 const Color kHelix{0.75f, 0.45f, 1.0f, 1.0f};
+const Color kVolume{0.3f, 0.85f, 0.95f, 0.3f};
 
 Color statusColor(const NodeGeometry& geometry) {
   switch (geometry.status) {
@@ -130,12 +131,34 @@ void hand(std::vector<Marker>& out, const std::string& frame, const tf2::Transfo
   part(-0.05, geometry.side == "right" ? 0.055 : -0.055, 0, 0.045, 0.02, 0.02);
 }
 
+// A translucent sphere, or a capsule along the pose's z (a cylinder and two half-sphere caps).
+void volume(std::vector<Marker>& out, const std::string& frame, const tf2::Transform& pose, const NodeGeometry& geometry) {
+  const ShapeVolume& shape = *geometry.shape;
+  const Color color = geometry.status == GeometryStatus::Idle && !geometry.selected ? kVolume : withAlpha(statusColor(geometry), 0.35f);
+  const double d = 2 * shape.radius;
+  auto sphere = [&](double z) {
+    Marker ball = base(frame, Marker::SPHERE, color);
+    setPose(ball, pose * tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(0, 0, z)));
+    ball.scale.x = ball.scale.y = ball.scale.z = d;
+    out.push_back(ball);
+  };
+  if (!shape.capsule || shape.length <= 0) return sphere(0);
+  Marker cylinder = base(frame, Marker::CYLINDER, color);  // rviz cylinders run along their z
+  setPose(cylinder, pose);
+  cylinder.scale.x = cylinder.scale.y = d;
+  cylinder.scale.z = shape.length;
+  out.push_back(cylinder);
+  sphere(-shape.length / 2);
+  sphere(shape.length / 2);
+}
+
 void poseMarkers(std::vector<Marker>& out, const NodeGeometry& geometry) {
   const PoseGoal& goal = *geometry.pose;
   const tf2::Transform pose = toTransform(goal.x, goal.y, goal.z, goal.roll_deg, goal.pitch_deg, goal.yaw_deg);
   const double scale = geometry.selected ? 1.5 : 1.0;
   triad(out, goal.frame, pose, 0.1 * scale, 0.008 * scale, 1.0f);
-  if (drawnAsGoal(geometry)) hand(out, goal.frame, pose, geometry);
+  if (geometry.shape) volume(out, goal.frame, pose, geometry);
+  else if (drawnAsGoal(geometry)) hand(out, goal.frame, pose, geometry);
   out.push_back(text(goal.frame, pose.getOrigin() + tf2::Vector3(0, 0, 0.13), geometry.label, 0.05, statusColor(geometry)));
 }
 

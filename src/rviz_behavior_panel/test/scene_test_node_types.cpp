@@ -25,9 +25,11 @@ class TimedExecutor : public behavior_core::NodeExecutor {
 using HandPoseType = behavior_core::NodeTypeOf<HandPoseDefinition, TimedExecutor>;
 using WalkType = behavior_core::NodeTypeOf<WalkDefinition, TimedExecutor>;
 using ScrewType = behavior_core::NodeTypeOf<ScrewDefinition, TimedExecutor>;
+using ShapeType = behavior_core::NodeTypeOf<ShapeDefinition, TimedExecutor>;
 
 }  // namespace panel_test_nodes
 
 PLUGINLIB_EXPORT_CLASS(panel_test_nodes::HandPoseType, behavior_core::NodeType)
 PLUGINLIB_EXPORT_CLASS(panel_test_nodes::WalkType, behavior_core::NodeType)
 PLUGINLIB_EXPORT_CLASS(panel_test_nodes::ScrewType, behavior_core::NodeType)
+PLUGINLIB_EXPORT_CLASS(panel_test_nodes::ShapeType, behavior_core::NodeType)

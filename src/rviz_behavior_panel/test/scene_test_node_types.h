@@ -74,4 +74,16 @@ class ScrewDefinition : public TimedDefinition {
   double translation = 0, rotationDeg = 0;
 };
 
+// A shape volume at a pose, as a shape-contains condition would hold it.
+class ShapeDefinition : public HandPoseDefinition {
+ public:
+  ShapeDefinition() {
+    fields().declare("shape", &shape).oneOf({"sphere", "capsule"});
+    fields().declare("radius", &radius, Unit::Meters).min(0.0);
+    fields().declare("length", &length, Unit::Meters).min(0.0);
+  }
+  std::string shape = "capsule";
+  double radius = 0.1, length = 0.3;
+};
+
 }  // namespace panel_test_nodes

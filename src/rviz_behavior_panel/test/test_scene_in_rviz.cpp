@@ -47,9 +47,11 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
     {"side": "left", "x": -0.6, "y": 0.1, "z": 0, "yawDeg": 10}, {"side": "right", "x": -0.6, "y": -0.15, "z": 0, "yawDeg": 10}]},
   {"type": "Sequence", "name": "Grasp right", "children": [
     {"type": "panel_test_nodes/HandPose", "name": "Reach right handle", "side": "right", "parentFrame": "door",
-     "x": -0.25, "y": -0.35, "z": 1.0, "rollDeg": 0, "pitchDeg": 0, "yawDeg": 0},
+     "x": -0.25, "y": -0.35, "z": 1.0, "rollDeg": 0, "pitchDeg": 0, "yawDeg": 0, "duration": 4.0},
     {"type": "panel_test_nodes/Screw", "name": "Turn right handle", "side": "right", "objectFrame": "handle",
      "executeAfter": "Reach right handle", "screwAxisPose": [0, 0, 0, 0, 0, 0], "translation": 0.05, "rotationDeg": -60}]},
+  {"type": "panel_test_nodes/Shape", "name": "Door ajar?", "side": "left", "parentFrame": "door", "x": 0.3, "y": 0.2,
+   "z": 1.0, "rollDeg": 0, "pitchDeg": 90, "yawDeg": 0, "shape": "capsule", "radius": 0.08, "length": 0.4, "duration": 0.2},
   {"type": "Wait", "name": "Settle", "duration": 0.2}]})";
 
 std::string rvizConfig() {
@@ -220,9 +222,17 @@ TEST_F(SceneInRviz, MarkersShowTheGoalsInTheFramesTheirFieldsName) {
   for (const auto& text : markersOf("frames", Marker::TEXT_VIEW_FACING)) frames.insert(text.text);
   EXPECT_EQ(frames, (std::set<std::string>{"door", "handle"}));
 
-  // Walk -> hand (previous) in door; hand -> screw (named) drawn in handle, through tf.
-  auto links = markersOf("execute_after", Marker::ARROW);
-  EXPECT_TRUE(spinUntil([] { return markersOf("execute_after", Marker::ARROW).size() == 2; }, 5.0)) << links.size();
+  // The shape volume: a capsule along the door's x (pitch 90), in the door frame.
+  auto capsule = markersOf(ns("Door ajar?"), Marker::CYLINDER);
+  ASSERT_EQ(capsule.size(), 1u);
+  EXPECT_EQ(capsule[0].header.frame_id, "door");
+  EXPECT_NEAR(capsule[0].scale.z, 0.4, 1e-6);
+  EXPECT_EQ(markersOf(ns("Door ajar?"), Marker::SPHERE).size(), 2u);
+
+  // Walk -> hand (previous) in door; hand -> screw (named) drawn in handle and screw -> shape
+  // (previous) drawn in door, both through tf.
+  EXPECT_TRUE(spinUntil([] { return markersOf("execute_after", Marker::ARROW).size() == 3; }, 5.0))
+      << markersOf("execute_after", Marker::ARROW).size();
   bool through_tf = false;
   for (const auto& link : markersOf("execute_after", Marker::ARROW))
     through_tf = through_tf || (link.header.frame_id == "handle" && link.points.size() == 2 && link.points[0].x < -0.15);
@@ -312,6 +322,26 @@ TEST_F(SceneInRviz, MirroringASubtreeGoesThroughTheExecutorAndShowsRefusals) {
   EXPECT_TRUE(spinUntil([] { return handTriadAt("Reach left handle", -0.15, 0.35, 1.0); }, 5.0));
   ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach left handle"}})["error"], "");
   screenshot("scene_after_mirror.png", [](const json& s) { return s.value("selected", 0u) == node("Reach left handle")->id(); });
+}
+
+// Where the robot is going: the executing action's goal is drawn as a goal (translucent hand, the
+// executing color) even when the operator has another node selected.
+TEST_F(SceneInRviz, TheExecutingActionIsDrawnAsItsGoal) {
+  ASSERT_TRUE(ready()) << "rviz, the panel or the executor are not up (see the first test)";
+  const std::string hand = node("Reach left handle") ? "Reach left handle" : "Reach right handle";
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Approach"}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return markersOf(ns(hand), Marker::CUBE).empty(); }, 5.0)) << "an idle, unselected goal is a triad";
+  ASSERT_EQ(panel_->send({{"op", "double_click"}, {"node", hand}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return tree().controls().nextExecutionIndex == node(hand)->leaf.index; }, 5.0));
+  ASSERT_EQ(panel_->send({{"op", "click"}, {"button", "step"}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return node(hand)->leaf.isExecuting; }, 5.0));
+  ASSERT_TRUE(spinUntil([&] {
+    auto parts = markersOf(ns(hand), Marker::CUBE);
+    return parts.size() >= 4 && parts[0].color.g > 0.8 && parts[0].color.r < 0.5 && parts[0].color.a < 0.6;
+  }, 3.0)) << "the executing hand goal is a translucent green hand";
+  screenshot("scene_executing_goal.png");
+  ASSERT_TRUE(spinUntil([&] { return !node(hand)->leaf.isExecuting; }, 10.0));
+  EXPECT_TRUE(spinUntil([&] { return markersOf(ns(hand), Marker::CUBE).empty(); }, 5.0)) << "done: back to a triad";
 }
 
 }  // namespace

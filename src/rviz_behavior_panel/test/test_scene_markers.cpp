@@ -217,6 +217,37 @@ TEST_F(SceneTree, OnlyChangesArePublishedAndGoneMarkersDeleted) {
   EXPECT_TRUE(markers.shown().empty());
 }
 
+TEST(ShapeVolumes, CapsulesAndSpheresSitAtThePoseInTheirFrame) {
+  auto root = std::make_shared<behavior_core::ControlDefinition>();
+  auto shape = std::make_shared<panel_test_nodes::ShapeDefinition>();
+  shape->name = "Door open?";
+  shape->parentFrame = "door";
+  shape->x = 0.3;
+  shape->z = 1.0;
+  shape->pitchDeg = 90;  // the capsule's axis (its z) along the door's x
+  root->children() = {shape};
+  BehaviorTree tree(root);
+  auto geometry = readGeometry(*tree.findByName("Door open?"), "world");
+  ASSERT_TRUE(geometry && geometry->shape && geometry->pose);
+  auto markers = nodeMarkers(*geometry);
+  EXPECT_EQ(count(markers, Marker::CYLINDER), 1);
+  EXPECT_EQ(count(markers, Marker::SPHERE), 2);
+  EXPECT_EQ(count(markers, Marker::CUBE), 0) << "a volume is not a hand";
+  for (const auto& m : markers) {
+    EXPECT_EQ(m.header.frame_id, "door");
+    if (m.type == Marker::CYLINDER) {
+      EXPECT_NEAR(m.scale.x, 0.2, 1e-9);
+      EXPECT_NEAR(m.scale.z, 0.3, 1e-9);
+      EXPECT_NEAR(m.pose.position.x, 0.3, 1e-9);
+    }
+    if (m.type == Marker::SPHERE) EXPECT_NEAR(std::abs(m.pose.position.x - 0.3), 0.15, 1e-9) << "caps on the axis";
+  }
+  shape->shape = "sphere";
+  markers = nodeMarkers(*readGeometry(*tree.findByName("Door open?"), "world"));
+  EXPECT_EQ(count(markers, Marker::SPHERE), 1);
+  EXPECT_EQ(count(markers, Marker::CYLINDER), 0);
+}
+
 TEST(GizmoPose, DraggingWritesOnlyTheFieldsThatChanged) {
   PoseGoal goal{"door", 0.4, -0.1, 1.0, 0, 0, 90};
   geometry_msgs::Pose pose = toPoseMessage(goal);

@@ -5,6 +5,8 @@
 //   footsteps: [{side, x, y, z, yawDeg}] in parentFrame    a walk's steps
 //   objectFrame + screwAxisPose [x, y, z, rollDeg, pitchDeg, yawDeg] (x is the axis),
 //   translation (m), rotationDeg                           a screw motion
+//   shape ("sphere" | "capsule") + radius (m) [+ length (m)] at the pose goal (or the origin of
+//   parentFrame); a capsule's axis is the pose's z          a shape volume (shape-contains conditions)
 // Pure C++ over behavior_core's tree: no ROS, no Qt.
 
 #include <array>
@@ -43,6 +45,12 @@ struct ScrewGoal {
   }
 };
 
+struct ShapeVolume {
+  bool capsule = false;
+  double radius = 0, length = 0;  // length: the capsule's cylinder, between the two half spheres
+  bool operator==(const ShapeVolume& o) const { return capsule == o.capsule && radius == o.radius && length == o.length; }
+};
+
 enum class GeometryStatus { Idle, Next, Executing, Failed };
 
 struct NodeGeometry {
@@ -50,9 +58,11 @@ struct NodeGeometry {
   std::string label;         // "3 Reach handle": leaf index and name
   std::string side;          // the node's `side` field when it has one ("left", "right")
   std::optional<PoseGoal> pose;
+  bool pose_editable = true;  // the pose is the node's own x..yawDeg fields (not a frame's origin)
   std::string footstep_frame;
   std::vector<FootstepGoal> footsteps;
   std::optional<ScrewGoal> screw;
+  std::optional<ShapeVolume> shape;  // placed at `pose`
   behavior_core::NodeId execute_after = 0;  // the leaf this one waits for, when that leaf has geometry
   bool execute_after_named = false;         // named in executeAfter (not just the previous leaf)
   GeometryStatus status = GeometryStatus::Idle;
@@ -60,8 +70,8 @@ struct NodeGeometry {
 
   bool empty() const { return !pose && footsteps.empty() && !screw; }
   bool operator==(const NodeGeometry& o) const {
-    return id == o.id && label == o.label && side == o.side && pose == o.pose && footstep_frame == o.footstep_frame &&
-           footsteps == o.footsteps && screw == o.screw && execute_after == o.execute_after &&
+    return id == o.id && label == o.label && side == o.side && pose == o.pose && pose_editable == o.pose_editable && footstep_frame == o.footstep_frame &&
+           footsteps == o.footsteps && screw == o.screw && shape == o.shape && execute_after == o.execute_after &&
            execute_after_named == o.execute_after_named && status == o.status &&
            selected == o.selected;
   }

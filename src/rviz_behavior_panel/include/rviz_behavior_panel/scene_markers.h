@@ -1,7 +1,7 @@
 #pragma once
 // The authoring scene as rviz markers, built from NodeGeometry: axis triads and a translucent hand
 // for pose goals, sole-sized numbered boxes for footsteps (left red, right green), an arrow and a
-// helix for screw motions, a small triad with its name for every referenced frame, and arrows from
+// helix for screw motions, translucent spheres and capsules for shape volumes, a small triad with its name for every referenced frame, and arrows from
 // each leaf to the leaf it executes after. Every marker is in the frame its field names
 // (header.frame_id, stamp 0, frame-locked), so rviz places it through tf. No ROS node, no Qt.
 
