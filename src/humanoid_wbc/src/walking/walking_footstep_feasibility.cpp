@@ -10,6 +10,7 @@ namespace {
 constexpr double kMinSwingDuration = 0.2;  // s; a faster swing cannot lift and land the foot
 constexpr double kMaxSwingHeight = 0.3;    // m above the higher sole
 constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kTolerance = 1e-9;  // a step planned exactly at a limit is within it
 
 bool finite(const Eigen::Isometry3d& pose) { return pose.matrix().allFinite(); }
 
@@ -69,20 +70,20 @@ std::string checkFootstepPlan(const WalkingParameters& parameters,
         step.side == FootSide::Left ? relative.translation().y() : -relative.translation().y();
     const double yaw_deg = std::abs(solePoseYaw(relative)) * kRadToDeg;
     const double height = relative.translation().z();
-    if (std::abs(forward) > parameters.max_step_length) {
+    if (std::abs(forward) > parameters.max_step_length + kTolerance) {
       why << which << ": step too long, " << std::abs(forward)
           << " m along the stance sole exceeds max_step_length " << parameters.max_step_length
           << " m";
-    } else if (outward < parameters.min_step_width) {
+    } else if (outward < parameters.min_step_width - kTolerance) {
       why << which << ": step width " << outward << " m to the stance sole is below "
           << "min_step_width " << parameters.min_step_width << " m (the feet would collide or cross)";
-    } else if (outward > parameters.max_step_width) {
+    } else if (outward > parameters.max_step_width + kTolerance) {
       why << which << ": step width " << outward << " m to the stance sole exceeds max_step_width "
           << parameters.max_step_width << " m";
-    } else if (yaw_deg > parameters.max_step_yaw_deg) {
+    } else if (yaw_deg > parameters.max_step_yaw_deg + kTolerance) {
       why << which << ": yaw " << yaw_deg << " deg relative to the stance sole exceeds "
           << "max_step_yaw_deg " << parameters.max_step_yaw_deg << " deg";
-    } else if (std::abs(height) > parameters.max_step_height) {
+    } else if (std::abs(height) > parameters.max_step_height + kTolerance) {
       why << which << ": height change " << height << " m exceeds max_step_height "
           << parameters.max_step_height << " m";
     }

@@ -115,6 +115,31 @@ TEST_F(ZmpPreviewPlans, SingleSupportKeepsTheZmpNearTheStanceSole) {
   EXPECT_GT(single_support, 1000);
 }
 
+TEST_F(ZmpPreviewPlans, AtTheStepLengthLimit) {
+  walk(straightPlan(2.0, parameters.max_step_length, parameters.nominal_step_width));
+}
+
+TEST_F(ZmpPreviewPlans, AtTheStepYawLimit) {
+  const double per_step = (parameters.max_step_yaw_deg - 0.5) * M_PI / 180.0;
+  walk(turningPlan(M_PI / 2, per_step, parameters.nominal_step_width));
+}
+
+TEST_F(ZmpPreviewPlans, WideSidewaysSteps) {
+  walk(sidewaysPlan(0.4, parameters.max_step_width - parameters.nominal_step_width,
+                    parameters.nominal_step_width));
+}
+
+TEST_F(ZmpPreviewPlans, StartsFromACoMAwayFromTheFeetMiddle) {
+  WalkingPatternGenerator generator(parameters, kDt);
+  const double w = parameters.nominal_step_width;
+  generator.reset(solePose(0, w / 2), solePose(0, -w / 2),
+                  Eigen::Vector3d(0.03, -0.02, parameters.com_height - 0.01));
+  EXPECT_TRUE(generator.isWalking());  // bringing the CoM over the feet's middle
+  trace = runToRest(generator);
+  EXPECT_EQ(checkZmp(trace, parameters, 0.005).outside_samples, 0);
+  expectRestBetweenFeet(trace.back(), parameters);
+}
+
 TEST_F(ZmpPreviewPlans, DefaultParametersWalkToo) {
   parameters = WalkingParameters();
   walk(straightPlan(1.0, 0.3, parameters.nominal_step_width));
