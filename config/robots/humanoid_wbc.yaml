@@ -2,13 +2,17 @@
 # Walking and balance parameters live in humanoid_walking.yaml.
 control_period: 0.002          # s; one tick per /joint_states message (500 Hz)
 gravity_compensation: true     # feed-forward gravity torques (feet carry the weight by support share)
+velocity_feedforward: true     # the IK's joint rates as the servos' velocity targets
+ankle_sway_damping: 150.0      # N m s/rad per stance ankle, on the measured CoM's sway rate
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
-# explicit-servo stability bound (kd * dt < link inertia). The legs are stiffer than the sim's
-# hold gains: with ankles below m g h (~650 N m/rad) the body sways on them, barely damped.
+# explicit-servo stability bound (kd * dt < inertia of the joint's child links): the foot is
+# light, so the ankles keep a small kd (more makes the feet chatter and slide). The legs are
+# stiffer than the sim's hold gains: with ankles near m g h (~650 N m/rad) the body sways on them;
+# ankle_sway_damping damps that sway from the measured CoM instead.
 gains:
   - {match: hip, kp: 2500.0, kd: 60.0}
   - {match: knee, kp: 2500.0, kd: 60.0}
-  - {match: ankle, kp: 3000.0, kd: 60.0}
+  - {match: ankle, kp: 2000.0, kd: 10.0}
   - {match: spine, kp: 1000.0, kd: 30.0}
   - {match: shoulder, kp: 200.0, kd: 4.0}
   - {match: elbow, kp: 150.0, kd: 2.0}
@@ -33,19 +37,21 @@ ik:
   posture_weight: 1.0e-3
   iterations: 1
 # IK weights (relative priorities); a command's nonzero weights replace its part's defaults.
+# Balance (feet, CoM, pelvis) outweighs the arms by 100x or more, so an unreachable hand goal
+# stretches the arm without pulling the body off balance.
 weights:
-  sole: 1000.0
-  sole_orientation: 300.0
-  com: 300.0
-  pelvis_height: 30.0
-  pelvis_orientation: 100.0
+  sole: 3000.0
+  sole_orientation: 1000.0
+  com: 1000.0
+  pelvis_height: 300.0
+  pelvis_orientation: 1000.0
   left_arm: {position: 10.0, orientation: 3.0}
   right_arm: {position: 10.0, orientation: 3.0}
   spine: {position: 0.0, orientation: 10.0}
   neck: {position: 0.0, orientation: 10.0}
-  pelvis: {position: 30.0, orientation: 100.0}
-  left_leg: {position: 1000.0, orientation: 300.0}
-  right_leg: {position: 1000.0, orientation: 300.0}
+  pelvis: {position: 300.0, orientation: 1000.0}
+  left_leg: {position: 3000.0, orientation: 1000.0}
+  right_leg: {position: 3000.0, orientation: 1000.0}
 # Completion of commands (a command's nonzero tolerances replace these).
 tolerance:
   position: 0.005              # m
@@ -59,4 +65,4 @@ status_period: 0.1             # s between reports while executing
 taskspace_integral_gain: 2.0   # 1/s: outer loop on the measured hand error after the motion
 max_taskspace_correction: 0.03 # m
 com_velocity_filter: 0.02      # s
-balance_enabled: true
+balance_enabled: false        # the stabilizer destabilizes standing on these servos (see README)

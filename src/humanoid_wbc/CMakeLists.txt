@@ -71,6 +71,17 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_humanoid_wbc_core PRIVATE
       HUMANOID_WBC_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   endif()
+  # Rostests on the real simulator.
+  find_package(rostest REQUIRED)
+  foreach(rostest_name wbc_arms)
+    add_executable(test_${rostest_name} EXCLUDE_FROM_ALL test/test_${rostest_name}.cpp test/test_main_ros.cpp)
+    target_include_directories(test_${rostest_name} PRIVATE ${catkin_INCLUDE_DIRS} ${GTEST_INCLUDE_DIRS})
+    target_link_libraries(test_${rostest_name} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+    add_dependencies(test_${rostest_name} ${catkin_EXPORTED_TARGETS})
+    add_dependencies(tests test_${rostest_name})
+    add_rostest(test/${rostest_name}.test DEPENDENCIES test_${rostest_name} wbc)
+  endforeach()
+
   # One gtest per walking test file (the walking generator's own tests); none is fine.
   file(GLOB WALKING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/walking/test_*.cpp)
   foreach(test_file ${WALKING_TESTS})

@@ -21,6 +21,8 @@
   <depend>urdfdom</depend>
   <depend>eigen</depend>
   <exec_depend>bullet_sim</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
 </package>

@@ -11,6 +11,7 @@
   <arg name="duration" default="0" doc="stop after this much simulated time (s); 0 = run until shut down"/>
   <arg name="joint_hold" default="false" doc="start the stand-in joint-hold controller"/>
   <arg name="wait_for_command" default="$(arg joint_hold)" doc="start physics at the first joint command"/>
+  <arg name="lockstep" default="false" doc="after each joint state, wait (at most 0.1 s wall) for the controller's command stamped with it"/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
   <arg name="robot_file" default="$(arg config_dir)/robots/humanoid.yaml"/>
 
@@ -25,6 +26,7 @@
     <param name="pelvis_support" value="$(arg pelvis_support)"/>
     <param name="camera/enabled" value="$(arg camera)"/>
     <param name="wait_for_command" value="$(arg wait_for_command)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
 

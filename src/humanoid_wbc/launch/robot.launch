@@ -9,6 +9,7 @@
   <arg name="pelvis_support" default="none"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="duration" default="0"/>
+  <arg name="lockstep" default="true" doc="the simulator waits for each control tick (robust timing on a loaded machine)"/>
   <include file="$(find bullet_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -18,6 +19,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="wait_for_command" value="true"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
   <include file="$(dirname)/wbc.launch"/>
 </launch>

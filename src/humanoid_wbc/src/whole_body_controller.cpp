@@ -48,6 +48,13 @@ WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, cons
     kp_(j) = gains.kp;
     kd_(j) = gains.kd;
   }
+  for (int side = 0; side < 2; ++side) {
+    const std::string prefix = side == 0 ? "left_" : "right_";
+    for (const char* joint : {"ankle_pitch", "ankle_roll"}) {
+      const int j = desired_->jointIndex(prefix + joint);
+      if (j >= 0) ankle_joints_[side].push_back(j);
+    }
+  }
   sole_link_ = {desired_->linkIndex("left_sole_frame"), desired_->linkIndex("right_sole_frame")};
   resolver_ = [](const FramePose& pose, Eigen::Isometry3d* world, std::string* error) {
     if (pose.frame_id == "world") {
@@ -145,6 +152,7 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
   }
   left_share_ = reference.left_support_share;
   com_reference_ = reference.com_position;
+  com_velocity_reference_ = reference.com_velocity;
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
     update.command_id = event.command_id;
@@ -254,7 +262,7 @@ void WholeBodyController::fillTargets(JointTargets* targets) {
   // Smoothed: the IK's per-tick steps are noisy at the servo's derivative gain.
   desired_velocity_ += 0.2 * ((desired_q_ - previous_q_) / dt - desired_velocity_);
   previous_q_ = desired_q_;
-  targets->velocity = desired_velocity_;
+  targets->velocity = parameters_.velocity_feedforward ? desired_velocity_ : Eigen::VectorXd::Zero(n);
   targets->effort = Eigen::VectorXd::Zero(n);
   if (parameters_.gravity_compensation) {
     const double weight = desired_->mass() * 9.81;
@@ -266,8 +274,27 @@ void WholeBodyController::fillTargets(JointTargets* targets) {
     targets->effort = desired_->gravityTorques(forces);
     targets->effort = targets->effort.cwiseMax(-desired_->effortLimits()).cwiseMin(desired_->effortLimits());
   }
+  addSwayDamping(targets);
   targets->kp = kp_;
   targets->kd = kd_;
+}
+
+void WholeBodyController::addSwayDamping(JointTargets* targets) const {
+  // The body sways on its ankles as an inverted pendulum. Damping it with the ankle servos' kd
+  // would act on the light foot (unstable at the servo rate), so the damping torque comes from
+  // the measured CoM instead: its rotation rate about each stance sole, relative to the plan.
+  if (parameters_.ankle_sway_damping <= 0) return;
+  const Eigen::Vector3d velocity_error = measured_com_velocity_ - com_velocity_reference_;
+  for (int side = 0; side < 2; ++side) {
+    if (!sole_contact_[side]) continue;
+    const Eigen::Vector3d r = measured_com_ - measured_->linkPose(sole_link_[side]).translation();
+    const Eigen::Vector3d sway_rate = r.cross(velocity_error) / std::max(r.squaredNorm(), 1e-3);
+    for (int j : ankle_joints_[side]) {
+      // Joint torque acts +tau on the foot, -tau on the body: tau = D (axis . rate) resists the sway.
+      const double tau = parameters_.ankle_sway_damping * measured_->jointAxis(j).dot(sway_rate);
+      targets->effort(j) = std::clamp(targets->effort(j) + tau, -desired_->effortLimits()(j), desired_->effortLimits()(j));
+    }
+  }
 }
 
 void WholeBodyController::homeTargets(JointTargets* targets) const {

@@ -40,6 +40,7 @@ std::vector<IkTaskError> WholeBodyIk::solve(const std::vector<IkTask>& tasks, co
       const IkTaskError error = taskError(*model_, task, &residual);
       if (iteration == 0) errors[t] = error;
       // Large errors are approached in bounded steps: the linearization holds only nearby.
+      residual *= settings_.task_gain;
       const double position_norm = residual.head<3>().norm();
       if (position_norm > settings_.max_position_step)
         residual.head<3>() *= settings_.max_position_step / position_norm;

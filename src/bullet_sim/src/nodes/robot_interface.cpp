@@ -17,7 +17,11 @@ RobotInterface::RobotInterface(ros::NodeHandle& nh, ros::NodeHandle& pnh, const 
   support_pub_ = nh.advertise<geometry_msgs::WrenchStamped>("sim/pelvis_support/wrench", 10);
 }
 
-void RobotInterface::onCommand(const behavior_msgs::JointCommand::ConstPtr& msg) { pending_.push_back(msg); }
+void RobotInterface::onCommand(const behavior_msgs::JointCommand::ConstPtr& msg)
+{
+  pending_.push_back(msg);
+  last_command_stamp_ = std::max(last_command_stamp_, msg->header.stamp);
+}
 
 void RobotInterface::applyCommands(PhysicsWorld& world)
 {

@@ -22,6 +22,8 @@ public:
   void applyCommands(PhysicsWorld& world);
   void publish(const PhysicsWorld& world, const ros::Time& stamp);
   bool commandPending() const { return !pending_.empty(); }
+  // Latest header stamp of a received command (lockstep: the controller answered that state).
+  ros::Time lastCommandStamp() const { return last_command_stamp_; }
 
 private:
   void onCommand(const behavior_msgs::JointCommand::ConstPtr& msg);
@@ -32,5 +34,6 @@ private:
   tf2_ros::TransformBroadcaster tf_;
   std::deque<behavior_msgs::JointCommand::ConstPtr> pending_;
   std::vector<double> q_, qd_;
+  ros::Time last_command_stamp_;
 };
 }  // namespace bullet_sim

@@ -6,6 +6,7 @@
 #include "robot_interface.h"
 #include "sim_services.h"
 
+#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 
 #include <chrono>
@@ -28,6 +29,8 @@ SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
   pnh_.param("real_time_factor", real_time_factor_, 1.0);
   pnh_.param("duration", duration_, 0.0);
   pnh_.param("wait_for_command", wait_for_command_, false);
+  pnh_.param("lockstep", lockstep_, false);
+  pnh_.param("lockstep_timeout", lockstep_timeout_, 0.1);
   pnh_.param<std::string>("pelvis_support", support, "none");
   if (support != "none" && support != "soft")
     throw std::runtime_error("~pelvis_support must be none or soft, not '" + support + "'");
@@ -92,6 +95,15 @@ bool SimNode::reset(bool use_seed, uint32_t seed, std::string* error)
 
 ros::Time SimNode::now() const { return ros::Time(time_offset_ + world_->time()); }
 
+void SimNode::waitForController(const ros::Time& stamp)
+{
+  // Lockstep: the controller's answer to this state is applied before the next step, however
+  // loaded the machine is; a silent controller costs at most lockstep_timeout of wall time.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_);
+  while (ros::ok() && robot_->lastCommandStamp() < stamp && std::chrono::steady_clock::now() < deadline)
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0002));
+}
+
 void SimNode::run()
 {
   using Clock = std::chrono::steady_clock;
@@ -124,7 +136,11 @@ void SimNode::run()
     clock.clock = stamp;
     clock_pub_.publish(clock);
     if (step % joint_state_every_ == 0)
+    {
       robot_->publish(*world_, stamp);
+      if (lockstep_)
+        waitForController(stamp);
+    }
     if (step % ground_truth_every_ == 0)
       ground_truth_->publish(*world_, stamp);
     camera_->update(*world_, stamp);

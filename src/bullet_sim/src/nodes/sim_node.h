@@ -26,6 +26,7 @@ public:
   void run();
 
 private:
+  void waitForController(const ros::Time& stamp);
   bool reset(bool use_seed, uint32_t seed, std::string* error);
   std::unique_ptr<PhysicsWorld> makeWorld(uint32_t seed) const;
   ros::Time now() const;
@@ -40,6 +41,8 @@ private:
   double dt_ = 0.001;
   double real_time_factor_ = 1.0;
   double duration_ = 0.0;
+  bool lockstep_ = false;
+  double lockstep_timeout_ = 0.1;
   bool wait_for_command_ = false;
 
   ros::Publisher clock_pub_;

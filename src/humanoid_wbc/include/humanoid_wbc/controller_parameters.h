@@ -28,13 +28,15 @@ struct ControllerParameters {
   std::vector<JointGains> gains;
   std::map<std::string, double> home_pose;  // rad, joints not named are 0
   bool gravity_compensation = true;
+  bool velocity_feedforward = true;
+  double ankle_sway_damping = 150.0;  // N m s/rad per stance ankle, on the CoM's sway rate  // the IK's joint rates as the servos' velocity targets
   IkSettings ik;
   // IK weights of the always-on tasks and the defaults of commanded parts.
-  double sole_weight = 1000.0;
-  double sole_orientation_weight = 300.0;
-  double com_weight = 300.0;
-  double pelvis_height_weight = 30.0;
-  double pelvis_orientation_weight = 100.0;
+  double sole_weight = 3000.0;
+  double sole_orientation_weight = 1000.0;
+  double com_weight = 1000.0;
+  double pelvis_height_weight = 300.0;
+  double pelvis_orientation_weight = 1000.0;
   PartWeights part_weights[kBodyPartCount];
   // Completion.
   double position_tolerance = 0.005;        // m

@@ -40,6 +40,7 @@ class RobotModel {
   const Eigen::VectorXd& q() const { return q_; }
   Eigen::Isometry3d linkPose(int link) const;
   Eigen::Vector3d com() const { return com_; }
+  const Eigen::Vector3d& jointAxis(int joint) const { return joint_axis_[joint]; }  // world
 
   // 6 x dofCount(): linear velocity of the link origin, then angular velocity, both in world.
   void linkJacobian(int link, Eigen::MatrixXd* jacobian) const;

@@ -62,6 +62,7 @@ class WholeBodyController {
   void updateWalking(const MeasuredState& measured);
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
+  void addSwayDamping(JointTargets* targets) const;
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
 
   ControllerParameters parameters_;
@@ -78,6 +79,8 @@ class WholeBodyController {
   Eigen::Isometry3d desired_base_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd desired_q_, previous_q_, home_q_, desired_velocity_, kp_, kd_;
   std::vector<int> sole_link_;  // by FootSide
+  std::vector<int> ankle_joints_[2];
+  Eigen::Vector3d com_velocity_reference_ = Eigen::Vector3d::Zero();
   Eigen::Isometry3d sole_reference_[2];
   bool sole_contact_[2] = {true, true};
   double left_share_ = 0.5;

@@ -29,6 +29,7 @@ struct IkTaskError {
 
 struct IkSettings {
   double damping = 1e-4;             // on every generalized velocity
+  double task_gain = 0.5;            // share of each task's error corrected per iteration (< 1 avoids overshoot)
   double posture_weight = 1e-3;      // pulls free joints toward the posture reference
   double max_position_step = 0.02;   // m of task error handled per iteration
   double max_orientation_step = 0.1; // rad

@@ -12,6 +12,7 @@ namespace humanoid_wbc {
 WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.param<std::string>("world_frame", world_frame_, "world");
   pnh.param<std::string>("base_frame", base_frame_, "pelvis");
+  pnh.param("debug", debug_, false);
   std::string urdf;
   if (!nh.getParam("robot_description", urdf)) {
     ROS_FATAL("wbc: /robot_description is not set");
@@ -146,7 +147,18 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
   const auto start = std::chrono::steady_clock::now();
   geometry_msgs::TransformStamped base;
   try {
-    base = tf_buffer_.lookupTransform(world_frame_, base_frame_, ros::Time(0));
+    // The simulator sends the base pose right after the joint states; wait briefly (wall time:
+    // sim time stands still in lockstep) for the one of this instant, else take the latest.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(3);
+    ros::Time lookup_time = state.header.stamp;
+    while (!tf_buffer_.canTransform(world_frame_, base_frame_, lookup_time)) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        lookup_time = ros::Time(0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+    base = tf_buffer_.lookupTransform(world_frame_, base_frame_, lookup_time);
   } catch (const tf2::TransformException& e) {
     ROS_WARN_THROTTLE(2.0, "wbc: no base pose yet (%s)", e.what());
     return;
@@ -186,6 +198,17 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
   controller_->update(measured, &targets);
 
   publishTargets(targets, state.header.stamp);
+  if (debug_) {
+    const Eigen::Vector3d db = controller_->model().basePose().translation();
+    const Eigen::Vector3d mb = measured.base_pose.translation();
+    const Eigen::Vector3d dc = controller_->model().com(), rc = controller_->comReference();
+    const Eigen::Vector3d mc = controller_->measuredModel().com();
+    const Eigen::Vector3d ls = controller_->model().linkPose(controller_->model().linkIndex("left_sole_frame")).translation();
+    const Eigen::Vector3d lm = controller_->measuredModel().linkPose(controller_->model().linkIndex("left_sole_frame")).translation();
+    ROS_INFO_THROTTLE(0.25, "dbg t=%.2f base d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) com d(%.3f %.3f) ref(%.3f %.3f) m(%.3f %.3f) lsole d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) solve %.0fus",
+                      measured.time, db.x(), db.y(), db.z(), mb.x(), mb.y(), mb.z(), dc.x(), dc.y(), rc.x(), rc.y(), mc.x(), mc.y(),
+                      ls.x(), ls.y(), ls.z(), lm.x(), lm.y(), lm.z(), controller_->lastSolveMicroseconds());
+  }
   for (const CommandStatusUpdate& update : controller_->takeStatusUpdates()) publishStatus(update);
   tick_us_sum_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   ++tick_count_;

@@ -69,6 +69,7 @@ class WbcNode {
   behavior_msgs::JointCommand command_msg_;
   double tick_us_sum_ = 0.0;
   long tick_count_ = 0;
+  bool debug_ = false;
 };
 
 }  // namespace humanoid_wbc

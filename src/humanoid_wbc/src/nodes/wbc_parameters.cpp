@@ -17,6 +17,8 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   ControllerParameters p;
   pnh.param("control_period", p.control_period, p.control_period);
   pnh.param("gravity_compensation", p.gravity_compensation, p.gravity_compensation);
+  pnh.param("velocity_feedforward", p.velocity_feedforward, p.velocity_feedforward);
+  pnh.param("ankle_sway_damping", p.ankle_sway_damping, p.ankle_sway_damping);
   XmlRpc::XmlRpcValue gains;
   if (pnh.getParam("gains", gains) && gains.getType() == XmlRpc::XmlRpcValue::TypeArray) {
     for (int i = 0; i < gains.size(); ++i) {
@@ -35,6 +37,7 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("ik/damping", p.ik.damping, p.ik.damping);
   pnh.param("ik/posture_weight", p.ik.posture_weight, p.ik.posture_weight);
   pnh.param("ik/iterations", p.ik.iterations, p.ik.iterations);
+  pnh.param("ik/task_gain", p.ik.task_gain, p.ik.task_gain);
   pnh.param("weights/sole", p.sole_weight, p.sole_weight);
   pnh.param("weights/sole_orientation", p.sole_orientation_weight, p.sole_orientation_weight);
   pnh.param("weights/com", p.com_weight, p.com_weight);
