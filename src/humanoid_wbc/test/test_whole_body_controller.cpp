@@ -81,7 +81,7 @@ TEST_F(ControllerLoop, OverrideAbortsTheHeldCommandAndQueueWaits) {
   tick();
   PartCommand second = palmGoal("second", BodyPart::LeftArm, {0.1, 0.1, 0.1});
   controller->submit(second);
-  PartCommand third = palmGoal("third", BodyPart::LeftArm, {0.05, 0.0, 0.0});
+  PartCommand third = palmGoal("third", BodyPart::LeftArm, {0.12, 0.02, 0.12});
   third.queue = true;
   controller->submit(third);
   tick();
@@ -89,7 +89,8 @@ TEST_F(ControllerLoop, OverrideAbortsTheHeldCommandAndQueueWaits) {
   EXPECT_EQ(last["first"].reason, "replaced by second");
   EXPECT_EQ(last["third"].state, CommandState::Queued);
   EXPECT_EQ(runUntilDone("second", 4.0).state, CommandState::Completed);
-  EXPECT_EQ(runUntilDone("third", 4.0).state, CommandState::Completed);
+  const CommandStatusUpdate third_status = runUntilDone("third", 4.0);
+  EXPECT_EQ(third_status.state, CommandState::Completed) << third_status.reason;
 }
 
 TEST_F(ControllerLoop, JointspaceNeckAndUnknownFrameAndStop) {
