@@ -61,7 +61,8 @@ TEST(BehaviorTool, ValidateReportsEveryProblemWithItsLocation) {
   ASSERT_EQ(lines.size(), 3u) << run.output;
   EXPECT_EQ(lines[0], (dir / "Bad.json").string() + ": Top/W: field 'duration': expected a number, got string \"long\"");
   EXPECT_EQ(lines[1].rfind((dir / "Bad.json").string() + ": Top/X: unknown node type 'Warp' (known types: ", 0), 0u) << lines[1];
-  EXPECT_NE(lines[1].find("Checkpoint, Fallback, Goto, Sequence, Wait"), std::string::npos) << lines[1];
+  for (const char* type : {"ArmAction", "Checkpoint", "Fallback", "Goto", "Sequence", "Wait", "WalkAction"})
+    EXPECT_NE(lines[1].find(type), std::string::npos) << type << " missing from " << lines[1];
   EXPECT_EQ(lines[2].rfind((dir / "Syntax.json").string() + ":2:", 0), 0u) << lines[2];
   std::filesystem::remove_all(dir);
 }

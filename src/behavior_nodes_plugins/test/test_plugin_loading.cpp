@@ -1,9 +1,9 @@
-// The control types load by name through pluginlib and get JSON I/O from their field declarations.
+// The control and action types load by name through pluginlib and get JSON I/O from their field declarations.
 #include "tree_runner.h"
 
 using namespace behavior_nodes_plugins::test_support;
 
-TEST(PluginLoading, EveryControlTypeIsRegisteredWithItsRole) {
+TEST(PluginLoading, EveryTypeIsRegisteredWithItsRole) {
   const auto& plugins = registry().plugins();
   EXPECT_TRUE(plugins.loadErrors().empty());
   struct Expected {
@@ -12,7 +12,11 @@ TEST(PluginLoading, EveryControlTypeIsRegisteredWithItsRole) {
   };
   for (auto [name, role] : {Expected{"Sequence", NodeRole::Control}, Expected{"Fallback", NodeRole::Control},
                             Expected{"Goto", NodeRole::Flow}, Expected{"Checkpoint", NodeRole::Flow},
-                            Expected{"Wait", NodeRole::Action}}) {
+                            Expected{"Wait", NodeRole::Action}, Expected{"WalkAction", NodeRole::Action},
+                            Expected{"ArmAction", NodeRole::Action}, Expected{"ScrewPrimitiveAction", NodeRole::Action},
+                            Expected{"HandAction", NodeRole::Action}, Expected{"NeckAction", NodeRole::Action},
+                            Expected{"SpineAction", NodeRole::Action}, Expected{"PelvisAction", NodeRole::Action},
+                            Expected{"LegAction", NodeRole::Action}}) {
     auto definition = plugins.createDefinition(name);
     ASSERT_NE(definition, nullptr) << name;
     EXPECT_EQ(definition->role(), role) << name;

@@ -1,0 +1,39 @@
+#include "spine_action_executor.h"
+
+namespace behavior_nodes_plugins {
+
+namespace {
+constexpr const char* kChest = "chest";
+// The spine is commanded by the chest's orientation; its position follows from the pelvis.
+constexpr double kAnyPosition = 1.0;  // m
+}  // namespace
+
+std::string SpineActionExecutor::cannotExecuteReason(const RobotLink& link) const {
+  const SpineActionDefinition& spine = definition();
+  if (spine.mode == kTaskspace) return firstReason({missingFrame(link, spine.parentFrame), missingFrame(link, kChest)});
+  return jointCountProblem(spine.jointAnglesDeg, 3, "spine");
+}
+
+std::string SpineActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
+  const SpineActionDefinition& spine = definition();
+  behavior_msgs::BodyPartCommand command;
+  if (spine.mode == kTaskspace) {
+    Eigen::Isometry3d goal;
+    std::string error =
+        orientationGoal(link, kChest, spine.parentFrame, spine.rollDeg, spine.pitchDeg, spine.yawDeg, goal);
+    if (!error.empty()) return error;
+    command = poseCommand(behavior_msgs::BodyPartCommand::SPINE, goal, spine.trajectoryDuration, kAnyPosition,
+                          spine.orientationToleranceDeg, spine.holdPoseInWorld);
+    sent.summary = "turning the chest relative to '" + spine.parentFrame + "'";
+  } else {
+    command = jointCommand(behavior_msgs::BodyPartCommand::SPINE, spine.jointAnglesDeg, spine.trajectoryDuration,
+                           spine.holdPoseInWorld);
+    sent.summary = "moving the spine joints";
+  }
+  command.command_id = command_id;
+  link.send(command);
+  sent.nominal_duration = spine.trajectoryDuration;
+  return {};
+}
+
+}  // namespace behavior_nodes_plugins

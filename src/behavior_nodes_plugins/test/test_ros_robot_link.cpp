@@ -1,0 +1,124 @@
+// The ROS RobotLink against a real master: a frame from tf2_ros' static_transform_publisher
+// (ros_robot_link.test), commands on the controller's topics, status mapped to success, halt to
+// a stop. This test stands in for the controller.
+#include <ros/ros.h>
+
+#include <chrono>
+#include <functional>
+#include <thread>
+
+#include <tf2_eigen/tf2_eigen.h>
+
+#include "behavior_nodes_plugins/pose_math.h"
+#include "behavior_nodes_plugins/robot_link.h"
+#include "tree_runner.h"
+
+using namespace behavior_nodes_plugins;
+using namespace behavior_nodes_plugins::test_support;
+using behavior_msgs::BodyPartCommand;
+using behavior_msgs::CommandStatus;
+
+namespace {
+
+// Spins until condition holds or timeout_s of wall time pass.
+bool waitFor(const std::function<bool()>& condition, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    ros::spinOnce();
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// The static publisher's transform (ros_robot_link.test): world -> door_lever.
+const Eigen::Isometry3d kLever = poseFromXyzRpyDeg(1.0, -0.5, 0.9, 0.0, 0.0, radiansToDegrees(0.5));
+
+const char* kReach = R"({"type": "Sequence", "name": "Root", "children": [
+  {"type": "ArmAction", "name": "Reach", "side": "left", "mode": "taskspace", "parentFrame": "door_lever",
+   "x": -0.1, "y": 0.0, "z": 0.05, "pitchDeg": 90.0, "trajectoryDuration": 10.0}]})";
+
+struct ControllerStandIn {
+  ros::NodeHandle handle;
+  std::vector<BodyPartCommand> commands;
+  std::vector<behavior_msgs::WbcStop> stops;
+  ros::Subscriber command_subscriber = handle.subscribe<BodyPartCommand>(
+      "/wbc/body_part_command", 10,
+      boost::function<void(const BodyPartCommand::ConstPtr&)>([this](const BodyPartCommand::ConstPtr& m) { commands.push_back(*m); }));
+  ros::Subscriber stop_subscriber = handle.subscribe<behavior_msgs::WbcStop>(
+      "/wbc/stop", 10,
+      boost::function<void(const behavior_msgs::WbcStop::ConstPtr&)>([this](const behavior_msgs::WbcStop::ConstPtr& m) { stops.push_back(*m); }));
+  ros::Publisher status_publisher = handle.advertise<CommandStatus>("/wbc/command_status", 10);
+
+  bool connectedTo(RobotLink& link) {
+    return link.controllerListening(CommandTopic::BodyPartCommand) && status_publisher.getNumSubscribers() > 0 &&
+           stop_subscriber.getNumPublishers() > 0;
+  }
+  void report(const std::string& id, std::uint8_t status) {
+    CommandStatus message;
+    message.header.stamp = ros::Time::now();
+    message.command_id = id;
+    message.status = status;
+    status_publisher.publish(message);
+  }
+};
+
+}  // namespace
+
+TEST(RosRobotLink, ResolvesAFrameFromAStaticTransformPublisher) {
+  RobotLink& link = robotLink();
+  ASSERT_TRUE(waitFor([&] { return link.hasFrame("door_lever"); }, 20.0)) << "no door_lever in tf";
+  Eigen::Isometry3d pose;
+  std::string error;
+  ASSERT_TRUE(link.lookupPose("door_lever", pose, error)) << error;
+  EXPECT_TRUE(pose.isApprox(kLever, 1e-6)) << pose.matrix();
+  EXPECT_FALSE(link.hasFrame("no_such_frame"));
+  EXPECT_FALSE(link.lookupPose("no_such_frame", pose, error));
+  EXPECT_NE(error.find("no_such_frame"), std::string::npos) << error;
+}
+
+TEST(RosRobotLink, AnArmActionIsSentOnTheTopicAndCompletedStatusSucceeds) {
+  ControllerStandIn controller;
+  RobotLink& link = robotLink();
+  ASSERT_TRUE(waitFor([&] { return controller.connectedTo(link) && link.hasFrame("door_lever"); }, 20.0));
+  TreeRunner runner(kReach);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_TRUE(runner.leaf("Reach").leaf.isExecuting) << runner.leaf("Reach").leaf.cannotExecuteReason;
+  ASSERT_TRUE(waitFor([&] { return !controller.commands.empty(); }, 10.0));
+  const BodyPartCommand& command = controller.commands[0];
+  EXPECT_EQ(command.part, BodyPartCommand::LEFT_ARM);
+  ASSERT_EQ(command.waypoints.size(), 1u);
+  EXPECT_EQ(command.waypoints[0].header.frame_id, "world");
+  Eigen::Isometry3d goal;
+  tf2::fromMsg(command.waypoints[0].pose, goal);
+  EXPECT_TRUE(goal.isApprox(kLever * poseFromXyzRpyDeg(-0.1, 0.0, 0.05, 0.0, 90.0, 0.0), 1e-6));
+
+  controller.report(command.command_id, CommandStatus::EXECUTING);
+  controller.report(command.command_id, CommandStatus::COMPLETED);
+  EXPECT_TRUE(waitFor([&] {
+    runner.tick();
+    return !runner.leaf("Reach").leaf.isExecuting;
+  }, 10.0));
+  EXPECT_EQ(runner.order(), "start Reach | success Reach | done ");
+}
+
+TEST(RosRobotLink, HaltingPublishesAStopForTheCommand) {
+  ControllerStandIn controller;
+  RobotLink& link = robotLink();
+  ASSERT_TRUE(waitFor([&] { return controller.connectedTo(link) && link.hasFrame("door_lever"); }, 20.0));
+  TreeRunner runner(kReach);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_TRUE(waitFor([&] { return !controller.commands.empty(); }, 10.0));
+  runner.executor().haltAll(runner.now());
+  ASSERT_TRUE(waitFor([&] { return !controller.stops.empty(); }, 10.0));
+  EXPECT_EQ(controller.stops[0].command_ids, std::vector<std::string>{controller.commands[0].command_id});
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_ros_robot_link");
+  ros::NodeHandle handle;  // keeps the node up across tests
+  return RUN_ALL_TESTS();
+}
