@@ -32,12 +32,16 @@ std::string text(const NodeDefinition& definition, const char* name) {
   return v.is_string() ? v.get<std::string>() : std::string();
 }
 
-std::optional<PoseGoal> readPose(const NodeDefinition& definition, const std::string& frame) {
+// x and y at least; the other pose fields a type leaves out count as 0.
+std::optional<PoseGoal> readPose(const NodeDefinition& definition, const std::string& frame, std::array<bool, 6>& declared) {
   PoseGoal pose;
   pose.frame = frame;
   double* targets[] = {&pose.x, &pose.y, &pose.z, &pose.roll_deg, &pose.pitch_deg, &pose.yaw_deg};
-  for (std::size_t i = 0; i < kPoseFieldNames.size(); ++i)
-    if (!number(definition, kPoseFieldNames[i], *targets[i])) return std::nullopt;
+  for (std::size_t i = 0; i < kPoseFieldNames.size(); ++i) declared[i] = number(definition, kPoseFieldNames[i], *targets[i]);
+  if (!declared[0] || !declared[1]) {
+    declared = {};
+    return std::nullopt;
+  }
   return pose;
 }
 
@@ -99,17 +103,17 @@ std::optional<NodeGeometry> readGeometry(const NodeState& node, const std::strin
   geometry.id = node.id();
   std::string frame = has_parent ? text(definition, "parentFrame") : std::string();
   if (frame.empty()) frame = default_frame;
-  if (has_parent) geometry.pose = readPose(definition, frame);
+  // Types with modes say when their pose fields are unused.
+  const std::string mode = text(definition, "mode");
+  if (has_parent && mode != "jointspace" && mode != "footsteps") geometry.pose = readPose(definition, frame, geometry.pose_fields);
   if (has_parent && fields.find("shape") != nullptr) {
     geometry.shape = readShape(definition);
-    if (geometry.shape && !geometry.pose) {
-      geometry.pose = PoseGoal{frame};  // at the frame's origin
-      geometry.pose_editable = false;
-    }
+    if (geometry.shape && !geometry.pose) geometry.pose = PoseGoal{frame};  // at the frame's origin, not editable
   }
   if (has_steps) {
     geometry.footsteps = readFootsteps(definition);
     geometry.footstep_frame = frame;
+    geometry.stance = geometry.pose.has_value();
   }
   if (has_screw) geometry.screw = readScrew(definition);
   if (geometry.empty()) return std::nullopt;  // a shape always comes with a pose

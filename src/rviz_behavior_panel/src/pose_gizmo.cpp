@@ -1,5 +1,6 @@
 #include "rviz_behavior_panel/pose_gizmo.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,13 +19,15 @@ namespace {
 // Writes while dragging at most this often; mouse-up always writes the final pose.
 constexpr double kWritePeriod = 0.2;
 
-void addAxisControls(InteractiveMarker& marker) {
+// Control i moves along (or turns about) axis i: x, y, z; field i (x, y, z) or 3 + i (rollDeg, pitchDeg, yawDeg).
+void addAxisControls(InteractiveMarker& marker, const std::array<bool, 6>& editable) {
   // A control's axis is the x axis of its orientation: identity, +90 deg about z, -90 deg about y.
   const double h = std::sqrt(0.5);
   const double orientations[3][4] = {{0, 0, 0, 1}, {0, 0, h, h}, {0, -h, 0, h}};  // x y z w
   const char* names[3] = {"x", "y", "z"};
   for (int axis = 0; axis < 3; ++axis) {
     for (auto mode : {InteractiveMarkerControl::MOVE_AXIS, InteractiveMarkerControl::ROTATE_AXIS}) {
+      if (!editable[mode == InteractiveMarkerControl::MOVE_AXIS ? axis : 3 + axis]) continue;
       InteractiveMarkerControl control;
       control.orientation.x = orientations[axis][0];
       control.orientation.y = orientations[axis][1];
@@ -53,7 +56,8 @@ PoseGizmo::PoseGizmo(const std::string& topic_ns, FieldWriter writer)
 PoseGizmo::~PoseGizmo() = default;
 
 void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
-  const bool wanted = selected && selected->pose && selected->pose_editable;
+  const bool wanted = selected && selected->pose &&
+                      std::any_of(selected->pose_fields.begin(), selected->pose_fields.end(), [](bool b) { return b; });
   if (!wanted) {
     if (node_ != 0) {
       server_->erase(kMarkerName);
@@ -64,7 +68,8 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
     return;
   }
   const PoseGoal& goal = *selected->pose;
-  const bool same_node = node_ == selected->id && goal.frame == goal_.frame && label_ == selected->label;
+  const bool same_node =
+      node_ == selected->id && goal.frame == goal_.frame && label_ == selected->label && editable_ == selected->pose_fields;
   if (same_node) {
     if (dragging_ || goal == goal_) return;
     goal_ = goal;
@@ -76,6 +81,7 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
   }
   node_ = selected->id;
   label_ = selected->label;
+  editable_ = selected->pose_fields;
   goal_ = goal;
   dragging_ = false;
   InteractiveMarker marker;
@@ -84,7 +90,7 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
   // No description: the node's own label, highlighted, already names it.
   marker.scale = 0.25;
   marker.pose = toPoseMessage(goal);
-  addAxisControls(marker);
+  addAxisControls(marker, editable_);
   server_->insert(marker, [this](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) { onFeedback(feedback); });
   server_->applyChanges();
 }
@@ -115,6 +121,13 @@ void PoseGizmo::onFeedback(const visualization_msgs::InteractiveMarkerFeedbackCo
 
 void PoseGizmo::writeChanges(const geometry_msgs::Pose& dragged) {
   auto changed = changedPoseFields(goal_, dragged);
+  changed.erase(std::remove_if(changed.begin(), changed.end(),
+                               [this](const auto& entry) {
+                                 for (std::size_t i = 0; i < kPoseFieldNames.size(); ++i)
+                                   if (entry.first == kPoseFieldNames[i]) return !editable_[i];
+                                 return true;
+                               }),
+                changed.end());
   if (changed.empty()) return;
   last_write_ = ros::WallTime::now();
   goal_ = withFields(goal_, changed);  // the replica applies the writes at once; do not write them twice

@@ -157,8 +157,17 @@ void poseMarkers(std::vector<Marker>& out, const NodeGeometry& geometry) {
   const tf2::Transform pose = toTransform(goal.x, goal.y, goal.z, goal.roll_deg, goal.pitch_deg, goal.yaw_deg);
   const double scale = geometry.selected ? 1.5 : 1.0;
   triad(out, goal.frame, pose, 0.1 * scale, 0.008 * scale, 1.0f);
-  if (geometry.shape) volume(out, goal.frame, pose, geometry);
-  else if (drawnAsGoal(geometry)) hand(out, goal.frame, pose, geometry);
+  if (geometry.shape) {
+    volume(out, goal.frame, pose, geometry);
+  } else if (geometry.stance) {
+    // Where the walk ends: both soles, squared, around the stance.
+    for (double side : {1.0, -1.0}) {
+      const tf2::Transform sole = pose * tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(0, 0.1 * side, 0.01));
+      out.push_back(box(goal.frame, sole, 0.22, 0.11, 0.02, withAlpha(side > 0 ? kLeftFoot : kRightFoot, drawnAsGoal(geometry) ? 0.6f : 0.35f)));
+    }
+  } else if (drawnAsGoal(geometry)) {
+    hand(out, goal.frame, pose, geometry);
+  }
   out.push_back(text(goal.frame, pose.getOrigin() + tf2::Vector3(0, 0, 0.13), geometry.label, 0.05, statusColor(geometry)));
 }
 

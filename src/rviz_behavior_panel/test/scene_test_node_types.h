@@ -53,9 +53,15 @@ class WalkDefinition : public TimedDefinition {
  public:
   WalkDefinition() {
     fields().declare("parentFrame", &parentFrame).as(FieldKind::FrameName);
-    fields().declare("footsteps", &footsteps);
+    fields().declare("mode", &mode).oneOf({"goal", "footsteps"}).optional();
+    fields().declare("x", &x, Unit::Meters).optional();
+    fields().declare("y", &y, Unit::Meters).optional().mirrored(MirrorRule::Negate);
+    fields().declare("yawDeg", &yawDeg, Unit::Degrees).optional().mirrored(MirrorRule::Negate);
+    fields().declare("footsteps", &footsteps).optional();
   }
   std::string parentFrame = "world";
+  std::string mode = "footsteps";
+  double x = 0, y = 0, yawDeg = 0;
   std::vector<Step> footsteps;
 };
 

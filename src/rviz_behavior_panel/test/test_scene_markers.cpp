@@ -240,12 +240,38 @@ TEST(ShapeVolumes, CapsulesAndSpheresSitAtThePoseInTheirFrame) {
       EXPECT_NEAR(m.scale.z, 0.3, 1e-9);
       EXPECT_NEAR(m.pose.position.x, 0.3, 1e-9);
     }
-    if (m.type == Marker::SPHERE) EXPECT_NEAR(std::abs(m.pose.position.x - 0.3), 0.15, 1e-9) << "caps on the axis";
+    if (m.type == Marker::SPHERE) {
+      EXPECT_NEAR(std::abs(m.pose.position.x - 0.3), 0.15, 1e-9) << "caps on the axis";
+    }
   }
   shape->shape = "sphere";
   markers = nodeMarkers(*readGeometry(*tree.findByName("Door open?"), "world"));
   EXPECT_EQ(count(markers, Marker::SPHERE), 1);
   EXPECT_EQ(count(markers, Marker::CYLINDER), 0);
+}
+
+TEST_F(SceneTree, AWalksGoalStanceIsTwoSolesAndItsGizmoOnlyMovesWhatItDeclares) {
+  auto footsteps = readGeometry(node("Walk"), "world");
+  ASSERT_TRUE(footsteps);
+  EXPECT_FALSE(footsteps->pose) << "footsteps mode: x, y, yawDeg are unused";
+  walk_->mode = "goal";
+  walk_->footsteps.clear();
+  walk_->x = 1.0;
+  walk_->yawDeg = 90;
+  auto goal = readGeometry(node("Walk"), "world");
+  ASSERT_TRUE(goal && goal->pose && goal->stance);
+  EXPECT_EQ(goal->pose_fields, (std::array<bool, 6>{true, true, false, false, false, true}));
+  auto markers = nodeMarkers(*goal);
+  ASSERT_EQ(count(markers, Marker::CUBE), 2);
+  for (const auto& m : markers) {
+    if (m.type == Marker::CUBE) {
+      // Heading along y (yaw 90): the feet sit 10 cm either side of the stance, along x.
+      EXPECT_NEAR(std::abs(m.pose.position.x - 1.0), 0.1, 1e-9);
+      EXPECT_NEAR(m.pose.position.y, 0.0, 1e-9);
+    }
+  }
+  // A hand pose declares all six.
+  EXPECT_EQ(readGeometry(node("Reach"), "world")->pose_fields, (std::array<bool, 6>{true, true, true, true, true, true}));
 }
 
 TEST(GizmoPose, DraggingWritesOnlyTheFieldsThatChanged) {

@@ -1,7 +1,11 @@
 #pragma once
 // What the 3D scene shows of a node, read from its declared fields by name, so any node type that
 // uses these names gets markers without panel changes:
-//   parentFrame + x, y, z, rollDeg, pitchDeg, yawDeg      a pose goal (a hand, a body part)
+//   parentFrame + x, y [, z, rollDeg, pitchDeg, yawDeg]    a pose goal (a hand, a body part); the
+//                                                          missing ones count as 0 and the gizmo
+//                                                          leaves them alone. Not while `mode` is
+//                                                          "jointspace" or "footsteps".
+//   footsteps + a pose goal (a walk's goal mode)           the goal stance: two translucent soles
 //   footsteps: [{side, x, y, z, yawDeg}] in parentFrame    a walk's steps
 //   objectFrame + screwAxisPose [x, y, z, rollDeg, pitchDeg, yawDeg] (x is the axis),
 //   translation (m), rotationDeg                           a screw motion
@@ -58,7 +62,8 @@ struct NodeGeometry {
   std::string label;         // "3 Reach handle": leaf index and name
   std::string side;          // the node's `side` field when it has one ("left", "right")
   std::optional<PoseGoal> pose;
-  bool pose_editable = true;  // the pose is the node's own x..yawDeg fields (not a frame's origin)
+  std::array<bool, 6> pose_fields{};  // which of x..yawDeg the node declares (none: a frame's origin)
+  bool stance = false;                // the pose is a walk's goal stance
   std::string footstep_frame;
   std::vector<FootstepGoal> footsteps;
   std::optional<ScrewGoal> screw;
@@ -70,7 +75,8 @@ struct NodeGeometry {
 
   bool empty() const { return !pose && footsteps.empty() && !screw; }
   bool operator==(const NodeGeometry& o) const {
-    return id == o.id && label == o.label && side == o.side && pose == o.pose && pose_editable == o.pose_editable && footstep_frame == o.footstep_frame &&
+    return id == o.id && label == o.label && side == o.side && pose == o.pose && pose_fields == o.pose_fields &&
+           stance == o.stance && footstep_frame == o.footstep_frame &&
            footsteps == o.footsteps && screw == o.screw && shape == o.shape && execute_after == o.execute_after &&
            execute_after_named == o.execute_after_named && status == o.status &&
            selected == o.selected;

@@ -2,8 +2,10 @@
 // The 6-DoF interactive marker on the selected node's pose goal. Dragging it writes x, y, z,
 // rollDeg, pitchDeg, yawDeg (relative to parentFrame) through the same writer the inspector uses,
 // one write per changed field, throttled while dragging and once more on mouse-up, so a drag
-// merges like any other CRDT edit. Feedback runs on the global callback queue (rviz's UI thread).
+// merges like any other CRDT edit. Only the fields the node declares get a control (a walk's goal
+// stance: move x, y and turn about z). Feedback runs on the global callback queue (rviz's UI thread).
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -42,6 +44,7 @@ class PoseGizmo {
   behavior_core::NodeId node_ = 0;
   std::string label_;
   PoseGoal goal_;
+  std::array<bool, 6> editable_{};  // the pose fields the node declares
   bool dragging_ = false;
   ros::WallTime last_write_;
 };
