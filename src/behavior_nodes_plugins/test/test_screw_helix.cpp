@@ -92,3 +92,22 @@ TEST(ScrewHelix, AnEmptyMotionOrABadSpeedIsRefusedWithAReason) {
             "the speed limits must be positive");
   EXPECT_TRUE(trajectory.poses.empty());
 }
+
+TEST(ScrewHelix, TheMirrorRulesOfTheScrewFieldsReflectTheWholeMotion) {
+  // screwAxisPose mirrors as a Pose (y, roll, yaw negated) and rotationDeg is negated: the helix of
+  // the mirrored fields from the mirrored palm is the reflection of the original helix.
+  const Eigen::Matrix3d reflect = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  auto mirrored = [&](const Eigen::Isometry3d& pose) {
+    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+    out.translation() = reflect * pose.translation();
+    out.linear() = reflect * pose.linear() * reflect;
+    return out;
+  };
+  const std::vector<double> axis = {0.2, 0.3, 1.0, 15.0, -30.0, 60.0};
+  const std::vector<double> axis_mirrored = {0.2, -0.3, 1.0, -15.0, -30.0, -60.0};
+  const Eigen::Isometry3d palm = poseFromXyzRpyDeg(0.5, 0.1, 0.9, 5.0, 10.0, -20.0);
+  const Eigen::Isometry3d end = screwPoseAt(palm, screwAboutPoseX(poseFromList(axis), 0.05, degreesToRadians(70.0), 1, 1), 1.0);
+  const Eigen::Isometry3d end_mirrored = screwPoseAt(
+      mirrored(palm), screwAboutPoseX(poseFromList(axis_mirrored), 0.05, degreesToRadians(-70.0), 1, 1), 1.0);
+  EXPECT_TRUE(end_mirrored.isApprox(mirrored(end), 1e-9));
+}
