@@ -206,6 +206,33 @@ class NumberListEditor : public FieldEditor {
   QLineEdit* line_;
 };
 
+// A list of records (footsteps) as compact JSON; only a JSON array is sent, so a typo is not a write.
+class RecordListEditor : public FieldEditor {
+ public:
+  RecordListEditor(const FieldSpec& spec, QWidget* parent) : FieldEditor(spec, parent), line_(new QLineEdit(this)) {
+    tightLayout(this)->addWidget(line_);
+    QStringList columns;
+    for (const auto& column : spec.columns) columns << QString::fromStdString(column.name);
+    line_->setToolTip("[{" + columns.join(", ") + "}, ...] as JSON");
+    connect(line_, &QLineEdit::editingFinished, this, [this] {
+      const bool valid = parse(line_->text().toStdString()).is_array();
+      line_->setStyleSheet(valid ? "" : "QLineEdit { color: #b00000; }");
+      if (valid) commit();
+    });
+  }
+  std::string valueJson() const override { return parse(line_->text().toStdString()).dump(); }
+
+ protected:
+  void setValue(const std::string& value) override {
+    QSignalBlocker block(line_);
+    line_->setStyleSheet("");
+    line_->setText(QString::fromStdString(parse(value).dump()));
+  }
+
+ private:
+  QLineEdit* line_;
+};
+
 }  // namespace
 
 FieldEditor* createFieldEditor(const FieldSpec& spec, QWidget* parent) {
@@ -217,6 +244,7 @@ FieldEditor* createFieldEditor(const FieldSpec& spec, QWidget* parent) {
     case FieldKind::NodeReference:
     case FieldKind::FrameName: return new NameEditor(spec, parent);
     case FieldKind::NumberList: return new NumberListEditor(spec, parent);
+    case FieldKind::RecordList: return new RecordListEditor(spec, parent);
     case FieldKind::Text: break;
   }
   return new TextEditor(spec, parent);

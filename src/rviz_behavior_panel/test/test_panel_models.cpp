@@ -184,6 +184,19 @@ TEST_F(PanelModels, InspectorGeneratesEditorsFromFieldDeclarations) {
   EXPECT_EQ(edited[1][2].toString(), "\"Beginning\"");
 }
 
+TEST(FieldEditors, RecordListsAreEditedAsJsonArrays) {
+  behavior_core::FieldSpec spec;
+  spec.name = "footsteps";
+  spec.kind = behavior_core::FieldKind::RecordList;
+  std::unique_ptr<FieldEditor> editor(createFieldEditor(spec, nullptr));
+  QSignalSpy committed(editor.get(), &FieldEditor::committed);
+  editor->showValue(R"([{"side": "left", "x": 0.1}])");
+  EXPECT_EQ(editor->valueJson(), R"([{"side":"left","x":0.1}])");
+  editor->enter(R"([{"side": "right", "x": 0.2}])");
+  ASSERT_EQ(committed.count(), 1);
+  EXPECT_EQ(committed[0][1].toString(), R"([{"side":"right","x":0.2}])") << "an array, not a string holding one";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
