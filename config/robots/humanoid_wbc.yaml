@@ -3,7 +3,7 @@
 control_period: 0.002          # s; one tick per /joint_states message (500 Hz)
 gravity_compensation: true     # feed-forward gravity torques (feet carry the weight by support share)
 velocity_feedforward: true     # the IK's joint rates as the servos' velocity targets
-ankle_sway_damping: 150.0      # N m s/rad per stance ankle, on the measured CoM's sway rate
+ankle_sway_damping: 0.0        # N m s/rad per stance ankle on the measured CoM sway rate (off: it tips the stance foot while stepping)
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
 # explicit-servo stability bound (kd * dt < inertia of the joint's child links): the foot is
 # light, so the ankles keep a small kd (more makes the feet chatter and slide). The legs are

@@ -53,7 +53,11 @@ target_include_directories(wbc PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(wbc humanoid_wbc ${catkin_LIBRARIES})
 add_dependencies(wbc ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS wbc RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Control-tick cost for ./bench.sh wbc (no ROS).
+add_executable(wbc_benchmark src/wbc_benchmark.cpp)
+target_link_libraries(wbc_benchmark humanoid_wbc)
+
+install(TARGETS wbc wbc_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(TARGETS humanoid_wbc LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

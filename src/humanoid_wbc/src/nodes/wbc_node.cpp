@@ -204,7 +204,13 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
     const Eigen::Vector3d dc = controller_->model().com(), rc = controller_->comReference();
     const Eigen::Vector3d mc = controller_->measuredModel().com();
     const Eigen::Vector3d ls = controller_->model().linkPose(controller_->model().linkIndex("left_sole_frame")).translation();
-    const Eigen::Vector3d lm = controller_->measuredModel().linkPose(controller_->model().linkIndex("left_sole_frame")).translation();
+    const Eigen::Isometry3d rmp = controller_->measuredModel().linkPose(controller_->model().linkIndex("right_sole_frame"));
+    const Eigen::Isometry3d lmp = controller_->measuredModel().linkPose(controller_->model().linkIndex("left_sole_frame"));
+    const Eigen::Vector3d lm = lmp.translation();
+    ROS_INFO_THROTTLE(0.25, "dbg2 t=%.2f rsole m(%.3f %.3f %.3f) yaw L %.3f R %.3f tilt R %.3f %.3f", measured.time,
+                      rmp.translation().x(), rmp.translation().y(), rmp.translation().z(),
+                      std::atan2(lmp.linear()(1, 0), lmp.linear()(0, 0)), std::atan2(rmp.linear()(1, 0), rmp.linear()(0, 0)),
+                      rmp.linear()(2, 0), rmp.linear()(2, 1));
     ROS_INFO_THROTTLE(0.25, "dbg t=%.2f base d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) com d(%.3f %.3f) ref(%.3f %.3f) m(%.3f %.3f) lsole d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) solve %.0fus",
                       measured.time, db.x(), db.y(), db.z(), mb.x(), mb.y(), mb.z(), dc.x(), dc.y(), rc.x(), rc.y(), mc.x(), mc.y(),
                       ls.x(), ls.y(), ls.z(), lm.x(), lm.y(), lm.z(), controller_->lastSolveMicroseconds());
