@@ -25,9 +25,16 @@ class RosRobotLink : public RobotLink {
     ROS_INFO("behavior actions: commanding the whole-body controller on /wbc/*, frames from tf2 in '%s'", kWorldFrame);
   }
 
-  bool hasFrame(const std::string& frame) const override { return buffer_._frameExists(frame); }
+  // The world frame is there before anything is published in it.
+  bool hasFrame(const std::string& frame) const override {
+    return frame == kWorldFrame || buffer_._frameExists(frame);
+  }
 
   bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose_in_world, std::string& error) const override {
+    if (frame == kWorldFrame) {
+      pose_in_world = Eigen::Isometry3d::Identity();
+      return true;
+    }
     try {
       pose_in_world = tf2::transformToEigen(buffer_.lookupTransform(kWorldFrame, frame, ros::Time(0)));
       return true;

@@ -72,6 +72,9 @@ TEST(RosRobotLink, ResolvesAFrameFromAStaticTransformPublisher) {
   std::string error;
   ASSERT_TRUE(link.lookupPose("door_lever", pose, error)) << error;
   EXPECT_TRUE(pose.isApprox(kLever, 1e-6)) << pose.matrix();
+  EXPECT_TRUE(link.hasFrame("world"));
+  ASSERT_TRUE(link.lookupPose("world", pose, error)) << error;
+  EXPECT_TRUE(pose.isApprox(Eigen::Isometry3d::Identity()));
   EXPECT_FALSE(link.hasFrame("no_such_frame"));
   EXPECT_FALSE(link.lookupPose("no_such_frame", pose, error));
   EXPECT_NE(error.find("no_such_frame"), std::string::npos) << error;
