@@ -7,6 +7,7 @@
 
 #include "humanoid_wbc/swing_trajectory.h"
 #include "humanoid_wbc/walking_footstep_feasibility.h"
+#include "humanoid_wbc/walking_parameter_checks.h"
 #include "humanoid_wbc/walking_phase_schedule.h"
 #include "humanoid_wbc/zmp_preview_controller.h"
 
@@ -131,9 +132,10 @@ struct WalkingPatternGenerator::Impl {
     cursor.phase.hold = kUnforeseenHoldFraction * cursor.phase.duration;
   }
 
-  // Drops the steps after the one in the air (or the ghost holding the weight). When the ZMP reference would change sooner than
-  // the preview expects (the dropped step's stance differs from next_stance's, or there is no next
-  // step), a ghost of the dropped step keeps the weight going where it was going for a while.
+  // Drops the steps after the one in the air (or the ghost holding the weight). When the ZMP
+  // reference would then change sooner than the preview expected (the first dropped step's stance
+  // is not next_stance, or nothing follows), a ghost of that step keeps the weight going where it
+  // was going for a while.
   void dropQueuedSteps(const FootSide* next_stance) {
     const std::size_t keep = swinging() ? 1 : 0;
     if (queue.size() <= keep) return;
@@ -213,9 +215,7 @@ struct WalkingPatternGenerator::Impl {
   }
 
   void updateHeight() {
-    double share_rate = 0.0;
-    const double share = cursor.phase.shareAt(now(), &share_rate);
-    (void)share_rate;
+    const double share = cursor.phase.shareAt(now());
     const double target = share * sole[0].translation().z() +
                           (1.0 - share) * sole[1].translation().z() + parameters.com_height;
     const double w = kHeightBandwidth;
@@ -247,10 +247,8 @@ struct WalkingPatternGenerator::Impl {
 
 WalkingPatternGenerator::WalkingPatternGenerator(const WalkingParameters& parameters, double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("WalkingPatternGenerator: dt must be positive");
-  if (!(parameters.com_height > 0.0) || !(parameters.gravity > 0.0))
-    throw std::invalid_argument("WalkingPatternGenerator: com_height and gravity must be positive");
-  if (!(parameters.preview_horizon > 2.0 * dt))
-    throw std::invalid_argument("WalkingPatternGenerator: preview_horizon is too short");
+  const std::string why = checkWalkingParameters(parameters);
+  if (!why.empty()) throw std::invalid_argument("WalkingPatternGenerator: " + why);
   impl_ = std::make_unique<Impl>(parameters, dt);
   Eigen::Isometry3d left = Eigen::Isometry3d::Identity(), right = Eigen::Isometry3d::Identity();
   left.translation().y() = parameters.nominal_step_width / 2;

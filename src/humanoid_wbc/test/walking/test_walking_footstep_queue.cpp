@@ -1,5 +1,6 @@
 // Footstep queue: feasibility refusals name the step and the limit and queue nothing; events
 // arrive in order with their plan's id; override lets the step in the air land; stop stands.
+#include "humanoid_wbc/walking_parameter_checks.h"
 #include "walking_test_support.h"
 
 namespace humanoid_wbc {
@@ -214,6 +215,26 @@ TEST_F(FootstepQueue, ResetAbortsWhatIsQueued) {
   EXPECT_EQ(events[0].kind, Kind::PlanAborted);
   EXPECT_FALSE(generator.isWalking());
   EXPECT_EQ(generator.queuedStepCount(), 0);
+}
+
+TEST(WalkingParameterChecks, TheRobotConfigIsComplete) {
+  EXPECT_EQ(checkWalkingParameters(robotWalkingParameters()), "");  // and has every field
+  robotBalanceParameters();
+}
+
+TEST(WalkingParameterChecks, RefusesMeaninglessParametersByName) {
+  WalkingParameters p;
+  p.default_swing_duration = 0.0;
+  try {
+    WalkingPatternGenerator generator(p, kDt);
+    ADD_FAILURE() << "accepted a zero swing duration";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("default_swing_duration"), std::string::npos) << e.what();
+  }
+  p = WalkingParameters();
+  p.preview_horizon = 0.1;
+  EXPECT_THROW(WalkingPatternGenerator(p, kDt), std::invalid_argument);
+  EXPECT_THROW(WalkingPatternGenerator(WalkingParameters(), 0.0), std::invalid_argument);
 }
 
 }  // namespace
