@@ -75,6 +75,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${feature} behavior_robot_link behavior_actions_math ${catkin_LIBRARIES} gtest_main)
     add_dependencies(test_${feature} behavior_nodes_plugins)
   endforeach()
+  target_compile_definitions(test_action_fields PRIVATE TEST_BEHAVIORS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/behaviors")
   # The tool needs these plugins, so its test lives here.
   catkin_add_gtest(test_behavior_tool test/test_behavior_tool.cpp)
   target_compile_definitions(test_behavior_tool PRIVATE WORKSPACE_DIR="${CMAKE_SOURCE_DIR}/..")

@@ -2,6 +2,9 @@
 // files), JSON that round-trips byte for byte, and left/right mirroring as declared.
 #include "tree_runner.h"
 
+#include <fstream>
+#include <iterator>
+
 #include <nlohmann/json.hpp>
 
 #include <behavior_core/mirror.h>
@@ -210,4 +213,18 @@ TEST(ActionFields, NominalDurationsFollowTheAuthoredMotion) {
   screw.maxLinearSpeed = 0.1;
   EXPECT_DOUBLE_EQ(screw.nominalDuration(), 5.0);
   EXPECT_DOUBLE_EQ(registry().plugins().createDefinition("ArmAction")->nominalDuration(), 2.0);  // trajectoryDuration
+}
+
+TEST(ActionFields, TheDoorExampleInTheReadmeIsCanonicalAndMirrorsBack) {
+  const std::string path = std::string(TEST_BEHAVIORS_DIR) + "/door/RightPullDoor.json";
+  std::ifstream file(path);
+  ASSERT_TRUE(file.good()) << path;
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  Parsed parsed(text);
+  EXPECT_EQ(parsed.text(), text);
+  ASSERT_EQ(mirrorSubtree(*parsed.root, humanoidTable()), "");
+  EXPECT_EQ(parsed.root->name, "LeftPullDoor");
+  EXPECT_EQ(parsed.child(6)["rotationDeg"], 45.0);  // the lever turns the other way on the left
+  ASSERT_EQ(mirrorSubtree(*parsed.root, humanoidTable()), "");
+  EXPECT_EQ(parsed.text(), text);
 }
