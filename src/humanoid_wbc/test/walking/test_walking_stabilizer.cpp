@@ -103,6 +103,39 @@ TEST_F(Stabilizer, CorrectionSettlesWhenTheRobotFollowsIt) {
   }
 }
 
+// Walking 2 m with a lateral push in single support: the pendulum (ZMP as commanded, always in
+// the support polygon of the plan) ends on the plan, while without feedback it would fall.
+TEST_F(Stabilizer, KeepsAPushedWalkOnThePlan) {
+  WalkingPatternGenerator generator(walking, kDt);
+  resetStanding(generator);
+  ASSERT_EQ(generator.addFootsteps(straightPlan(2.0, 0.3, walking.nominal_step_width), false), "");
+  BalanceStabilizer stabilizer(parameters, walking, kDt);
+  PushedPendulum pendulum(walking, Eigen::Vector2d::Zero());
+  pendulum.com = generator.reference().com_position;
+  bool pushed = false;
+  double largest_error = 0.0;
+  int saturated = 0;
+  while (generator.isWalking() || generator.time() < 12.0) {
+    const WalkingReference& r = generator.update();
+    if (!pushed && generator.time() > 2.2 && !r.in_contact[0]) {
+      pendulum.velocity.y() += 0.12;  // toward the swinging foot, the hard direction
+      pushed = true;
+    }
+    const auto& out = stabilizer.update(r, pendulum.com, pendulum.velocity);
+    ASSERT_TRUE(insidePolygon(stabilizer.supportPolygon(r), out.commanded_zmp));
+    saturated += out.zmp_saturated ? 1 : 0;
+    pendulum.step(out.commanded_zmp);
+    pendulum.com.z() = r.com_position.z();
+    largest_error = std::max(largest_error, (pendulum.com - r.com_position).head<2>().norm());
+    ASSERT_LT(generator.time(), 60.0);
+  }
+  EXPECT_TRUE(pushed);
+  EXPECT_GT(saturated, 0);  // the push needed the edge of the stance sole
+  EXPECT_GT(largest_error, 0.005);
+  EXPECT_LT(largest_error, 0.1);
+  EXPECT_LT((pendulum.com - generator.reference().com_position).head<2>().norm(), 0.005);
+}
+
 TEST_F(Stabilizer, ZmpIsClampedToTheStanceSoleInSingleSupport) {
   BalanceStabilizer stabilizer(parameters, walking, kDt);
   WalkingReference r = standingReference(walking);
