@@ -117,11 +117,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_panel_in_rviz rviz_behavior_panel_models behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
   add_dependencies(test_panel_in_rviz rviz_behavior_panel panel_benchmark)
 
-  # The 3D scene in a real rviz: markers from the test node types' fields, gizmo feedback, mirroring.
+  # The 3D scene in a real rviz: markers from the test node types' fields, gizmo feedback, mirroring;
+  # a second rviz process editing concurrently.
   catkin_add_executable_with_gtest(test_scene_in_rviz test/test_scene_in_rviz.cpp)
   add_rostest(test/scene_in_rviz.test ARGS artifacts:=${PANEL_ARTIFACTS} DEPENDENCIES test_scene_in_rviz)
   set_target_properties(test_scene_in_rviz PROPERTIES AUTOMOC OFF)
   target_compile_definitions(test_scene_in_rviz PRIVATE FIXTURE_PACKAGES="${CMAKE_CURRENT_SOURCE_DIR}/test/fixture")
-  target_link_libraries(test_scene_in_rviz behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
+  target_link_libraries(test_scene_in_rviz rviz_behavior_panel_models behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
   add_dependencies(test_scene_in_rviz rviz_behavior_panel panel_scene_test_nodes)
 endif()

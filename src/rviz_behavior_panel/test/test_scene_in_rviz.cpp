@@ -26,6 +26,7 @@
 #include <behavior_core/testing/child_process.h>
 
 #include "panel_driver.h"
+#include "rviz_behavior_panel/subtree_json.h"
 
 using namespace behavior_core;
 using behavior_core::testing::ChildProcess;
@@ -342,6 +343,41 @@ TEST_F(SceneInRviz, TheExecutingActionIsDrawnAsItsGoal) {
   screenshot("scene_executing_goal.png");
   ASSERT_TRUE(spinUntil([&] { return !node(hand)->leaf.isExecuting; }, 10.0));
   EXPECT_TRUE(spinUntil([&] { return markersOf(ns(hand), Marker::CUBE).empty(); }, 5.0)) << "done: back to a triad";
+}
+
+// A second operator in a second rviz process, editing the same node at the same time as the
+// first: both replicas end with the robot's tree.
+TEST_F(SceneInRviz, TwoRvizProcessesEditingConcurrentlyConverge) {
+  ASSERT_TRUE(ready()) << "rviz, the panel or the executor are not up (see the first test)";
+  std::ofstream(behaviors_ / "second.rviz")
+      << "Panels:\n  - Class: rviz_behavior_panel/BehaviorTree\n    Name: Second operator\n    Executor: " << kExecutor
+      << "\n    Marker Topic: /scene_test/second/markers\n    Gizmo Topic: /scene_test/second/gizmo\n"
+         "Visualization Manager:\n  Class: \"\"\n  Displays:\n    - Class: rviz/Grid\n      Name: Grid\n      Enabled: true\n"
+         "  Global Options:\n    Fixed Frame: world\nWindow Geometry:\n  Height: 700\n  Width: 900\n  X: 650\n  Y: 250\n";
+  ChildProcess second_rviz({"rviz", "-d", (behaviors_ / "second.rviz").string(), "__name:=scene_test_rviz_2"},
+                           {"DISPLAY=" + display_, "LIBGL_ALWAYS_SOFTWARE=1", "BEHAVIOR_PANEL_TEST_HOOKS=1"});
+  PanelDriver second("second_operator");
+  ASSERT_TRUE(spinUntil([&] { return second.connected() && second.state().value("synchronized", false); }, 60.0))
+      << "the second rviz did not come up";
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Settle"}})["error"], "");
+  ASSERT_EQ(second.send({{"op", "select"}, {"node", "Settle"}})["error"], "");
+  // Different fields of one node, and then one field from both, without waiting for each other.
+  panel_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.7"}});
+  second.send({{"op", "edit"}, {"field", "notes"}, {"value", "\"from the second rviz\""}});
+  panel_->send({{"op", "edit"}, {"field", "notes"}, {"value", "\"from the first rviz\""}});
+  second.send({{"op", "edit"}, {"field", "duration"}, {"value", "0.9"}});
+  ASSERT_TRUE(spinUntil([] {
+    const auto& settle = node("Settle")->definition();
+    const double duration = fields("Settle").value("duration", 0.0);
+    return (settle.notes == "from the first rviz" || settle.notes == "from the second rviz") && (duration == 0.7 || duration == 0.9);
+  }, 5.0)) << fields("Settle").dump();
+  std::string robot;
+  const bool converged = spinUntil([&] {
+    robot = rviz_behavior_panel::subtreeJson(*tree().rootDefinition());
+    return panel_->state()["tree_json"] == robot && second.state()["tree_json"] == robot;
+  }, 10.0);
+  EXPECT_TRUE(converged) << "robot: " << robot << "\nfirst: " << panel_->state()["tree_json"] << "\nsecond: " << second.state()["tree_json"];
+  screenshot("two_rviz_processes.png", [](const json& s) { return s.value("selected", 0u) == node("Settle")->id(); });
 }
 
 }  // namespace
