@@ -17,7 +17,7 @@ class HandActionDefinition : public behavior_core::ActionDefinition {
     declareSide(fields(), &side);
     std::vector<std::string> grips = handGripNames();
     grips.push_back(kCustomPreset);
-    fields().declare("grip", &grip).oneOf(grips).describe("A grip preset, or custom for jointAnglesDeg.");
+    fields().declare("grip", &grip).oneOf(grips).optional().describe("A grip preset, or custom for jointAnglesDeg.");
     declareJointAngles(fields(), &jointAnglesDeg, "hand",
                        "thumb_rotation, thumb_flex, index_flex, middle_flex, ring_flex, pinky_flex");
     declareTrajectoryDuration(fields(), &trajectoryDuration);
