@@ -120,6 +120,25 @@ TEST_F(SceneTree, PoseGoalIsATriadInItsParentFrameAndAHandWhenSelected) {
   EXPECT_GE(count(nodeMarkers(geometry), Marker::CUBE), 4);
 }
 
+TEST_F(SceneTree, StatusColorsTheLabelAndFailedGoalsStayDrawn) {
+  auto label = [](const std::vector<Marker>& markers) {
+    for (const auto& m : markers)
+      if (m.type == Marker::TEXT_VIEW_FACING) return m.color;
+    return std_msgs::ColorRGBA();
+  };
+  tree_->findByName("Reach")->leaf.isNextForExecution = true;
+  auto next = label(nodeMarkers(*readGeometry(node("Reach"), "world")));
+  tree_->findByName("Reach")->leaf.isExecuting = true;
+  auto executing = label(nodeMarkers(*readGeometry(node("Reach"), "world")));
+  tree_->findByName("Reach")->leaf.hasFailed = true;
+  auto failed_markers = nodeMarkers(*readGeometry(node("Reach"), "world"));
+  auto failed = label(failed_markers);
+  EXPECT_GT(next.b, next.r);            // blue
+  EXPECT_GT(executing.g, executing.r);  // green
+  EXPECT_GT(failed.r, failed.g);        // red
+  EXPECT_GE(count(failed_markers, Marker::CUBE), 4) << "a failed goal stays drawn as a goal, to inspect and fix";
+}
+
 TEST_F(SceneTree, FootstepsAreNumberedSoleBoxesColoredBySide) {
   auto markers = nodeMarkers(*readGeometry(node("Walk"), "world"));
   std::vector<Marker> soles, numbers;
