@@ -106,9 +106,11 @@ struct WalkingPatternGenerator::Impl {
     emit(FootstepEvent::Kind::PlanAborted, *plan, plan->steps_landed, reason);
   }
 
+  // A plan given more steps meanwhile (same command id) completes after its new last landing.
   void completeAwaiting() {
     for (const auto& plan : awaiting_completion)
-      if (!plan->aborted) emit(FootstepEvent::Kind::PlanCompleted, *plan, plan->steps_landed);
+      if (!plan->aborted && plan->steps_left == 0)
+        emit(FootstepEvent::Kind::PlanCompleted, *plan, plan->steps_landed);
     awaiting_completion.clear();
   }
 

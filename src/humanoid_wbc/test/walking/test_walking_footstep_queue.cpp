@@ -206,6 +206,20 @@ TEST_F(FootstepQueue, AppendedPlanCompletesTheFirstAtItsLastLanding) {
   }
 }
 
+TEST_F(FootstepQueue, StepsAddedToAPlanWhileItSettlesCompleteItLater) {
+  ASSERT_EQ(generator.addFootsteps({step(FootSide::Left, solePose(0.3, w() / 2))}, false), "");
+  ASSERT_TRUE(runUntil(Kind::StepLanded));
+  for (int i = 0; i < 100; ++i) generator.update();  // into the final transfer
+  ASSERT_TRUE(generator.takeEvents().empty());
+  ASSERT_EQ(generator.addFootsteps({step(FootSide::Right, solePose(0.3, -w() / 2))}, false), "");
+  runToEnd();
+  const std::vector<Kind> expected = {Kind::StepStarted, Kind::StepLanded, Kind::StepStarted,
+                                      Kind::StepLanded, Kind::PlanCompleted};
+  ASSERT_EQ(events.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(events[i].kind, expected[i]) << i;
+  EXPECT_EQ(events.back().step_index, 2);  // both steps landed
+}
+
 TEST_F(FootstepQueue, ResetAbortsWhatIsQueued) {
   ASSERT_EQ(generator.addFootsteps(straightPlan(1.0, 0.3, w()), false), "");
   for (int i = 0; i < 100; ++i) generator.update();
