@@ -6,12 +6,12 @@ velocity_feedforward: true     # the IK's joint rates as the servos' velocity ta
 ankle_sway_damping: 0.0        # N m s/rad per stance ankle on the measured CoM sway rate (off: it tips the stance foot while stepping)
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
 # explicit-servo stability bound (kd * dt < inertia of the joint's child links): the foot is
-# light, so the ankles keep a small kd (more makes the feet chatter and slide). The legs are
-# stiffer than the sim's hold gains: with ankles near m g h (~650 N m/rad) the body sways on them;
-# ankle_sway_damping damps that sway from the measured CoM instead.
+# light, so the ankles keep a small kd (more makes the feet chatter and slide), and hips and knees
+# stay at the sim's hold gains (kd 60 there made the robot spin on its feet when shifting weight).
+# The ankles are stiffer than the sim's: near m g h (~650 N m/rad) the body sways on them.
 gains:
-  - {match: hip, kp: 2500.0, kd: 60.0}
-  - {match: knee, kp: 2500.0, kd: 60.0}
+  - {match: hip, kp: 1500.0, kd: 40.0}
+  - {match: knee, kp: 1500.0, kd: 40.0}
   - {match: ankle, kp: 2000.0, kd: 10.0}
   - {match: spine, kp: 1000.0, kd: 30.0}
   - {match: shoulder, kp: 200.0, kd: 4.0}

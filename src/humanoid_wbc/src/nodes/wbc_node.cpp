@@ -207,7 +207,11 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
     const Eigen::Isometry3d rmp = controller_->measuredModel().linkPose(controller_->model().linkIndex("right_sole_frame"));
     const Eigen::Isometry3d lmp = controller_->measuredModel().linkPose(controller_->model().linkIndex("left_sole_frame"));
     const Eigen::Vector3d lm = lmp.translation();
-    ROS_INFO_THROTTLE(0.25, "dbg2 t=%.2f rsole m(%.3f %.3f %.3f) yaw L %.3f R %.3f tilt R %.3f %.3f", measured.time,
+    const Eigen::Matrix3d dbr = controller_->model().basePose().linear(), mbr = measured.base_pose.linear();
+    ROS_INFO_THROTTLE(0.1, "dbg3 t=%.2f base yaw d %.3f m %.3f roll d %.3f m %.3f walking %d", measured.time,
+                      std::atan2(dbr(1, 0), dbr(0, 0)), std::atan2(mbr(1, 0), mbr(0, 0)), std::atan2(dbr(2, 1), dbr(2, 2)),
+                      std::atan2(mbr(2, 1), mbr(2, 2)), controller_->walking());
+    ROS_INFO_THROTTLE(0.1, "dbg2 t=%.2f rsole m(%.3f %.3f %.3f) yaw L %.3f R %.3f tilt R %.3f %.3f", measured.time,
                       rmp.translation().x(), rmp.translation().y(), rmp.translation().z(),
                       std::atan2(lmp.linear()(1, 0), lmp.linear()(0, 0)), std::atan2(rmp.linear()(1, 0), rmp.linear()(0, 0)),
                       rmp.linear()(2, 0), rmp.linear()(2, 1));
