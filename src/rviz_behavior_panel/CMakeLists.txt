@@ -58,6 +58,7 @@ add_library(rviz_behavior_panel_widgets
   src/execution_toolbar.cpp
   src/structure_toolbar.cpp
   src/behavior_panel_widget.cpp
+  src/behavior_panel_structure_edits.cpp
   src/panel_test_hook.cpp
   include/rviz_behavior_panel/refusal_listener.h
   src/refusal_listener.cpp
