@@ -4,6 +4,8 @@
 // fresh id when it starts; the controller's status for that id decides success or failure; it
 // fails when no result comes within the timeout; halting it stops that command.
 
+#include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
