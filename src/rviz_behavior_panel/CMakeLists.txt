@@ -64,8 +64,10 @@ add_library(rviz_behavior_panel_widgets
   src/refusal_listener.cpp
   include/rviz_behavior_panel/scene_publisher.h
   include/rviz_behavior_panel/pose_gizmo.h
+  include/rviz_behavior_panel/footstep_gizmos.h
   src/scene_publisher.cpp
   src/pose_gizmo.cpp
+  src/footstep_gizmos.cpp
 )
 target_link_libraries(rviz_behavior_panel_widgets rviz_behavior_panel_models rviz_behavior_panel_scene ${catkin_LIBRARIES})
 add_dependencies(rviz_behavior_panel_widgets ${catkin_EXPORTED_TARGETS})

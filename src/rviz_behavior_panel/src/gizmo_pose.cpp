@@ -5,6 +5,8 @@
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 
+#include <nlohmann/json.hpp>
+
 #include <behavior_core/field.h>
 
 namespace rviz_behavior_panel {
@@ -67,6 +69,35 @@ PoseGoal withFields(PoseGoal goal, const std::vector<std::pair<std::string, doub
   for (const auto& [field, value] : fields)
     if (double* target = member(goal, field)) *target = value;
   return goal;
+}
+
+geometry_msgs::Pose toPoseMessage(const FootstepGoal& step) {
+  return toPoseMessage(PoseGoal{"", step.x, step.y, step.z, 0, 0, step.yaw_deg});
+}
+
+std::optional<std::string> movedFootstepsJson(const std::vector<FootstepGoal>& steps, std::size_t index,
+                                              const geometry_msgs::Pose& dragged) {
+  using behavior_core::Unit;
+  using behavior_core::roundForFile;
+  if (index >= steps.size()) return std::nullopt;
+  std::vector<FootstepGoal> moved = steps;
+  FootstepGoal& step = moved[index];
+  step.x = roundForFile(dragged.position.x, Unit::Meters);
+  step.y = roundForFile(dragged.position.y, Unit::Meters);
+  tf2::Quaternion rotation(dragged.orientation.x, dragged.orientation.y, dragged.orientation.z, dragged.orientation.w);
+  if (rotation.length2() > 1e-12) {
+    double roll, pitch, yaw;
+    tf2::Matrix3x3(rotation.normalized()).getRPY(roll, pitch, yaw);
+    step.yaw_deg = roundForFile(yaw / kDegrees, Unit::Degrees);
+  }
+  const FootstepGoal& before = steps[index];
+  if (step.x == roundForFile(before.x, Unit::Meters) && step.y == roundForFile(before.y, Unit::Meters) &&
+      step.yaw_deg == roundForFile(before.yaw_deg, Unit::Degrees))
+    return std::nullopt;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& s : moved)
+    list.push_back({{"side", s.left ? "left" : "right"}, {"x", s.x}, {"y", s.y}, {"z", s.z}, {"yawDeg", s.yaw_deg}});
+  return list.dump();
 }
 
 }  // namespace rviz_behavior_panel

@@ -50,18 +50,16 @@ std::string number(double value) {
 }
 }  // namespace
 
-PoseGizmo::PoseGizmo(const std::string& topic_ns, FieldWriter writer)
-    : server_(std::make_unique<interactive_markers::InteractiveMarkerServer>(topic_ns)), writer_(std::move(writer)) {}
-
-PoseGizmo::~PoseGizmo() = default;
+PoseGizmo::PoseGizmo(interactive_markers::InteractiveMarkerServer& server, FieldWriter writer)
+    : server_(server), writer_(std::move(writer)) {}
 
 void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
   const bool wanted = selected && selected->pose &&
                       std::any_of(selected->pose_fields.begin(), selected->pose_fields.end(), [](bool b) { return b; });
   if (!wanted) {
     if (node_ != 0) {
-      server_->erase(kMarkerName);
-      server_->applyChanges();
+      server_.erase(kMarkerName);
+      server_.applyChanges();
     }
     node_ = 0;
     dragging_ = false;
@@ -75,8 +73,8 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
     goal_ = goal;
     std_msgs::Header header;
     header.frame_id = goal.frame;
-    server_->setPose(kMarkerName, toPoseMessage(goal), header);
-    server_->applyChanges();
+    server_.setPose(kMarkerName, toPoseMessage(goal), header);
+    server_.applyChanges();
     return;
   }
   node_ = selected->id;
@@ -91,8 +89,8 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
   marker.scale = 0.25;
   marker.pose = toPoseMessage(goal);
   addAxisControls(marker, editable_);
-  server_->insert(marker, [this](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) { onFeedback(feedback); });
-  server_->applyChanges();
+  server_.insert(marker, [this](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) { onFeedback(feedback); });
+  server_.applyChanges();
 }
 
 void PoseGizmo::onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {

@@ -1,5 +1,6 @@
 #include "rviz_behavior_panel/scene_publisher.h"
 
+#include <interactive_markers/interactive_marker_server.h>
 #include <visualization_msgs/MarkerArray.h>
 
 namespace rviz_behavior_panel {
@@ -15,10 +16,16 @@ ScenePublisher::ScenePublisher(ros::NodeHandle& handle, const SceneOptions& opti
           if (!all.markers.empty()) subscriber.publish(all);
         });
   }
-  if (!options_.gizmo_topic.empty()) gizmo_ = std::make_unique<PoseGizmo>(options_.gizmo_topic, std::move(writer));
+  if (!options_.gizmo_topic.empty()) {
+    server_ = std::make_unique<interactive_markers::InteractiveMarkerServer>(options_.gizmo_topic);
+    gizmo_ = std::make_unique<PoseGizmo>(*server_, writer);
+    footsteps_ = std::make_unique<FootstepGizmos>(*server_, writer);
+  }
 }
 
 ScenePublisher::~ScenePublisher() {
+  footsteps_.reset();
+  gizmo_.reset();
   if (publisher_) {
     visualization_msgs::MarkerArray gone = markers_.clear();
     if (!gone.markers.empty()) publisher_.publish(gone);
@@ -33,6 +40,7 @@ void ScenePublisher::update(const behavior_core::BehaviorTree& tree, behavior_co
     for (const auto& geometry : scene)
       if (geometry.id == selected) chosen = geometry;
     gizmo_->show(chosen);
+    footsteps_->show(chosen);
   }
   if (!publisher_) return;
   visualization_msgs::MarkerArray changes = markers_.update(scene, options_.frame_lookup, fixed);

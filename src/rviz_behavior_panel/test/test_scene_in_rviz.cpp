@@ -253,9 +253,14 @@ TEST_F(SceneInRviz, SelectingAPoseGoalHighlightsItAndShowsTheGizmo) {
   EXPECT_NEAR(gizmo.pose.position.z, 1.0, 1e-6);
   EXPECT_EQ(gizmo.controls.size(), 6u);
 
-  // A node without a pose goal has no gizmo.
+  // A walk in footsteps mode has no pose gizmo, but one planar gizmo per footstep, on the sole.
   ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Approach"}})["error"], "");
-  EXPECT_TRUE(spinUntil([] { return gizmo_state_.markers.empty(); }, 5.0));
+  EXPECT_TRUE(spinUntil([] {
+    if (gizmo_state_.markers.size() != 4) return false;
+    for (const auto& marker : gizmo_state_.markers)
+      if (marker.name.rfind("footstep_", 0) != 0 || marker.header.frame_id != "door" || marker.controls.size() != 3) return false;
+    return true;
+  }, 5.0)) << gizmo_state_.markers.size() << " gizmos";
   ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Reach right handle"}})["error"], "");
   EXPECT_TRUE(spinUntil([] { return gizmo_state_.markers.size() == 1; }, 5.0));
   screenshot("scene_selected_gizmo.png", [](const json& s) { return s.value("selected", 0u) == node("Reach right handle")->id(); });
@@ -300,6 +305,40 @@ TEST_F(SceneInRviz, DraggingTheGizmoWritesThePoseFieldsOnTheRobot) {
   EXPECT_NE(state["message"].get<std::string>().find("applied by the robot: yawDeg = 30"), std::string::npos) << state["message"];
   EXPECT_TRUE(spinUntil([] { return handTriadAt("Reach right handle", -0.15, -0.35, 1.0); }, 5.0)) << "the markers follow the edit";
   screenshot("scene_after_gizmo_drag.png", [](const json& s) { return s["message"].get<std::string>().find("applied") != std::string::npos; });
+}
+
+TEST_F(SceneInRviz, DraggingAFootstepMovesThatStepOnTheRobot) {
+  ASSERT_TRUE(ready()) << "rviz, the panel or the executor are not up (see the first test)";
+  ASSERT_EQ(panel_->send({{"op", "select"}, {"node", "Approach"}})["error"], "");
+  visualization_msgs::InteractiveMarker second;
+  ASSERT_TRUE(spinUntil([&] {
+    for (const auto& marker : gizmo_state_.markers)
+      if (marker.name == "footstep_2") second = marker;
+    return !second.name.empty() && feedback_.getNumSubscribers() > 0;
+  }, 5.0));
+  EXPECT_NEAR(second.pose.position.x, -0.9, 1e-6);
+  visualization_msgs::InteractiveMarkerFeedback feedback;
+  feedback.client_id = "/scene_test/drag";
+  feedback.marker_name = "footstep_2";
+  feedback.control_name = "move_x";
+  feedback.header.frame_id = "door";
+  feedback.pose = second.pose;
+  feedback.pose.position.x = -0.85;
+  feedback.event_type = visualization_msgs::InteractiveMarkerFeedback::MOUSE_DOWN;
+  feedback_.publish(feedback);
+  feedback.event_type = visualization_msgs::InteractiveMarkerFeedback::MOUSE_UP;
+  feedback_.publish(feedback);
+  ASSERT_TRUE(spinUntil([] { return fields("Approach")["footsteps"][1]["x"] == -0.85; }, 5.0)) << fields("Approach").dump();
+  json steps = fields("Approach")["footsteps"];
+  ASSERT_EQ(steps.size(), 4u);
+  EXPECT_EQ(steps[1]["side"], "right");
+  EXPECT_EQ(steps[1]["y"], -0.1);
+  EXPECT_EQ(steps[0]["x"], -1.2) << "the other steps stay";
+  EXPECT_TRUE(spinUntil([] {
+    auto soles = markersOf(ns("Approach"), Marker::CUBE);
+    return soles.size() == 4 && std::abs(soles[1].pose.position.x + 0.85) < 1e-6;
+  }, 5.0)) << "the sole follows";
+  screenshot("scene_footstep_gizmos.png", [](const json& s) { return s.value("selected", 0u) == node("Approach")->id(); });
 }
 
 TEST_F(SceneInRviz, MirroringASubtreeGoesThroughTheExecutorAndShowsRefusals) {

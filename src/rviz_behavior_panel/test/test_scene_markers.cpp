@@ -322,6 +322,24 @@ TEST(GizmoPose, DraggingWritesOnlyTheFieldsThatChanged) {
   EXPECT_TRUE(changedPoseFields(flipped, toPoseMessage(goal)).empty());
 }
 
+TEST(GizmoPose, DraggingAFootstepRewritesTheStepsWithThatOneMoved) {
+  std::vector<FootstepGoal> steps{{true, 0.3, 0.1, 0.0, 0}, {false, 0.6, -0.1, 0.05, 0}};
+  geometry_msgs::Pose pose = toPoseMessage(steps[1]);
+  EXPECT_EQ(pose.position.z, 0.05);
+  EXPECT_FALSE(movedFootstepsJson(steps, 1, pose)) << "not moved";
+  pose.position.x = 0.7504;
+  tf2::Quaternion turned;
+  turned.setRPY(0, 0, 20 * M_PI / 180);
+  pose.orientation.x = turned.x();
+  pose.orientation.y = turned.y();
+  pose.orientation.z = turned.z();
+  pose.orientation.w = turned.w();
+  auto moved = movedFootstepsJson(steps, 1, pose);
+  ASSERT_TRUE(moved);
+  EXPECT_EQ(*moved, R"([{"side":"left","x":0.3,"y":0.1,"z":0.0,"yawDeg":0.0},{"side":"right","x":0.75,"y":-0.1,"z":0.05,"yawDeg":20.0}])");
+  EXPECT_FALSE(movedFootstepsJson(steps, 5, pose)) << "no such step";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -2,6 +2,7 @@
 // Between a pose goal's fields (x, y, z in meters, rollDeg, pitchDeg, yawDeg relative to
 // parentFrame) and the pose of the 6-DoF gizmo that edits them. No ROS node, no Qt.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,5 +22,13 @@ std::vector<std::pair<std::string, double>> changedPoseFields(const PoseGoal& go
 
 // The goal with those field values applied.
 PoseGoal withFields(PoseGoal goal, const std::vector<std::pair<std::string, double>>& fields);
+
+// A footstep's gizmo pose: on the sole, turned by its yaw.
+geometry_msgs::Pose toPoseMessage(const FootstepGoal& step);
+// The footsteps with step `index` moved to the dragged pose (x, y and the yaw about z; z and side
+// kept), rounded like files, as the JSON array the `footsteps` field takes; nullopt when that
+// changes nothing.
+std::optional<std::string> movedFootstepsJson(const std::vector<FootstepGoal>& steps, std::size_t index,
+                                              const geometry_msgs::Pose& dragged);
 
 }  // namespace rviz_behavior_panel

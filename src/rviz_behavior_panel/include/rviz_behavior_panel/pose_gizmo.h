@@ -27,9 +27,8 @@ class PoseGizmo {
   using FieldWriter = std::function<void(behavior_core::NodeId, const std::string& field, const std::string& value_json)>;
   static constexpr const char* kMarkerName = "pose_gizmo";
 
-  // topic_ns: the server's namespace (its topics are <topic_ns>/update, /feedback, ...).
-  PoseGizmo(const std::string& topic_ns, FieldWriter writer);
-  ~PoseGizmo();
+  // server: the panel's interactive marker server (its topics are <ns>/update, /feedback, ...).
+  PoseGizmo(interactive_markers::InteractiveMarkerServer& server, FieldWriter writer);
 
   // The selected node's geometry (nullopt or no pose goal: no gizmo). Follows edits made elsewhere
   // unless the operator is dragging.
@@ -39,7 +38,7 @@ class PoseGizmo {
   void onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback);
   void writeChanges(const geometry_msgs::Pose& dragged);
 
-  std::unique_ptr<interactive_markers::InteractiveMarkerServer> server_;
+  interactive_markers::InteractiveMarkerServer& server_;
   FieldWriter writer_;
   behavior_core::NodeId node_ = 0;
   std::string label_;

@@ -1,7 +1,8 @@
 #pragma once
 // The panel's 3D authoring scene over ROS: turns the replica's tree into the markers rviz's
 // MarkerArray display shows (only what changed is sent; a display that subscribes later gets
-// everything at once) and keeps the pose gizmo on the selected node. Called on the UI thread.
+// everything at once) and keeps the pose gizmo and the footstep gizmos on the selected node.
+// Called on the UI thread.
 
 #include <functional>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include <ros/ros.h>
 
+#include "rviz_behavior_panel/footstep_gizmos.h"
 #include "rviz_behavior_panel/pose_gizmo.h"
 #include "rviz_behavior_panel/scene_markers.h"
 
@@ -33,7 +35,9 @@ class ScenePublisher {
   SceneOptions options_;
   SceneMarkers markers_;
   ros::Publisher publisher_;
+  std::unique_ptr<interactive_markers::InteractiveMarkerServer> server_;
   std::unique_ptr<PoseGizmo> gizmo_;
+  std::unique_ptr<FootstepGizmos> footsteps_;
 };
 
 }  // namespace rviz_behavior_panel
