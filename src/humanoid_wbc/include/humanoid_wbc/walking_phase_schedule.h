@@ -35,6 +35,9 @@ struct QueuedStep {
   // (no events either). A stop or an override puts one where the old plan's next step was, so
   // the ZMP reference stays what the preview already followed and changes only later.
   bool ghost = false;
+  // Queued while the step before it was already in the air as the last one: the weight first goes
+  // back between the feet as the preview had foreseen, then on toward this step's stance.
+  bool settle_first = false;
 };
 
 struct WalkingPhase {

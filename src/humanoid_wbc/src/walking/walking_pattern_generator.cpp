@@ -21,7 +21,7 @@ constexpr double kTimeTolerance = 1e-9;
 // Share of a transfer that starts now (not foreseen by the preview) spent holding the ZMP.
 constexpr double kUnforeseenHoldFraction = 0.5;
 // A ghost step holds the weight for this share of the swing it stands in for.
-constexpr double kGhostHoldFraction = 0.5;
+constexpr double kGhostHoldFraction = 1.0;
 
 int previewSubsteps(double dt) {
   return std::max(1, static_cast<int>(std::lround(kPreviewPeriod / dt)));
@@ -191,7 +191,7 @@ struct WalkingPatternGenerator::Impl {
     --plan.steps_left;
     ++plan.steps_landed;
     if (plan.steps_left > 0 || plan.aborted) return;
-    if (!realStepQueued())
+    if (!realStepQueued() || queue.front().settle_first)
       awaiting_completion.push_back(step.plan);
     else
       emit(FootstepEvent::Kind::PlanCompleted, plan, plan.steps_landed);
@@ -313,6 +313,9 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
     return plan;
   };
 
+  // Steps arriving while the last one is in the air would change the weight shift right after
+  // its landing, too soon for the preview: that shift back between the feet goes ahead first.
+  const bool settle_first = m.footInAir() && m.queue.size() == 1;
   if (override_queue) {
     std::vector<std::shared_ptr<WalkingPlanRecord>> dropped;
     for (std::size_t i = m.swinging() ? 1 : 0; i < m.queue.size(); ++i)
@@ -334,6 +337,7 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
     ++plan->steps_left;
     m.queue.push_back(m.resolve(steps[i], static_cast<int>(i), plan));
   }
+  if (settle_first) m.queue[1].settle_first = true;
   m.startTransferForNewSteps();
   return "";
 }

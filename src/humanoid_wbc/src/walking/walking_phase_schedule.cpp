@@ -86,8 +86,17 @@ void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedSt
       const QueuedStep& landed = queue[cursor.step];
       cursor.foot[static_cast<int>(landed.side)] = landed.target.translation().head<2>();
       ++cursor.step;
-      const double duration = cursor.step < queue.size() ? queue[cursor.step].transfer_duration
-                                                         : parameters.final_transfer_duration;
+      const bool more = cursor.step < queue.size();
+      if (more && queue[cursor.step].settle_first) {
+        cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to,
+                                     finished.share_to, parameters.final_transfer_duration);
+        cursor.phase.prepares_step = false;
+        cursor.phase.zmp_to = 0.5 * (cursor.foot[0] + cursor.foot[1]);
+        cursor.phase.share_to = 0.5;
+        return;
+      }
+      const double duration =
+          more ? queue[cursor.step].transfer_duration : parameters.final_transfer_duration;
       cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to,
                                    finished.share_to, duration);
       return;
