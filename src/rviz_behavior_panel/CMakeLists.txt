@@ -112,6 +112,11 @@ if(CATKIN_ENABLE_TESTING)
   set_target_properties(test_scene_markers PROPERTIES AUTOMOC OFF)
   target_link_libraries(test_scene_markers rviz_behavior_panel_scene panel_scene_test_nodes)
 
+  # The same contract against the real action types (behavior_nodes_plugins, loaded by pluginlib).
+  catkin_add_gtest(test_scene_action_types test/test_scene_action_types.cpp)
+  set_target_properties(test_scene_action_types PROPERTIES AUTOMOC OFF)
+  target_link_libraries(test_scene_action_types rviz_behavior_panel_scene behavior_core_plugin_registry)
+
   # Real roscore, real executor, real rviz under Xvfb driven through the panels' test hooks.
   find_package(rostest REQUIRED)
   set(PANEL_ARTIFACTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/screenshots)
