@@ -313,9 +313,10 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
     return plan;
   };
 
-  // Steps arriving while the last one is in the air would change the weight shift right after
-  // its landing, too soon for the preview: that shift back between the feet goes ahead first.
-  const bool settle_first = m.footInAir() && m.queue.size() == 1;
+  // Steps arriving while the last one is in the air (or a ghost holds the weight) would change
+  // the weight shift right after it, too soon for the preview: the shift back between the feet
+  // goes ahead first.
+  const bool settle_first = m.swinging() && m.queue.size() == 1;
   if (override_queue) {
     std::vector<std::shared_ptr<WalkingPlanRecord>> dropped;
     for (std::size_t i = m.swinging() ? 1 : 0; i < m.queue.size(); ++i)
