@@ -65,4 +65,9 @@ status_period: 0.1             # s between reports while executing
 taskspace_integral_gain: 2.0   # 1/s: outer loop on the measured hand error after the motion
 max_taskspace_correction: 0.03 # m
 com_velocity_filter: 0.02      # s
+# CoM lean feedback through the joint servos (model CoM -= gain * lean + damping * lean rate,
+# the lean measured relative to the soles in contact): what keeps walking upright.
+com_feedback: {gain: 1.0, damping: 0.1, max: 0.05}
+# Landed feet adopted by the model (x, y, yaw) after settle_time, faded out over the next swing.
+landing: {adaptation: false, settle_time: 0.05, fade_time: 0.3}
 balance_enabled: false        # the stabilizer destabilizes standing on these servos (see README)

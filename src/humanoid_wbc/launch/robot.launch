@@ -9,6 +9,7 @@
   <arg name="pelvis_support" default="none"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="duration" default="0"/>
+  <arg name="overrides" default="" doc="a YAML file of controller parameters loaded after the defaults"/>
   <arg name="lockstep" default="true" doc="the simulator waits for each control tick (robust timing on a loaded machine)"/>
   <include file="$(find bullet_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -21,5 +22,7 @@
     <arg name="wait_for_command" value="true"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
-  <include file="$(dirname)/wbc.launch"/>
+  <include file="$(dirname)/wbc.launch">
+    <arg name="overrides" value="$(arg overrides)"/>
+  </include>
 </launch>

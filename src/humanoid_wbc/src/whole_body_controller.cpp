@@ -4,17 +4,23 @@
 #include <chrono>
 #include <cmath>
 
+#include "humanoid_wbc/motion_interpolation.h"
+
 namespace humanoid_wbc {
 namespace {
 
+}  // namespace
+
 // Only x, y, z and yaw of a sole pose matter on flat ground.
-Eigen::Isometry3d flattened(const Eigen::Isometry3d& pose) {
+Eigen::Isometry3d flattenedPose(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d x = pose.linear().col(0);
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.translation() = pose.translation();
   out.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return out;
 }
+
+namespace {
 
 double yawOf(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d x = pose.linear().col(0);
@@ -77,7 +83,7 @@ void WholeBodyController::initialize(const MeasuredState& measured) {
   previous_q_ = desired_q_;
   desired_velocity_ = Eigen::VectorXd::Zero(desired_q_.size());
   measured_->update(measured.base_pose, measured.q);
-  for (int side = 0; side < 2; ++side) sole_reference_[side] = flattened(measured_->linkPose(sole_link_[side]));
+  for (int side = 0; side < 2; ++side) sole_reference_[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
   const double sole_z = 0.5 * (sole_reference_[0].translation().z() + sole_reference_[1].translation().z());
   pelvis_height_above_soles_ = measured.base_pose.translation().z() - sole_z;
   measured_com_ = measured_->com();
@@ -119,6 +125,16 @@ void WholeBodyController::submitFootsteps(const std::string& command_id, const s
              executor(BodyPart::RightLeg).drive() == PartExecutor::Drive::Frame) {
     update.reason = "footstep plan '" + command_id + "': a leg holds a taskspace command (send HOLD or stop it)";
   } else {
+    if (!walking_->isWalking() && initialized_) {
+      // Standing: start the plan from where the feet really are (they may have slipped), so the
+      // plan's limits apply to the real stance and the model agrees with the robot.
+      Eigen::Isometry3d soles[2];
+      for (int side = 0; side < 2; ++side) {
+        soles[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
+        landing_offset_[side] = swing_start_offset_[side] = Eigen::Isometry3d::Identity();
+      }
+      walking_->reset(soles[0], soles[1], measured_com_);
+    }
     std::vector<PlannedFootstep> planned = steps;
     for (PlannedFootstep& step : planned) step.command_id = command_id;
     update.reason = walking_->addFootsteps(planned, override_queue);
@@ -148,11 +164,17 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
       walking_->update(measured_com_, measured_com_velocity_, parameters_.balance_enabled);
   for (int side = 0; side < 2; ++side) {
     sole_reference_[side] = reference.sole[side];
-    sole_contact_[side] = reference.in_contact[side];
+    updateLanding(side, reference.in_contact[side]);
+    sole_reference_[side] = landingOffset(side) * sole_reference_[side];
   }
   left_share_ = reference.left_support_share;
   com_reference_ = reference.com_position;
   com_velocity_reference_ = reference.com_velocity;
+  // The CoM stays over the soles where they really are.
+  const Eigen::Vector3d shift = left_share_ * landing_offset_[0].translation() +
+                                (1.0 - left_share_) * landing_offset_[1].translation();
+  com_reference_.head<2>() += shift.head<2>();
+  applyComFeedback();
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
     update.command_id = event.command_id;
@@ -172,6 +194,60 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
     updates_.push_back(update);
   }
   (void)measured;
+}
+
+void WholeBodyController::updateLanding(int side, bool in_contact) {
+  // A foot never lands exactly where planned. Once it has settled, the model takes its real pose
+  // (x, y, yaw) as that foot's reference for as long as it stands: model and robot then agree on
+  // where the feet are, so the legs do not push against each other, and the next swing starts
+  // from the truth. The offset fades out over the next swing, which aims at the plan again.
+  const double now = now_;
+  if (in_contact && !sole_contact_[side]) contact_since_[side] = now;
+  if (!in_contact && sole_contact_[side]) {
+    swing_since_[side] = now;
+    swing_start_offset_[side] = landing_offset_[side];
+  }
+  sole_contact_[side] = in_contact;
+  if (in_contact && !landing_captured_[side] && now - contact_since_[side] >= parameters_.landing_settle_time) {
+    const Eigen::Isometry3d measured = flattenedPose(measured_->linkPose(sole_link_[side]));
+    Eigen::Isometry3d offset = measured * sole_reference_[side].inverse();
+    offset.translation().z() = 0.0;
+    landing_offset_[side] = parameters_.landing_adaptation ? offset : Eigen::Isometry3d::Identity();
+    landing_captured_[side] = true;
+  }
+  if (!in_contact) {
+    landing_captured_[side] = false;
+    const double s = parameters_.landing_fade_time > 0
+                         ? std::clamp((now - swing_since_[side]) / parameters_.landing_fade_time, 0.0, 1.0)
+                         : 1.0;
+    landing_offset_[side] = interpolatePose(swing_start_offset_[side], Eigen::Isometry3d::Identity(), minimumJerk(s));
+  }
+}
+
+Eigen::Isometry3d WholeBodyController::landingOffset(int side) const { return landing_offset_[side]; }
+
+void WholeBodyController::applyComFeedback() {
+  // The servos let the body lean (ankle and hip compliance), so the measured CoM strays from the
+  // plan. Commanding the model's CoM the other way by a share of that error (and of its rate)
+  // stiffens and damps the lean through the joint servos. Errors are taken relative to the soles
+  // in contact, so feet that slipped do not read as a lean.
+  if (parameters_.com_feedback_gain <= 0 && parameters_.com_feedback_damping <= 0) return;
+  Eigen::Vector3d measured_support = Eigen::Vector3d::Zero(), planned_support = Eigen::Vector3d::Zero();
+  int contacts = 0;
+  for (int side = 0; side < 2; ++side) {
+    if (!sole_contact_[side]) continue;
+    measured_support += measured_->linkPose(sole_link_[side]).translation();
+    planned_support += sole_reference_[side].translation();
+    ++contacts;
+  }
+  if (contacts == 0) return;
+  const Eigen::Vector2d lean =
+      ((measured_com_ - measured_support / contacts) - (com_reference_ - planned_support / contacts)).head<2>();
+  const Eigen::Vector2d lean_rate = (measured_com_velocity_ - com_velocity_reference_).head<2>();
+  Eigen::Vector2d correction = -parameters_.com_feedback_gain * lean - parameters_.com_feedback_damping * lean_rate;
+  if (correction.norm() > parameters_.max_com_feedback)
+    correction *= parameters_.max_com_feedback / correction.norm();
+  com_reference_.head<2>() += correction;
 }
 
 void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_to_model) {

@@ -30,6 +30,9 @@ struct JointTargets {  // model joint order
   Eigen::VectorXd position, velocity, effort, kp, kd;
 };
 
+// x, y, z and yaw of a pose (roll and pitch dropped): what matters of a sole on flat ground.
+Eigen::Isometry3d flattenedPose(const Eigen::Isometry3d& pose);
+
 class WholeBodyController {
  public:
   WholeBodyController(std::unique_ptr<RobotModel> model, const ControllerParameters& parameters);
@@ -63,6 +66,9 @@ class WholeBodyController {
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
   void addSwayDamping(JointTargets* targets) const;
+  void applyComFeedback();
+  void updateLanding(int side, bool in_contact);
+  Eigen::Isometry3d landingOffset(int side) const;
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
 
   ControllerParameters parameters_;
@@ -83,6 +89,10 @@ class WholeBodyController {
   Eigen::Vector3d com_velocity_reference_ = Eigen::Vector3d::Zero();
   Eigen::Isometry3d sole_reference_[2];
   bool sole_contact_[2] = {true, true};
+  bool landing_captured_[2] = {true, true};
+  double contact_since_[2] = {0, 0}, swing_since_[2] = {0, 0};
+  Eigen::Isometry3d landing_offset_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d swing_start_offset_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
   double left_share_ = 0.5;
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_com_ = Eigen::Vector3d::Zero(), measured_com_velocity_ = Eigen::Vector3d::Zero();

@@ -19,6 +19,12 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("gravity_compensation", p.gravity_compensation, p.gravity_compensation);
   pnh.param("velocity_feedforward", p.velocity_feedforward, p.velocity_feedforward);
   pnh.param("ankle_sway_damping", p.ankle_sway_damping, p.ankle_sway_damping);
+  pnh.param("com_feedback/gain", p.com_feedback_gain, p.com_feedback_gain);
+  pnh.param("com_feedback/damping", p.com_feedback_damping, p.com_feedback_damping);
+  pnh.param("com_feedback/max", p.max_com_feedback, p.max_com_feedback);
+  pnh.param("landing/adaptation", p.landing_adaptation, p.landing_adaptation);
+  pnh.param("landing/settle_time", p.landing_settle_time, p.landing_settle_time);
+  pnh.param("landing/fade_time", p.landing_fade_time, p.landing_fade_time);
   XmlRpc::XmlRpcValue gains;
   if (pnh.getParam("gains", gains) && gains.getType() == XmlRpc::XmlRpcValue::TypeArray) {
     for (int i = 0; i < gains.size(); ++i) {
