@@ -137,15 +137,16 @@ struct WalkingPatternGenerator::Impl {
   // Drops the steps after the one in the air (or the ghost holding the weight). When the ZMP
   // reference would then change sooner than the preview expected (the first dropped step's stance
   // is not next_stance, or nothing follows), a ghost of that step keeps the weight going where it
-  // was going for a while.
-  void dropQueuedSteps(const FootSide* next_stance) {
+  // was going for a while. Returns true when the step that takes the dropped one's place must
+  // settle between the feet first, as the dropped one would have.
+  bool dropQueuedSteps(const FootSide* next_stance) {
     const std::size_t keep = swinging() ? 1 : 0;
-    if (queue.size() <= keep) return;
+    if (queue.size() <= keep) return false;
     QueuedStep ghost = queue[keep];
     for (std::size_t i = keep; i < queue.size(); ++i)
       if (queue[i].plan) --queue[i].plan->steps_left;
     queue.resize(keep);
-    if (next_stance && *next_stance == otherSide(ghost.side)) return;
+    if (next_stance && *next_stance == otherSide(ghost.side)) return ghost.settle_first;
     Eigen::Isometry3d feet[2] = {sole[0], sole[1]};
     for (const QueuedStep& kept : queue) feet[static_cast<int>(kept.side)] = kept.target;
     ghost.target = feet[static_cast<int>(ghost.side)];
@@ -153,6 +154,7 @@ struct WalkingPatternGenerator::Impl {
     ghost.plan = nullptr;
     ghost.ghost = true;
     queue.push_back(ghost);
+    return false;
   }
 
   void startTransferForNewSteps() {
@@ -316,7 +318,7 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
   // Steps arriving while the last one is in the air (or a ghost holds the weight) would change
   // the weight shift right after it, too soon for the preview: the shift back between the feet
   // goes ahead first.
-  const bool settle_first = m.swinging() && m.queue.size() == 1;
+  bool settle_first = m.swinging() && m.queue.size() == 1;
   if (override_queue) {
     std::vector<std::shared_ptr<WalkingPlanRecord>> dropped;
     for (std::size_t i = m.swinging() ? 1 : 0; i < m.queue.size(); ++i)
@@ -324,7 +326,7 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
           std::find(dropped.begin(), dropped.end(), m.queue[i].plan) == dropped.end())
         dropped.push_back(m.queue[i].plan);
     const FootSide next_stance = otherSide(steps.front().side);
-    m.dropQueuedSteps(&next_stance);
+    settle_first = m.dropQueuedSteps(&next_stance) || settle_first;
     const std::string new_id = steps.front().command_id;
     for (const auto& plan : dropped) {
       const bool continued = std::any_of(steps.begin(), steps.end(), [&](const PlannedFootstep& s) {
@@ -338,7 +340,7 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
     ++plan->steps_left;
     m.queue.push_back(m.resolve(steps[i], static_cast<int>(i), plan));
   }
-  if (settle_first) m.queue[1].settle_first = true;
+  if (settle_first) m.queue[m.queue.size() - steps.size()].settle_first = true;
   m.startTransferForNewSteps();
   return "";
 }

@@ -148,7 +148,7 @@ TEST_P(RandomCommands, StayBalancedAndConsistent) {
   EXPECT_LT((end.com_position.head<2>() - middle).norm(), 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, RandomCommands, ::testing::Range(1u, 21u));
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomCommands, ::testing::Range(1u, 61u));
 
 }  // namespace
 }  // namespace humanoid_wbc
