@@ -1,0 +1,30 @@
+<!-- Shared by the door tests: simulator + whole-body controller, the test-only lever frames,
+     the executor running the behavior automatically, and the test. Included with arguments. -->
+<launch>
+  <arg name="world"/>
+  <arg name="behavior"/>
+  <arg name="mirror_of" default=""/>
+  <arg name="test_name"/>
+  <arg name="config_dir" default="$(dirname)/../../../config"/>
+  <include file="$(find humanoid_wbc)/launch/robot.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="camera" value="false"/>
+    <arg name="headless" value="true"/>
+  </include>
+  <node name="lever_frames" pkg="integration_tests" type="lever_frame_publisher.py">
+    <param name="world_file" value="$(arg config_dir)/worlds/$(arg world).yaml"/>
+  </node>
+  <include file="$(find behavior_core)/launch/executor.launch">
+    <arg name="behavior" value="$(arg behavior)"/>
+    <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
+    <arg name="auto" value="true"/>
+  </include>
+  <test test-name="$(arg test_name)" pkg="integration_tests" type="door_opening_test.py" time-limit="300">
+    <param name="door" value="door"/>
+    <param name="min_open_deg" value="30.0"/>
+    <param name="timeout" value="240.0"/>
+    <param name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
+    <param name="behavior" value="$(arg behavior)"/>
+    <param name="mirror_of" value="$(arg mirror_of)"/>
+  </test>
+</launch>
