@@ -1,7 +1,7 @@
 # door_right_pull with the robot standing within reach of the lever (manipulation tests and demos).
 name: door_right_pull_at_lever
 robot:
-  pose: {x: -0.55, y: 0.55, yaw_deg: 0.0}  # latch side: the right hand reaches the lever, the panel swings clear
+  pose: {x: -0.65, y: 0.58, yaw_deg: 0.0}  # latch side: the right hand reaches the lever, the panel swings clear
   randomize: {x: 0.03, y: 0.03, yaw_deg: 3.0}
 objects:
   - name: door

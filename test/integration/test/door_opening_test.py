@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Integration test: the executor runs a door behavior through the action nodes, the whole-body
-controller and the simulator, all real. Passes when the door's hinge reaches ~min_open_deg while
-the robot stays up. Ground truth is read here, by the test, never by the behavior.
+controller and the simulator, all real. Passes when the door's hinge has reached ~min_open_deg and
+the behavior has run to its end without a failed leaf, the robot up all the while. Ground truth is
+read here, by the test, never by the behavior.
 
 ~door (name in the world), ~min_open_deg, ~timeout (s of wall time), ~behavior (file under
 ~behaviors_dir) and optionally ~mirror_of: the file ~behavior must equal, byte for byte, once
 mirrored by behavior_tool.
 """
+import json
 import math
 import os
 import subprocess
@@ -18,7 +20,7 @@ import unittest
 
 import rospy
 import rostest
-from behavior_msgs.msg import SimObjectStateArray
+from behavior_msgs.msg import SimObjectStateArray, TreeSnapshot
 
 MIN_PELVIS_HEIGHT = 0.6  # m; below it the robot has fallen
 
@@ -29,6 +31,10 @@ class DoorOpening(unittest.TestCase):
         self.max_open_deg = 0.0
         self.min_pelvis = None
         self.door = rospy.get_param("~door", "door")
+        self.finished = False
+        self.names = {}
+        self.failed_leaf = None
+        rospy.Subscriber("/behavior_executor/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
 
     def on_objects(self, message):
@@ -40,6 +46,19 @@ class DoorOpening(unittest.TestCase):
                 elif state.name == "robot":
                     z = state.pose.position.z
                     self.min_pelvis = z if self.min_pelvis is None else min(self.min_pelvis, z)
+
+    def on_tree(self, snapshot):
+        with self.lock:
+            for payload in snapshot.full_payloads:  # only what changed: names accumulate
+                try:
+                    self.names[payload.id] = json.loads(payload.definition_json).get("name", "")
+                except ValueError:
+                    pass
+            for node_id, bits in zip(snapshot.ids, snapshot.status_bits):
+                if bits & TreeSnapshot.STATUS_FAILED and self.failed_leaf is None:
+                    self.failed_leaf = self.names.get(node_id, "#%d" % node_id)
+            executing = any(bits & TreeSnapshot.STATUS_EXECUTING for bits in snapshot.status_bits)
+            self.finished = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
 
     def test_mirrored_file_is_the_mirror(self):
         original = rospy.get_param("~mirror_of", "")
@@ -60,13 +79,15 @@ class DoorOpening(unittest.TestCase):
         begin = time.monotonic()
         while time.monotonic() - begin < deadline and not rospy.is_shutdown():
             with self.lock:
-                opened, pelvis = self.max_open_deg, self.min_pelvis
+                opened, pelvis, finished, failed = self.max_open_deg, self.min_pelvis, self.finished, self.failed_leaf
             self.assertTrue(pelvis is None or pelvis > MIN_PELVIS_HEIGHT, "the robot fell (pelvis at %.2f m)" % (pelvis or 0))
-            if opened >= minimum:
+            self.assertIsNone(failed, "leaf '%s' failed (door at %.1f deg)" % (failed, opened))
+            if opened >= minimum and finished:
                 return
             time.sleep(0.2)
         with self.lock:
-            self.fail("the door opened only %.1f deg of %.1f in %.0f s" % (self.max_open_deg, minimum, deadline))
+            self.fail("in %.0f s the door opened %.1f deg of %.1f; behavior finished: %s" %
+                      (deadline, self.max_open_deg, minimum, self.finished))
 
 
 if __name__ == "__main__":
