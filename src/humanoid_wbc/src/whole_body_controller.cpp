@@ -131,7 +131,7 @@ void WholeBodyController::submitFootsteps(const std::string& command_id, const s
       Eigen::Isometry3d soles[2];
       for (int side = 0; side < 2; ++side) {
         soles[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
-        landing_offset_[side] = swing_start_offset_[side] = Eigen::Isometry3d::Identity();
+        landing_offset_[side] = swing_start_offset_[side] = SoleOffset{};
       }
       walking_->reset(soles[0], soles[1], measured_com_);
     }
@@ -165,15 +165,13 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
   for (int side = 0; side < 2; ++side) {
     sole_reference_[side] = reference.sole[side];
     updateLanding(side, reference.in_contact[side]);
-    sole_reference_[side] = landingOffset(side) * sole_reference_[side];
+    sole_reference_[side] = landing_offset_[side].applyTo(sole_reference_[side]);
   }
   left_share_ = reference.left_support_share;
   com_reference_ = reference.com_position;
   com_velocity_reference_ = reference.com_velocity;
   // The CoM stays over the soles where they really are.
-  const Eigen::Vector3d shift = left_share_ * landing_offset_[0].translation() +
-                                (1.0 - left_share_) * landing_offset_[1].translation();
-  com_reference_.head<2>() += shift.head<2>();
+  com_reference_.head<2>() += left_share_ * landing_offset_[0].shift + (1.0 - left_share_) * landing_offset_[1].shift;
   applyComFeedback();
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
@@ -210,9 +208,10 @@ void WholeBodyController::updateLanding(int side, bool in_contact) {
   sole_contact_[side] = in_contact;
   if (in_contact && !landing_captured_[side] && now - contact_since_[side] >= parameters_.landing_settle_time) {
     const Eigen::Isometry3d measured = flattenedPose(measured_->linkPose(sole_link_[side]));
-    Eigen::Isometry3d offset = measured * sole_reference_[side].inverse();
-    offset.translation().z() = 0.0;
-    landing_offset_[side] = parameters_.landing_adaptation ? offset : Eigen::Isometry3d::Identity();
+    SoleOffset offset;
+    offset.shift = (measured.translation() - sole_reference_[side].translation()).head<2>();
+    offset.yaw = std::remainder(yawOf(measured) - yawOf(sole_reference_[side]), 2 * M_PI);
+    landing_offset_[side] = parameters_.landing_adaptation ? offset : SoleOffset{};
     landing_captured_[side] = true;
   }
   if (!in_contact) {
@@ -220,11 +219,16 @@ void WholeBodyController::updateLanding(int side, bool in_contact) {
     const double s = parameters_.landing_fade_time > 0
                          ? std::clamp((now - swing_since_[side]) / parameters_.landing_fade_time, 0.0, 1.0)
                          : 1.0;
-    landing_offset_[side] = interpolatePose(swing_start_offset_[side], Eigen::Isometry3d::Identity(), minimumJerk(s));
+    landing_offset_[side] = swing_start_offset_[side].scaled(1.0 - minimumJerk(s));
   }
 }
 
-Eigen::Isometry3d WholeBodyController::landingOffset(int side) const { return landing_offset_[side]; }
+Eigen::Isometry3d WholeBodyController::SoleOffset::applyTo(const Eigen::Isometry3d& sole) const {
+  Eigen::Isometry3d out = sole;
+  out.translation().head<2>() += shift;
+  out.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * sole.linear();
+  return out;
+}
 
 void WholeBodyController::applyComFeedback() {
   // The servos let the body lean (ankle and hip compliance), so the measured CoM strays from the

@@ -67,8 +67,16 @@ class WholeBodyController {
   void fillTargets(JointTargets* targets);
   void addSwayDamping(JointTargets* targets) const;
   void applyComFeedback();
+  // Where a landed foot really is relative to its plan, on the floor: a shift in the world's x-y
+  // and a turn about the sole's own vertical axis (so fading it out never swings the foot about
+  // some distant origin).
+  struct SoleOffset {
+    Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+    double yaw = 0.0;
+    Eigen::Isometry3d applyTo(const Eigen::Isometry3d& sole) const;
+    SoleOffset scaled(double s) const { return {s * shift, s * yaw}; }
+  };
   void updateLanding(int side, bool in_contact);
-  Eigen::Isometry3d landingOffset(int side) const;
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
 
   ControllerParameters parameters_;
@@ -91,8 +99,7 @@ class WholeBodyController {
   bool sole_contact_[2] = {true, true};
   bool landing_captured_[2] = {true, true};
   double contact_since_[2] = {0, 0}, swing_since_[2] = {0, 0};
-  Eigen::Isometry3d landing_offset_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
-  Eigen::Isometry3d swing_start_offset_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  SoleOffset landing_offset_[2], swing_start_offset_[2];
   double left_share_ = 0.5;
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_com_ = Eigen::Vector3d::Zero(), measured_com_velocity_ = Eigen::Vector3d::Zero();
