@@ -13,6 +13,9 @@ walking:
   preview_horizon: 1.6
   nominal_step_width: 0.18         # hips 0.18 m apart, soles below them
   max_step_length: 0.45            # forward/back along the stance sole (Alex: ~0.4 m steps)
+  # The stride footstep planners use (WalkAction): the controller walks 0.2 m steps stably in the
+  # simulator today; 0.3 m steps fall (see the humanoid_wbc README).
+  planned_step_length: 0.2
   max_step_width: 0.40             # lateral distance to the stance sole
   min_step_width: 0.14             # soles are 0.11 m wide: less and they would touch
   max_step_yaw_deg: 35.0

@@ -61,6 +61,7 @@ class RosRobotLink : public RobotLink {
   WalkingLimits walkingLimits() const override {
     WalkingLimits limits;
     ros::param::getCached("/wbc/walking/max_step_length", limits.max_step_length);
+    ros::param::getCached("/wbc/walking/planned_step_length", limits.planned_step_length);
     ros::param::getCached("/wbc/walking/nominal_step_width", limits.nominal_step_width);
     ros::param::getCached("/wbc/walking/max_step_yaw_deg", limits.max_step_yaw_deg);
     ros::param::getCached("/wbc/walking/default_swing_duration", limits.default_swing_duration);

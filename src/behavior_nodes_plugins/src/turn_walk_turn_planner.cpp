@@ -1,5 +1,6 @@
 #include "behavior_nodes_plugins/turn_walk_turn_planner.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -120,7 +121,7 @@ std::vector<PlannedStep> planTurnWalkTurn(const GroundPose& left_sole, const Gro
     };
     heading = turning(forward) <= turning(backward) ? forward : backward;
     turnInPlace(sequence, from, start.yaw, heading, max_yaw);
-    walkStraight(sequence, from, to, heading, limits.max_step_length, width);
+    walkStraight(sequence, from, to, heading, std::min(limits.planned_step_length, limits.max_step_length), width);
   }
   turnInPlace(sequence, to, heading, goal_stance.yaw, max_yaw);
   if (!sequence.squaredAt(goal_stance)) sequence.placeStance(goal_stance);

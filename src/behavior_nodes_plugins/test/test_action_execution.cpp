@@ -251,13 +251,13 @@ TEST_F(ActionExecution, AGoalWalkPlansFromTheSolesAndSendsWorldFootsteps) {
   runner.tick();
   ASSERT_EQ(link.plans.size(), 1u);
   const auto& plan = link.plans[0];
-  ASSERT_EQ(plan.footsteps.size(), 4u);  // 1.2 m in 3 strides and a squaring step
+  ASSERT_EQ(plan.footsteps.size(), 7u);  // 1.2 m in 6 strides of 0.2 m and a squaring step
   const auto& last = plan.footsteps.back().sole_pose;
   EXPECT_EQ(last.header.frame_id, "world");
   EXPECT_NEAR(last.pose.position.x, 1.2, 1e-9);
   EXPECT_DOUBLE_EQ(plan.footsteps[0].swing_duration, 0.5);
-  EXPECT_TRUE(logged(runner.leaf("Approach"), "walking 4 steps"));
-  EXPECT_TRUE(logged(runner.leaf("Approach"), "(nominal 3.00 s)"));
+  EXPECT_TRUE(logged(runner.leaf("Approach"), "walking 7 steps"));
+  EXPECT_TRUE(logged(runner.leaf("Approach"), "(nominal 5.25 s)"));
   link.report(plan.command_id, CommandStatus::COMPLETED);
   runner.runUntilStopped(1.0);
   EXPECT_EQ(runner.order(), "start Approach | success Approach | done ");

@@ -205,7 +205,7 @@ TEST(ActionFields, NominalDurationsFollowTheAuthoredMotion) {
   EXPECT_DOUBLE_EQ(walk.nominalDuration(), 4 * (1.0 + 0.3));  // 0.3 s: the default transfer
   walk.mode = "goal";
   walk.x = 2.0;
-  EXPECT_DOUBLE_EQ(walk.nominalDuration(), 6 * (1.0 + 0.3));  // 5 strides of 0.4 m and a squaring step
+  EXPECT_DOUBLE_EQ(walk.nominalDuration(), 11 * (1.0 + 0.3));  // 10 strides of 0.2 m and a squaring step
   behavior_nodes_plugins::ScrewPrimitiveActionDefinition screw;
   screw.rotationDeg = -90.0;
   screw.maxAngularSpeedDeg = 30.0;

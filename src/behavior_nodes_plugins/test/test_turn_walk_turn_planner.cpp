@@ -12,7 +12,7 @@ using namespace behavior_nodes_plugins;
 
 namespace {
 
-WalkingLimits limits() { return WalkingLimits{}; }  // 0.4 m, 0.2 m, 30 deg
+WalkingLimits limits() { return WalkingLimits{}; }  // strides of 0.2 m (at most 0.4), 0.2 m wide, 30 deg
 
 GroundPose stance(double x, double y, double yaw_deg) { return {x, y, degreesToRadians(yaw_deg)}; }
 
@@ -34,7 +34,8 @@ std::vector<PlannedStep> planAndCheck(const GroundPose& start, const GroundPose&
     const double dx = step.sole.x - standing.x, dy = step.sole.y - standing.y;
     const double forward = std::cos(standing.yaw) * dx + std::sin(standing.yaw) * dy;
     const double lateral = -std::sin(standing.yaw) * dx + std::cos(standing.yaw) * dy;
-    EXPECT_LE(std::abs(forward), l.max_step_length + 1e-9) << where.str() << ": step " << i << " too long";
+    EXPECT_LE(std::abs(forward), std::min(l.planned_step_length, l.max_step_length) + 1e-9)
+        << where.str() << ": step " << i << " too long";
     EXPECT_LE(std::abs(wrapAngle(step.sole.yaw - standing.yaw)), degreesToRadians(l.max_step_yaw_deg) + 1e-9)
         << where.str() << ": step " << i << " turns too far from the standing foot";
     EXPECT_LE(std::abs(wrapAngle(step.sole.yaw - feet[moving].yaw)), degreesToRadians(l.max_step_yaw_deg) + 1e-9)
@@ -58,7 +59,7 @@ std::vector<PlannedStep> planAndCheck(const GroundPose& start, const GroundPose&
 
 TEST(TurnWalkTurnPlanner, WalksStraightAheadInTheFewestStridesTheStepLengthAllows) {
   const auto steps = planAndCheck(stance(0, 0, 0), stance(2.0, 0, 0));
-  EXPECT_EQ(steps.size(), 6u);  // 2.0 m / 0.4 m = 5 strides, then the trailing foot squares up
+  EXPECT_EQ(steps.size(), 11u);  // 2.0 m / 0.2 m = 10 strides, then the trailing foot squares up
   EXPECT_EQ(steps.front().side, FootSide::Left);
   for (const auto& step : steps) EXPECT_NEAR(step.sole.yaw, 0.0, 1e-12);
 }
@@ -84,13 +85,14 @@ TEST(TurnWalkTurnPlanner, TurnsTowardTheGoalWalksAndTurnsToItsHeading) {
 TEST(TurnWalkTurnPlanner, WalksBackwardWhenThatTurnsLess) {
   // A goal behind, keeping the heading: no turning at all.
   const auto steps = planAndCheck(stance(0, 0, 0), stance(-0.8, 0, 0));
-  EXPECT_EQ(steps.size(), 3u);
+  EXPECT_EQ(steps.size(), 5u);  // 0.8 m / 0.2 m strides and the squaring step
   for (const auto& step : steps) EXPECT_NEAR(step.sole.yaw, 0.0, 1e-12);
 }
 
 TEST(TurnWalkTurnPlanner, EveryGoalOnAGridIsReachedWithinTheLimits) {
   WalkingLimits tight;
   tight.max_step_length = 0.25;
+  tight.planned_step_length = 0.3;  // capped by the maximum
   tight.max_step_yaw_deg = 20.0;
   tight.nominal_step_width = 0.24;
   for (double x : {-1.5, -0.3, 0.0, 0.7, 2.2})
