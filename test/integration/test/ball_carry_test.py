@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Integration test: the executor runs a pick-and-carry behavior through the action nodes, the
+whole-body controller and the simulator, all real. Passes when the behavior has run to its end
+without a failed leaf, the robot up all the while, and the ball, held by ~hand from the grasp to
+the end, has moved at least ~min_distance (m, on the floor plane) from where it lay. Ground truth
+is read here, by the test, never by the behavior.
+
+~ball (name in the world), ~hand ("right" or "left"), ~min_distance, ~timeout (s of wall time).
+"""
+import math
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from behavior_run_watch import BehaviorRunWatch
+
+
+class BallCarry(unittest.TestCase):
+    def setUp(self):
+        self.ball = rospy.get_param("~ball", "ball_1")
+        self.hand = rospy.get_param("~hand", "right")
+        self.start = None      # (x, y) where the ball lay
+        self.grasped = False   # the hand has held it
+        self.dropped = False   # ... and let go before the end
+        self.watch = BehaviorRunWatch()
+        self.watch.object_callbacks.append(self.on_objects)
+
+    def on_objects(self, objects):  # under the watch's lock
+        state = objects.get(self.ball)
+        if state is None or self.watch.finished:
+            return
+        if self.start is None:
+            self.start = (state.pose.position.x, state.pose.position.y)
+        held = state.held_by == self.hand
+        self.dropped = self.dropped or (self.grasped and not held)
+        self.grasped = self.grasped or held
+
+    def carried(self):
+        state = self.watch.objects.get(self.ball)
+        if state is None or self.start is None:
+            return 0.0
+        return math.hypot(state.pose.position.x - self.start[0], state.pose.position.y - self.start[1])
+
+    def test_ball_is_carried(self):
+        minimum = rospy.get_param("~min_distance", 2.0)
+        deadline = rospy.get_param("~timeout", 240.0)
+        begin = time.monotonic()
+        while time.monotonic() - begin < deadline and not rospy.is_shutdown():
+            problem = self.watch.problem()
+            with self.watch.lock:
+                finished, dropped, distance = self.watch.finished, self.dropped, self.carried()
+            self.assertIsNone(problem, "%s (ball carried %.2f m)" % (problem, distance))
+            self.assertFalse(dropped, "the %s hand let go of %s after %.2f m" % (self.hand, self.ball, distance))
+            if finished:
+                break
+            time.sleep(0.2)
+        with self.watch.lock:
+            self.assertTrue(self.watch.finished, "the behavior did not finish in %.0f s" % deadline)
+            self.assertTrue(self.grasped, "the %s hand never held %s" % (self.hand, self.ball))
+            state = self.watch.objects[self.ball]
+            self.assertEqual(state.held_by, self.hand, "%s is not in the %s hand at the end" % (self.ball, self.hand))
+            distance = self.carried()
+        rospy.loginfo("ball carried %.3f m", distance)
+        self.assertGreaterEqual(distance, minimum, "the ball moved %.2f m of %.2f" % (distance, minimum))
+
+
+if __name__ == "__main__":
+    rospy.init_node("ball_carry_test")
+    rostest.rosrun("integration_tests", "ball_carry", BallCarry, sys.argv)
