@@ -1,8 +1,8 @@
 // Walking on the real simulator without the pelvis support (world door_right_pull: 1.3 m of open
-// floor before the door): a 0.3 m side step, then 1 m straight with a neck motion during the walk.
-// Each plan must complete without a fall, with the feet near where the plan put them. Tests run
-// in order on one robot. Not yet covered (they do not pass yet, see the README): the 90 deg turn,
-// 2 m straight, an arm motion while walking, and feet within the 2 cm / 3 deg.
+// floor before the door): a 0.3 m side step, then 1 m straight while an arm swings forward and back
+// and the neck turns. Each plan must complete without a fall, with the feet near where the plan put
+// them. Tests run in order on one robot. Not yet covered (they do not pass yet, see the README): the
+// 90 deg turn and feet within the 2 cm / 3 deg (2.4 m straight runs in ball_carry.test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -117,7 +117,7 @@ TEST(WbcWalking, SideStepsThirtyCentimeters) {
   expectFeetOnPlan(side);
 }
 
-TEST(WbcWalking, WalksOneMeterStraightWhileTheNeckMoves) {
+TEST(WbcWalking, WalksOneMeterStraightWhileAnArmSwingsAndTheNeckTurns) {
   const Stance start = currentStance();
   const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
   const FootstepPlan straight = plan("straight", start, start.middle + 1.0 * heading, start.yaw, 5, Footstep::LEFT);
@@ -125,17 +125,25 @@ TEST(WbcWalking, WalksOneMeterStraightWhileTheNeckMoves) {
   ASSERT_TRUE(WbcTestClient::waitFor([] {
     return client().hasStatus("straight") && client().status("straight").status == CommandStatus::EXECUTING;
   }, 30.0));
-  // A body-part motion while walking (the neck: an arm swing still yaws the robot on its stance
-  // foot, see the README): both must finish.
+  // Body-part motions while walking: the right arm swings forward and, queued, back to its home
+  // posture (held forward, it would reach the door at the end of the walk), and the head turns.
+  // All must finish, and the swing's reaction must not turn the robot off its heading.
+  client().send(WbcTestClient::jointspace("swing", BodyPartCommand::RIGHT_ARM, {-0.8, -0.3, 0.0, -1.2, 0.0, 0.0, 0.0}, 1.5));
+  BodyPartCommand back = WbcTestClient::jointspace("swing back", BodyPartCommand::RIGHT_ARM, {0.0, -0.15, 0.0, -0.4, 0.0, 0.0, 0.0}, 1.5);
+  back.queue_mode = BodyPartCommand::QUEUE;
+  client().send(back);
   client().send(WbcTestClient::jointspace("look", BodyPartCommand::NECK, {0.4, 0.3}, 2.0));
-  const auto look = client().waitDone("look", 30.0);
-  EXPECT_EQ(look.status, CommandStatus::COMPLETED) << look.reason;
+  for (const char* id : {"swing", "swing back", "look"}) {
+    const auto motion = client().waitDone(id, 30.0);
+    EXPECT_EQ(motion.status, CommandStatus::COMPLETED) << id << ": " << motion.reason;
+  }
   const auto status = client().waitDone("straight", 90.0);
   ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
   EXPECT_GT(client().lowestPelvisHeight(), 0.9);
   expectFeetOnPlan(straight);
   const Stance end = currentStance();
   EXPECT_GT((end.middle - start.middle).dot(heading), 0.85);
+  EXPECT_LT(std::abs(std::remainder(end.yaw - start.yaw, 2 * M_PI)) * 180 / M_PI, kFootToleranceDeg);
 }
 
 }  // namespace
