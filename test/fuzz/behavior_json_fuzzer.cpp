@@ -1,5 +1,6 @@
 // libFuzzer target for the behavior JSON loader: any input must load or be refused with problems,
-// never crash; whatever loads must serialize to a fixed point and survive a short dry run.
+// never crash; whatever loads must serialize to a fixed point, mirror twice back to the same text
+// when it mirrors at all, and survive a short dry run.
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/dry_run.h>
+#include <behavior_core/mirror.h>
 #include <behavior_core/node_type_registry.h>
 
 #include "control_types_registry.h"
@@ -46,6 +48,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string once = files.serialize(*loaded.root);
   LoadResult again = files.parse(once, "fuzz-again");
   if (!again.ok() || files.serialize(*again.root) != once) std::abort();
+
+  // The humanoid's joint groups (config/robots/humanoid_mirror.yaml).
+  static const MirrorTable table{{{"arm", {1, -1, -1, 1, -1, 1, -1}},
+                                  {"hand", {1, 1, 1, 1, 1, 1}},
+                                  {"leg", {-1, -1, 1, 1, 1, -1}},
+                                  {"spine", {-1, 1, -1}},
+                                  {"neck", {-1, 1}}}};
+  LoadResult mirrored = files.parse(once, "fuzz-mirror");
+  if (mirrorSubtree(*mirrored.root, table).empty()) {
+    if (!mirrorSubtree(*mirrored.root, table).empty() || files.serialize(*mirrored.root) != once) std::abort();
+  }
 
   FailurePlan plan;
   BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(controlTypesRegistry(), plan));

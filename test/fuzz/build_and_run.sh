@@ -10,11 +10,15 @@ results=${2:-$ws/build/test_results/fuzz}
 devel=${DEVEL_DIR:-$ws/devel}
 out=$ws/build/fuzz
 mkdir -p "$out/corpus" "$results"
-cp "$ws"/config/behaviors/examples/*.json "$ws"/config/behaviors/examples/*/*.json "$out/corpus/" 2>/dev/null
+for dir in "$ws"/config/behaviors/*/; do cp "$dir"*.json "$out/corpus/" 2>/dev/null; done
+cp "$ws"/config/behaviors/examples/*/*.json "$out/corpus/" 2>/dev/null
 
 core=$ws/src/behavior_core
 nodes=$ws/src/behavior_nodes_plugins
 sources=$(ls "$core"/src/*.cpp | grep -v plugin_node_type_registry)
+# What the action definitions need without ROS: nominal durations, presets, the walk planner.
+action_sources="$nodes/src/action_nominal_durations.cpp $nodes/src/joint_presets.cpp $nodes/src/pose_math.cpp
+  $nodes/src/footstep_resolution.cpp $nodes/src/turn_walk_turn_planner.cpp"
 record() {  # NAME SECONDS FAILURE-MESSAGE(empty: passed)
   if [ -z "$3" ]; then
     printf '<testsuite name="fuzz" tests="1" failures="0" errors="0"><testcase classname="fuzz" name="%s" time="%s"/></testsuite>\n' "$1" "$2" > "$results/fuzz-$1.xml"
@@ -25,9 +29,9 @@ record() {  # NAME SECONDS FAILURE-MESSAGE(empty: passed)
 compile() {  # NAME EXTRA-ARGS...
   local name=$1
   shift
-  clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I/usr/include/eigen3 \
     -I"$core/include" -I"$nodes/include" -I"$nodes/src" "$ws/test/fuzz/$name.cpp" $sources \
-    "$nodes/src/goto_executor.cpp" "$nodes/src/wait_executor.cpp" "$@" -o "$out/$name" > "$out/$name.build.log" 2>&1 \
+    "$nodes/src/goto_executor.cpp" "$nodes/src/wait_executor.cpp" $action_sources "$@" -o "$out/$name" > "$out/$name.build.log" 2>&1 \
     || { cat "$out/$name.build.log"; record "$name" 0 "fuzz target failed to build: see build/fuzz/$name.build.log"; return 1; }
 }
 
