@@ -9,7 +9,6 @@ is read here, by the test, never by the behavior.
 """
 import math
 import sys
-import time
 import unittest
 
 import rospy
@@ -46,18 +45,13 @@ class BallCarry(unittest.TestCase):
     def test_ball_is_carried(self):
         minimum = rospy.get_param("~min_distance", 2.0)
         deadline = rospy.get_param("~timeout", 240.0)
-        begin = time.monotonic()
-        while time.monotonic() - begin < deadline and not rospy.is_shutdown():
-            problem = self.watch.problem()
-            with self.watch.lock:
-                finished, dropped, distance = self.watch.finished, self.dropped, self.carried()
-            self.assertIsNone(problem, "%s (ball carried %.2f m)" % (problem, distance))
-            self.assertFalse(dropped, "the %s hand let go of %s after %.2f m" % (self.hand, self.ball, distance))
-            if finished:
-                break
-            time.sleep(0.2)
+
+        def finished():
+            dropped = "the %s hand let go of %s" % (self.hand, self.ball) if self.dropped else None
+            return self.watch.finished, dropped, "ball carried %.2f m" % self.carried()
+
+        self.assertIsNone(self.watch.wait_until(deadline, finished))
         with self.watch.lock:
-            self.assertTrue(self.watch.finished, "the behavior did not finish in %.0f s" % deadline)
             self.assertTrue(self.grasped, "the %s hand never held %s" % (self.hand, self.ball))
             state = self.watch.objects[self.ball]
             self.assertEqual(state.held_by, self.hand, "%s is not in the %s hand at the end" % (self.ball, self.hand))

@@ -3,6 +3,7 @@ behavior tree's state (finished, or which leaf failed) and, from the simulator's
 (which only tests read), the robot's lowest pelvis height and the objects' states."""
 import json
 import threading
+import time
 
 import rospy
 from behavior_msgs.msg import SimObjectStateArray, TreeSnapshot
@@ -53,3 +54,22 @@ class BehaviorRunWatch:
             if self.failed_leaf is not None:
                 return "leaf '%s' failed" % self.failed_leaf
         return None
+
+    def wait_until(self, timeout, condition):
+        """Polls condition() (under the lock; it returns (done, trouble, context): trouble a reason
+        the run failed or None, context what to add to a failure) until done, for at most timeout s
+        of wall time. Returns None once done, else why not: a fall, a failed leaf, the trouble, or
+        the timeout."""
+        begin = time.monotonic()
+        while not rospy.is_shutdown():
+            problem = self.problem()
+            with self.lock:
+                done, trouble, context = condition()
+            if problem or trouble:
+                return "%s (%s)" % (problem or trouble, context)
+            if done:
+                return None
+            if time.monotonic() - begin > timeout:
+                return "not done in %.0f s (%s; behavior finished: %s)" % (timeout, context, self.finished)
+            time.sleep(0.2)
+        return "shut down"

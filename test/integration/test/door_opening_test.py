@@ -13,7 +13,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 import rospy
@@ -50,18 +49,9 @@ class DoorOpening(unittest.TestCase):
     def test_door_opens(self):
         minimum = rospy.get_param("~min_open_deg", 30.0)
         deadline = rospy.get_param("~timeout", 240.0)
-        begin = time.monotonic()
-        while time.monotonic() - begin < deadline and not rospy.is_shutdown():
-            problem = self.watch.problem()
-            with self.watch.lock:
-                opened, finished = self.max_open_deg, self.watch.finished
-            self.assertIsNone(problem, "%s (door at %.1f deg)" % (problem, opened))
-            if opened >= minimum and finished:
-                return
-            time.sleep(0.2)
-        with self.watch.lock:
-            self.fail("in %.0f s the door opened %.1f deg of %.1f; behavior finished: %s" %
-                      (deadline, self.max_open_deg, minimum, self.watch.finished))
+        self.assertIsNone(self.watch.wait_until(deadline, lambda: (
+            self.max_open_deg >= minimum and self.watch.finished, None,
+            "door opened %.1f deg of %.1f" % (self.max_open_deg, minimum))))
 
 
 if __name__ == "__main__":
