@@ -70,6 +70,28 @@ inline behavior_core::FieldSpec& declareHoldPoseInWorld(behavior_core::FieldSet&
       .describe("After reaching the goal keep the control frame fixed in the world (else it moves with the pelvis).");
 }
 
+// The task-space goal the arm, leg and pelvis actions share: a pose in the type's parentFrame,
+// reached in trajectoryDuration, checked against the tolerances, then held. A definition derives
+// from it and calls declarePoseGoal where the fields belong in its declaration order.
+struct PoseGoal {
+  double x = 0.0, y = 0.0, z = 0.0;
+  double rollDeg = 0.0, pitchDeg = 0.0, yawDeg = 0.0;
+  double trajectoryDuration = 2.0;
+  double positionTolerance = 0.03;
+  double orientationToleranceDeg = 10.0;
+  bool holdPoseInWorld = false;
+
+  void declarePoseGoal(behavior_core::FieldSet& fields) {
+    declarePosition(fields, &x, &y, &z);
+    declareRoll(fields, &rollDeg);
+    declarePitch(fields, &pitchDeg);
+    declareYaw(fields, &yawDeg);
+    declareTrajectoryDuration(fields, &trajectoryDuration);
+    declareTolerances(fields, &positionTolerance, &orientationToleranceDeg);
+    declareHoldPoseInWorld(fields, &holdPoseInWorld);
+  }
+};
+
 // Modes of types that take a joint goal or a task-space goal.
 constexpr const char* kJointspace = "jointspace";
 constexpr const char* kTaskspace = "taskspace";

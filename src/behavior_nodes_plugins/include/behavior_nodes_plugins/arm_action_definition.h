@@ -12,7 +12,7 @@ namespace behavior_nodes_plugins {
 
 // Moves one arm to a joint goal (a preset or jointAnglesDeg) or its palm frame
 // (<side>_palm_frame) to a pose relative to parentFrame.
-class ArmActionDefinition : public behavior_core::ActionDefinition {
+class ArmActionDefinition : public behavior_core::ActionDefinition, public PoseGoal {
  public:
   ArmActionDefinition() {
     declareSide(fields(), &side);
@@ -24,13 +24,7 @@ class ArmActionDefinition : public behavior_core::ActionDefinition {
     declareJointAngles(fields(), &jointAnglesDeg, "arm",
                        "shoulder_pitch, shoulder_roll, shoulder_yaw, elbow, wrist_yaw, wrist_pitch, wrist_roll");
     declareFrame(fields(), "parentFrame", &parentFrame, "taskspace: frame the palm pose is relative to.").optional();
-    declarePosition(fields(), &x, &y, &z);
-    declareRoll(fields(), &rollDeg);
-    declarePitch(fields(), &pitchDeg);
-    declareYaw(fields(), &yawDeg);
-    declareTrajectoryDuration(fields(), &trajectoryDuration);
-    declareTolerances(fields(), &positionTolerance, &orientationToleranceDeg);
-    declareHoldPoseInWorld(fields(), &holdPoseInWorld);
+    declarePoseGoal(fields());
   }
 
   std::string side = "left";
@@ -38,12 +32,6 @@ class ArmActionDefinition : public behavior_core::ActionDefinition {
   std::string preset = "home";
   std::vector<double> jointAnglesDeg = std::vector<double>(7, 0.0);
   std::string parentFrame = "pelvis";
-  double x = 0.0, y = 0.0, z = 0.0;
-  double rollDeg = 0.0, pitchDeg = 0.0, yawDeg = 0.0;
-  double trajectoryDuration = 2.0;
-  double positionTolerance = 0.03;
-  double orientationToleranceDeg = 10.0;
-  bool holdPoseInWorld = false;
 };
 
 }  // namespace behavior_nodes_plugins
