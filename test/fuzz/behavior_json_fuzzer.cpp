@@ -15,7 +15,7 @@
 #include <behavior_core/mirror.h>
 #include <behavior_core/node_type_registry.h>
 
-#include "control_types_registry.h"
+#include "fuzz_types_registry.h"
 #include <behavior_core/tree_executor.h>
 
 
@@ -39,7 +39,7 @@ const std::filesystem::path& root() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  BehaviorFiles files(root(), controlTypesRegistry());
+  BehaviorFiles files(root(), fuzzTypesRegistry());
   LoadResult loaded = files.parse(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
   if (!loaded.ok()) {
     if (loaded.problems.empty()) std::abort();  // a refusal must say why
@@ -55,13 +55,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                   {"leg", {-1, -1, 1, 1, 1, -1}},
                                   {"spine", {-1, 1, -1}},
                                   {"neck", {-1, 1}}}};
-  LoadResult mirrored = files.parse(once, "fuzz-mirror");
-  if (mirrorSubtree(*mirrored.root, table).empty()) {
-    if (!mirrorSubtree(*mirrored.root, table).empty() || files.serialize(*mirrored.root) != once) std::abort();
+  if (mirrorSubtree(*again.root, table).empty()) {
+    if (!mirrorSubtree(*again.root, table).empty() || files.serialize(*again.root) != once) std::abort();
   }
 
   FailurePlan plan;
-  BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(controlTypesRegistry(), plan));
+  BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(fuzzTypesRegistry(), plan));
   TreeExecutor executor(tree);
   tree.controls().automaticExecution = true;
   for (int tick = 0; tick < 20; ++tick) executor.tick(tick / 60.0);

@@ -12,7 +12,7 @@
 #include <behavior_core/definition_fields.h>
 #include <behavior_core/node_type_registry.h>
 
-#include "control_types_registry.h"
+#include "fuzz_types_registry.h"
 #include <behavior_core/sync/replica_tree.h>
 #include <behavior_core/sync/robot_tree_sync.h>
 #include <behavior_core/tree_validation.h>
@@ -77,13 +77,13 @@ void garbleSnapshot(FuzzedDataProvider& input, behavior_msgs::TreeSnapshot& snap
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider input(data, size);
-  BehaviorFiles files(std::filesystem::temp_directory_path(), controlTypesRegistry());
+  BehaviorFiles files(std::filesystem::temp_directory_path(), fuzzTypesRegistry());
   LoadResult loaded = files.parse(kTree, "fuzz");
   if (!loaded.ok()) std::abort();
   BehaviorTree tree(loaded.root);
   sync::RobotTreeSync robot(tree, 1, 99);
   robot.topologyChanged(1.0);
-  sync::ReplicaTree replica(controlTypesRegistry(), 7);
+  sync::ReplicaTree replica(fuzzTypesRegistry(), 7);
   double now = 2.0;
   auto pump = [&](int periods) {
     for (int i = 0; i < periods; ++i) {

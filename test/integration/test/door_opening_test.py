@@ -24,8 +24,6 @@ class DoorOpening(unittest.TestCase):
     def setUp(self):
         self.max_open_deg = 0.0
         self.door = rospy.get_param("~door", "door")
-        self.watch = BehaviorRunWatch()
-        self.watch.object_callbacks.append(self.on_objects)
 
     def on_objects(self, objects):  # under the watch's lock
         state = objects.get(self.door)
@@ -49,8 +47,10 @@ class DoorOpening(unittest.TestCase):
     def test_door_opens(self):
         minimum = rospy.get_param("~min_open_deg", 30.0)
         deadline = rospy.get_param("~timeout", 240.0)
-        self.assertIsNone(self.watch.wait_until(deadline, lambda: (
-            self.max_open_deg >= minimum and self.watch.finished, None,
+        watch = BehaviorRunWatch()
+        watch.object_callbacks.append(self.on_objects)
+        self.assertIsNone(watch.wait_until(deadline, lambda: (
+            self.max_open_deg >= minimum and watch.finished, None,
             "door opened %.1f deg of %.1f" % (self.max_open_deg, minimum))))
 
 

@@ -28,7 +28,7 @@ class NoRobotExecutor : public behavior_core::NodeExecutor {
   behavior_core::LeafResult start(behavior_core::ExecutionContext&) override { return behavior_core::LeafResult::Failed; }
 };
 
-inline const behavior_core::StaticNodeTypeRegistry& controlTypesRegistry() {
+inline const behavior_core::StaticNodeTypeRegistry& fuzzTypesRegistry() {
   namespace nodes = behavior_nodes_plugins;
   using namespace behavior_core;
   static StaticNodeTypeRegistry instance = [] {
