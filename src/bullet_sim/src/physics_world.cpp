@@ -90,6 +90,10 @@ struct PhysicsWorld::Impl
     info.m_friction = 1.0;
     info.m_restitution = 0.5;
     floor = std::make_unique<btRigidBody>(info);
+    // Friction anchors keep a contact point where it first touched while the friction force stays
+    // inside the cone. Without them Bullet re-creates the points each step and a loaded sole
+    // creeps: 1-3 cm and 2-10 deg per stance while walking, far more than real soles slip.
+    floor->setCollisionFlags(floor->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     world->addRigidBody(floor.get());
     if (!r.urdf_xml.empty())
       createRobot();
