@@ -2,6 +2,10 @@
 # Walking and balance parameters live in humanoid_walking.yaml.
 control_period: 0.002          # s; one tick per /joint_states message (500 Hz)
 gravity_compensation: true     # feed-forward gravity torques (feet carry the weight by support share)
+# Share of the planned CoM acceleration in the soles' force of that feed-forward (the force leans
+# as the CoM sways). 1 removes the stance hip rolls' 0.8 deg sag (swing feet then land 0.2 cm
+# instead of 1.7 cm inward) but makes the lateral sway grow: 2 m walks fell at 0.8 m (README).
+floor_force_acceleration: 0.0
 velocity_feedforward: true     # the IK's joint rates as the servos' velocity targets
 ankle_sway_damping: 0.0        # N m s/rad per stance ankle on the measured CoM sway rate (off: it tips the stance foot while stepping)
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
@@ -68,6 +72,13 @@ com_velocity_filter: 0.02      # s
 # CoM lean feedback through the joint servos (model CoM -= gain * lean + damping * lean rate,
 # the lean measured relative to the soles in contact): what keeps walking upright.
 com_feedback: {gain: 1.0, damping: 0.1, max: 0.05}
-# Landed feet adopted by the model (x, y, yaw) after settle_time, faded out over the next swing.
-landing: {adaptation: false, settle_time: 0.05, fade_time: 0.3}
+# Each swing foot can aim at its planned floor pose from where the stance foot really is (the legs
+# put the feet where the model has them only relative to each other), the correction blended in
+# over blend_time of the swing. Off: each foot's landing error is carried by the next steps. On,
+# it also carries the legs' own landing bias into the stance width (1.7 cm narrower per foot) and
+# 2 m walks fell (README); it needs that bias learned first.
+swing_aim: {from_measured_stance: false, blend_time: 0.3}
+# A fall (pelvis this low above the soles, or tilted this far) fails every running command with
+# the reason, and footstep plans are refused until the robot is up again.
+fall: {pelvis_height: 0.6, tilt_deg: 45.0}
 balance_enabled: false        # the stabilizer destabilizes standing on these servos (see README)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "humanoid_wbc/motion_interpolation.h"
 
@@ -121,6 +122,8 @@ void WholeBodyController::submitFootsteps(const std::string& command_id, const s
   update.state = CommandState::Failed;
   if (steps.empty()) {
     update.reason = "footstep plan '" + command_id + "' has no footsteps";
+  } else if (!fall_reason_.empty()) {
+    update.reason = "footstep plan '" + command_id + "': " + fall_reason_;
   } else if (executor(BodyPart::LeftLeg).drive() == PartExecutor::Drive::Frame ||
              executor(BodyPart::RightLeg).drive() == PartExecutor::Drive::Frame) {
     update.reason = "footstep plan '" + command_id + "': a leg holds a taskspace command (send HOLD or stop it)";
@@ -131,7 +134,7 @@ void WholeBodyController::submitFootsteps(const std::string& command_id, const s
       Eigen::Isometry3d soles[2];
       for (int side = 0; side < 2; ++side) {
         soles[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
-        landing_offset_[side] = swing_start_offset_[side] = SoleOffset{};
+        sole_offset_[side] = swing_start_offset_[side] = SoleOffset{};
       }
       walking_->reset(soles[0], soles[1], measured_com_);
     }
@@ -159,19 +162,59 @@ void WholeBodyController::stop(const std::vector<std::string>& command_ids) {
   }
 }
 
+void WholeBodyController::detectFall(const MeasuredState& measured) {
+  const double sole_z = 0.5 * (sole_reference_[0].translation().z() + sole_reference_[1].translation().z());
+  const double height = measured.base_pose.translation().z() - sole_z;
+  const double tilt_deg = std::acos(std::clamp(measured.base_pose.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+  const bool down = height < parameters_.fall_pelvis_height || tilt_deg > parameters_.fall_tilt_deg;
+  if (!down) {
+    fall_reason_.clear();
+    return;
+  }
+  if (!fall_reason_.empty()) return;
+  char reason[128];
+  std::snprintf(reason, sizeof(reason), "the robot fell (pelvis %.2f m above the soles, tilted %.0f deg)", height,
+                tilt_deg);
+  fall_reason_ = reason;
+  // Whatever ran did not complete as commanded: every plan and part command fails with the reason.
+  for (const std::string& id : pending_plans_) {
+    CommandStatusUpdate update;
+    update.command_id = id;
+    update.state = CommandState::Failed;
+    update.reason = "footstep plan '" + id + "': " + fall_reason_;
+    updates_.push_back(update);
+  }
+  pending_plans_.clear();
+  std::vector<CommandStatusUpdate> stopped;
+  for (auto& part : executors_) part->abort(now_, "", fall_reason_, *desired_, &stopped);
+  for (CommandStatusUpdate& update : stopped) {
+    update.state = CommandState::Failed;
+    updates_.push_back(update);
+  }
+  // The generator drops its plans quietly (they are reported above) and stands where the feet are.
+  Eigen::Isometry3d soles[2];
+  for (int side = 0; side < 2; ++side) {
+    soles[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
+    sole_offset_[side] = swing_start_offset_[side] = SoleOffset{};
+  }
+  walking_->reset(soles[0], soles[1], measured_com_);
+  walking_->takeEvents();
+}
+
 void WholeBodyController::updateWalking(const MeasuredState& measured) {
   const WalkingReference& reference =
       walking_->update(measured_com_, measured_com_velocity_, parameters_.balance_enabled);
-  for (int side = 0; side < 2; ++side) {
-    sole_reference_[side] = reference.sole[side];
-    updateLanding(side, reference.in_contact[side]);
-    sole_reference_[side] = landing_offset_[side].applyTo(sole_reference_[side]);
-  }
+  // Stance feet first: a swing foot aims from the stance foot's reference.
+  for (int side = 0; side < 2; ++side)
+    if (reference.in_contact[side]) aimSwingFoot(side, true, reference);
+  for (int side = 0; side < 2; ++side)
+    if (!reference.in_contact[side]) aimSwingFoot(side, false, reference);
   left_share_ = reference.left_support_share;
   com_reference_ = reference.com_position;
   com_velocity_reference_ = reference.com_velocity;
+  com_acceleration_reference_ = reference.com_acceleration;
   // The CoM stays over the soles where they really are.
-  com_reference_.head<2>() += left_share_ * landing_offset_[0].shift + (1.0 - left_share_) * landing_offset_[1].shift;
+  com_reference_.head<2>() += left_share_ * sole_offset_[0].shift + (1.0 - left_share_) * sole_offset_[1].shift;
   applyComFeedback();
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
@@ -194,33 +237,42 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
   (void)measured;
 }
 
-void WholeBodyController::updateLanding(int side, bool in_contact) {
-  // A foot never lands exactly where planned. Once it has settled, the model takes its real pose
-  // (x, y, yaw) as that foot's reference for as long as it stands: model and robot then agree on
-  // where the feet are, so the legs do not push against each other, and the next swing starts
-  // from the truth. The offset fades out over the next swing, which aims at the plan again.
-  const double now = now_;
-  if (in_contact && !sole_contact_[side]) contact_since_[side] = now;
+void WholeBodyController::aimSwingFoot(int side, bool in_contact, const WalkingReference& reference) {
+  // The legs put the feet where the model has them relative to each other, not in the world: a
+  // stance foot that landed a little off (or slipped) would carry every later step with it. So a
+  // swing foot's model pose is its plan seen from the real stance foot: model_swing =
+  // model_stance * real_stance^-1 * plan_swing. A foot keeps its offset while it stands (the
+  // model never jumps); the swing blends from that offset to the new one.
+  const Eigen::Isometry3d& plan = reference.sole[side];
+  const int stance = 1 - side;
   if (!in_contact && sole_contact_[side]) {
-    swing_since_[side] = now;
-    swing_start_offset_[side] = landing_offset_[side];
+    swing_since_[side] = now_;
+    swing_start_offset_[side] = sole_offset_[side];
+    // Taken once at lift-off, when the stance foot carries the weight: following it live would
+    // make the swing foot chase every rock of the stance foot on its edges.
+    const Eigen::Isometry3d real_stance = flattenedPose(measured_->linkPose(sole_link_[stance]));
+    stance_correction_[side] = sole_reference_[stance] * real_stance.inverse();
   }
   sole_contact_[side] = in_contact;
-  if (in_contact && !landing_captured_[side] && now - contact_since_[side] >= parameters_.landing_settle_time) {
-    const Eigen::Isometry3d measured = flattenedPose(measured_->linkPose(sole_link_[side]));
-    SoleOffset offset;
-    offset.shift = (measured.translation() - sole_reference_[side].translation()).head<2>();
-    offset.yaw = std::remainder(yawOf(measured) - yawOf(sole_reference_[side]), 2 * M_PI);
-    landing_offset_[side] = parameters_.landing_adaptation ? offset : SoleOffset{};
-    landing_captured_[side] = true;
-  }
-  if (!in_contact) {
-    landing_captured_[side] = false;
-    const double s = parameters_.landing_fade_time > 0
-                         ? std::clamp((now - swing_since_[side]) / parameters_.landing_fade_time, 0.0, 1.0)
+  if (!in_contact && parameters_.aim_from_measured_stance && reference.in_contact[stance]) {
+    const SoleOffset target = SoleOffset::between(plan, stance_correction_[side] * plan);
+    const double s = parameters_.aim_blend_time > 0
+                         ? std::clamp((now_ - swing_since_[side]) / parameters_.aim_blend_time, 0.0, 1.0)
                          : 1.0;
-    landing_offset_[side] = swing_start_offset_[side].scaled(1.0 - minimumJerk(s));
+    const double b = minimumJerk(s);
+    const SoleOffset& from = swing_start_offset_[side];
+    sole_offset_[side].shift = from.shift + b * (target.shift - from.shift);
+    sole_offset_[side].yaw = from.yaw + b * std::remainder(target.yaw - from.yaw, 2 * M_PI);
   }
+  sole_reference_[side] = sole_offset_[side].applyTo(plan);
+}
+
+WholeBodyController::SoleOffset WholeBodyController::SoleOffset::between(const Eigen::Isometry3d& plan,
+                                                                       const Eigen::Isometry3d& model) {
+  SoleOffset offset;
+  offset.shift = (model.translation() - plan.translation()).head<2>();
+  offset.yaw = std::remainder(yawOf(model) - yawOf(plan), 2 * M_PI);
+  return offset;
 }
 
 Eigen::Isometry3d WholeBodyController::SoleOffset::applyTo(const Eigen::Isometry3d& sole) const {
@@ -313,6 +365,7 @@ void WholeBodyController::update(const MeasuredState& measured, JointTargets* ta
   const double blend = dt / (dt + parameters_.com_velocity_filter);
   measured_com_velocity_ += blend * ((com - measured_com_) / dt - measured_com_velocity_);
   measured_com_ = com;
+  detectFall(measured);
   updateWalking(measured);
 
   desired_->update(desired_base_, desired_q_);
@@ -345,12 +398,16 @@ void WholeBodyController::fillTargets(JointTargets* targets) {
   targets->velocity = parameters_.velocity_feedforward ? desired_velocity_ : Eigen::VectorXd::Zero(n);
   targets->effort = Eigen::VectorXd::Zero(n);
   if (parameters_.gravity_compensation) {
-    const double weight = desired_->mass() * 9.81;
+    // The floor pushes on the soles with the body's weight, plus (floor_force_acceleration) what
+    // accelerates the CoM along the plan: while the CoM sways over the stance foot that force
+    // leans, and its sideways part loads the hip rolls (about 20 N m).
+    const Eigen::Vector3d floor_force =
+        desired_->mass() *
+        (Eigen::Vector3d(0, 0, 9.81) + parameters_.floor_force_acceleration * com_acceleration_reference_);
     std::vector<std::pair<int, Eigen::Vector3d>> forces;
     const double share[2] = {left_share_, 1.0 - left_share_};
     for (int side = 0; side < 2; ++side)
-      if (sole_contact_[side] && share[side] > 0)
-        forces.emplace_back(sole_link_[side], Eigen::Vector3d(0, 0, share[side] * weight));
+      if (sole_contact_[side] && share[side] > 0) forces.emplace_back(sole_link_[side], share[side] * floor_force);
     targets->effort = desired_->gravityTorques(forces);
     targets->effort = targets->effort.cwiseMax(-desired_->effortLimits()).cwiseMin(desired_->effortLimits());
   }

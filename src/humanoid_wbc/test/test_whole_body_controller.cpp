@@ -128,5 +128,39 @@ TEST_F(ControllerLoop, InvalidCommandsFailAtOnceNamingTheProblem) {
   EXPECT_NE(last["wrong"].reason.find("expected 7 joint_positions"), std::string::npos) << last["wrong"].reason;
 }
 
+TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
+  const RobotModel& model = controller->model();
+  PlannedFootstep step;
+  step.side = FootSide::Left;
+  step.sole_pose = flattenedPose(model.linkPose(model.linkIndex("left_sole_frame")));
+  step.sole_pose.translation().x() += 0.1;
+  controller->submitFootsteps("walk", {step}, false);
+  PartCommand neck;
+  neck.id = "look";
+  neck.part = BodyPart::Neck;
+  neck.joint_positions = {0.3, 0.2};
+  neck.duration = 3.0;
+  controller->submit(neck);
+  for (int i = 0; i < 100; ++i) tick();
+  ASSERT_EQ(last["walk"].state, CommandState::Queued);
+  EXPECT_TRUE(controller->fallen().empty());
+
+  // The measured pelvis lies 0.5 m lower: the robot is down.
+  JointTargets targets;
+  state.base_pose.translation().z() -= 0.5;
+  controller->update(state, &targets);
+  for (const auto& update : controller->takeStatusUpdates()) last[update.command_id] = update;
+  EXPECT_EQ(last["walk"].state, CommandState::Failed);
+  EXPECT_NE(last["walk"].reason.find("the robot fell (pelvis 0.51 m above the soles"), std::string::npos)
+      << last["walk"].reason;
+  EXPECT_EQ(last["look"].state, CommandState::Failed);
+  EXPECT_NE(last["look"].reason.find("the robot fell"), std::string::npos) << last["look"].reason;
+
+  controller->submitFootsteps("again", {step}, false);
+  for (const auto& update : controller->takeStatusUpdates()) last[update.command_id] = update;
+  EXPECT_EQ(last["again"].state, CommandState::Failed);
+  EXPECT_NE(last["again"].reason.find("the robot fell"), std::string::npos) << last["again"].reason;
+}
+
 }  // namespace
 }  // namespace humanoid_wbc

@@ -28,17 +28,21 @@ struct ControllerParameters {
   std::vector<JointGains> gains;
   std::map<std::string, double> home_pose;  // rad, joints not named are 0
   bool gravity_compensation = true;
+  double floor_force_acceleration = 0.0;  // share of the planned CoM acceleration in the soles' force
   bool velocity_feedforward = true;
   double ankle_sway_damping = 0.0;  // N m s/rad per stance ankle, on the CoM's sway rate
   // CoM lean feedback through the joint servos: model CoM -= gain * lean + damping * lean rate.
   double com_feedback_gain = 1.0;
   double com_feedback_damping = 0.1;  // s
   double max_com_feedback = 0.05;     // m
-  // Landed feet: the model adopts a foot's real pose this long after touch-down, and fades the
-  // offset out over this much of the next swing.
-  bool landing_adaptation = false;  // off: it made turning fall (README)
-  double landing_settle_time = 0.05;  // s
-  double landing_fade_time = 0.3;     // s  // the IK's joint rates as the servos' velocity targets
+  // Swing feet aim at their planned floor pose from where the stance foot really is (not where the
+  // model has it), the correction blended in over this much of the swing.
+  bool aim_from_measured_stance = false;
+  double aim_blend_time = 0.3;  // s
+  // A fall: the measured pelvis this low above the support soles, or its vertical axis tilted
+  // this far. It fails every command that runs, and footstep plans are refused while it lasts.
+  double fall_pelvis_height = 0.6;  // m
+  double fall_tilt_deg = 45.0;
   IkSettings ik;
   // IK weights of the always-on tasks and the defaults of commanded parts.
   double sole_weight = 3000.0;

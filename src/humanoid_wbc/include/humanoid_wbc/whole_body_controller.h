@@ -55,6 +55,8 @@ class WholeBodyController {
 
   bool initialized() const { return initialized_; }
   bool walking() const;
+  // Empty while the robot stands or walks; after a fall, what the measured pelvis showed.
+  const std::string& fallen() const { return fall_reason_; }
   double lastSolveMicroseconds() const { return solve_us_; }
   // The world sole poses and CoM the IK tracks now (world frame).
   Eigen::Isometry3d soleReference(FootSide side) const { return sole_reference_[static_cast<int>(side)]; }
@@ -63,20 +65,22 @@ class WholeBodyController {
  private:
   void initialize(const MeasuredState& measured);
   void updateWalking(const MeasuredState& measured);
+  void detectFall(const MeasuredState& measured);
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
   void addSwayDamping(JointTargets* targets) const;
   void applyComFeedback();
-  // Where a landed foot really is relative to its plan, on the floor: a shift in the world's x-y
-  // and a turn about the sole's own vertical axis (so fading it out never swings the foot about
-  // some distant origin).
+  // Where the model has a foot relative to its plan, on the floor: a shift in the world's x-y and
+  // a turn about the sole's own vertical axis (so blending it never swings the foot about some
+  // distant origin).
   struct SoleOffset {
     Eigen::Vector2d shift = Eigen::Vector2d::Zero();
     double yaw = 0.0;
     Eigen::Isometry3d applyTo(const Eigen::Isometry3d& sole) const;
+    static SoleOffset between(const Eigen::Isometry3d& plan, const Eigen::Isometry3d& model);
     SoleOffset scaled(double s) const { return {s * shift, s * yaw}; }
   };
-  void updateLanding(int side, bool in_contact);
+  void aimSwingFoot(int side, bool in_contact, const WalkingReference& reference);
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
 
   ControllerParameters parameters_;
@@ -95,15 +99,17 @@ class WholeBodyController {
   std::vector<int> sole_link_;  // by FootSide
   std::vector<int> ankle_joints_[2];
   Eigen::Vector3d com_velocity_reference_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_acceleration_reference_ = Eigen::Vector3d::Zero();
   Eigen::Isometry3d sole_reference_[2];
   bool sole_contact_[2] = {true, true};
-  bool landing_captured_[2] = {true, true};
-  double contact_since_[2] = {0, 0}, swing_since_[2] = {0, 0};
-  SoleOffset landing_offset_[2], swing_start_offset_[2];
+  double swing_since_[2] = {0, 0};
+  SoleOffset sole_offset_[2], swing_start_offset_[2];
+  Eigen::Isometry3d stance_correction_[2];  // of a swing foot: model stance * real stance^-1 at lift-off
   double left_share_ = 0.5;
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_com_ = Eigen::Vector3d::Zero(), measured_com_velocity_ = Eigen::Vector3d::Zero();
   double pelvis_height_above_soles_ = 0.0;
+  std::string fall_reason_;
   std::vector<IkTask> tasks_;
   std::vector<int> task_owner_;  // body part index, -1 for the controller's own tasks
   std::vector<bool> fixed_;

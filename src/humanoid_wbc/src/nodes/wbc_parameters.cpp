@@ -17,14 +17,16 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   ControllerParameters p;
   pnh.param("control_period", p.control_period, p.control_period);
   pnh.param("gravity_compensation", p.gravity_compensation, p.gravity_compensation);
+  pnh.param("floor_force_acceleration", p.floor_force_acceleration, p.floor_force_acceleration);
   pnh.param("velocity_feedforward", p.velocity_feedforward, p.velocity_feedforward);
   pnh.param("ankle_sway_damping", p.ankle_sway_damping, p.ankle_sway_damping);
   pnh.param("com_feedback/gain", p.com_feedback_gain, p.com_feedback_gain);
   pnh.param("com_feedback/damping", p.com_feedback_damping, p.com_feedback_damping);
   pnh.param("com_feedback/max", p.max_com_feedback, p.max_com_feedback);
-  pnh.param("landing/adaptation", p.landing_adaptation, p.landing_adaptation);
-  pnh.param("landing/settle_time", p.landing_settle_time, p.landing_settle_time);
-  pnh.param("landing/fade_time", p.landing_fade_time, p.landing_fade_time);
+  pnh.param("swing_aim/from_measured_stance", p.aim_from_measured_stance, p.aim_from_measured_stance);
+  pnh.param("swing_aim/blend_time", p.aim_blend_time, p.aim_blend_time);
+  pnh.param("fall/pelvis_height", p.fall_pelvis_height, p.fall_pelvis_height);
+  pnh.param("fall/tilt_deg", p.fall_tilt_deg, p.fall_tilt_deg);
   XmlRpc::XmlRpcValue gains;
   if (pnh.getParam("gains", gains) && gains.getType() == XmlRpc::XmlRpcValue::TypeArray) {
     for (int i = 0; i < gains.size(); ++i) {
