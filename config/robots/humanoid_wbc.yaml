@@ -81,4 +81,5 @@ swing_aim: {from_measured_stance: false, blend_time: 0.3}
 # A fall (pelvis this low above the soles, or tilted this far) fails every running command with
 # the reason, and footstep plans are refused until the robot is up again.
 fall: {pelvis_height: 0.6, tilt_deg: 45.0}
+leg_weight_shift_time: 1.0     # s: a leg command first moves the CoM over the other foot
 balance_enabled: false        # the stabilizer destabilizes standing on these servos (see README)

@@ -77,7 +77,7 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   # Rostests on the real simulator.
   find_package(rostest REQUIRED)
-  foreach(rostest_name wbc_arms wbc_walking)
+  foreach(rostest_name wbc_arms wbc_legs wbc_walking)
     add_executable(test_${rostest_name} EXCLUDE_FROM_ALL test/test_${rostest_name}.cpp test/test_main_ros.cpp)
     target_include_directories(test_${rostest_name} PRIVATE ${catkin_INCLUDE_DIRS} ${GTEST_INCLUDE_DIRS})
     target_link_libraries(test_${rostest_name} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})

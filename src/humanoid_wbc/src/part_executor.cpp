@@ -86,7 +86,10 @@ void PartExecutor::startCommand(const PartCommand& command, double now, const Ro
   const Eigen::Isometry3d model_to_world = world_to_model.inverse();
 
   if (command.mode == CommandMode::Hold) {
-    if (command.hold_pose_in_world && control_link_ >= 0)
+    const bool leg = part_ == BodyPart::LeftLeg || part_ == BodyPart::RightLeg;
+    if (leg && !command.hold_pose_in_world)
+      release();  // the foot goes back to balance (the controller puts it down where it is)
+    else if (command.hold_pose_in_world && control_link_ >= 0)
       holdFrame(model_to_world * desired.linkPose(control_link_));
     else
       holdJoints(desired.q());

@@ -201,6 +201,52 @@ void WholeBodyController::detectFall(const MeasuredState& measured) {
   walking_->takeEvents();
 }
 
+void WholeBodyController::shiftWeightForLiftedLeg() {
+  int lifting = -1;
+  for (int side = 0; side < 2; ++side) {
+    PartExecutor& leg = executor(side == 0 ? BodyPart::LeftLeg : BodyPart::RightLeg);
+    const PartCommand* next = leg.queue().active();
+    if (leg.drive() == PartExecutor::Drive::Frame || (next && next->mode != CommandMode::Hold)) lifting = side;
+  }
+  const double step = parameters_.control_period / std::max(parameters_.leg_weight_shift_time, 1e-3);
+  if (lifting >= 0 && !walking()) {
+    standing_side_ = 1 - lifting;
+    weight_shift_ = std::min(1.0, weight_shift_ + step);
+  } else {
+    weight_shift_ = std::max(0.0, weight_shift_ - step);
+  }
+  if (weight_shift_ <= 0 || standing_side_ < 0) return;
+  // A leg about to lift, or lifted, has the CoM moved over the other foot first, and the
+  // feed-forward moves the weight with it; a lifted foot carries none.
+  const double s = minimumJerk(weight_shift_);
+  com_reference_.head<2>() += s * (sole_reference_[standing_side_].translation() - com_reference_).head<2>();
+  left_share_ = (1 - s) * left_share_ + s * (standing_side_ == 0 ? 1.0 : 0.0);
+  if (executor(standing_side_ == 0 ? BodyPart::RightLeg : BodyPart::LeftLeg).drive() == PartExecutor::Drive::Frame)
+    sole_contact_[1 - standing_side_] = false;
+}
+
+void WholeBodyController::putDownReleasedLegs() {
+  // HOLD on a lifted leg gives the foot back to balance where it now is, on the floor: the
+  // standing reference restarts from the model's soles and brings the CoM back between them.
+  for (int side = 0; side < 2; ++side) {
+    PartExecutor& leg = executor(side == 0 ? BodyPart::LeftLeg : BodyPart::RightLeg);
+    const bool lifted = leg.drive() == PartExecutor::Drive::Frame;
+    if (leg_lifted_[side] && !lifted) {
+      leg.release();
+      Eigen::Isometry3d soles[2];
+      for (int s = 0; s < 2; ++s) soles[s] = flattenedPose(desired_->linkPose(sole_link_[s]));
+      soles[side].translation().z() = soles[1 - side].translation().z();
+      Eigen::Vector3d com = measured_com_;
+      com.head<2>() = soles[1 - side].translation().head<2>();
+      walking_->reset(soles[0], soles[1], com);
+      walking_->takeEvents();
+      for (int s = 0; s < 2; ++s) sole_offset_[s] = swing_start_offset_[s] = SoleOffset{};
+      weight_shift_ = 0.0;
+    }
+    leg_lifted_[side] = lifted;
+  }
+}
+
 void WholeBodyController::updateWalking(const MeasuredState& measured) {
   const WalkingReference& reference =
       walking_->update(measured_com_, measured_com_velocity_, parameters_.balance_enabled);
@@ -215,6 +261,7 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
   com_acceleration_reference_ = reference.com_acceleration;
   // The CoM stays over the soles where they really are.
   com_reference_.head<2>() += left_share_ * sole_offset_[0].shift + (1.0 - left_share_) * sole_offset_[1].shift;
+  shiftWeightForLiftedLeg();
   applyComFeedback();
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
@@ -327,9 +374,6 @@ void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_
   IkTask com;
   com.link = -1;
   com.target.translation() = com_reference_;
-  // A lifted leg puts the weight on the other foot.
-  if (leg_commanded[0] != leg_commanded[1])
-    com.target.translation().head<2>() = sole_reference_[leg_commanded[0] ? 1 : 0].translation().head<2>();
   com.position_weight << parameters_.com_weight, parameters_.com_weight, 0.0;
   tasks_.push_back(com);
   task_owner_.push_back(-1);
@@ -370,7 +414,14 @@ void WholeBodyController::update(const MeasuredState& measured, JointTargets* ta
 
   desired_->update(desired_base_, desired_q_);
   const Eigen::Isometry3d world_to_model = desired_base_ * measured.base_pose.inverse();
-  for (auto& part : executors_) part->startPending(now_, *desired_, world_to_model, resolver_, &updates_);
+  for (auto& part : executors_) {
+    const bool leg = part->part() == BodyPart::LeftLeg || part->part() == BodyPart::RightLeg;
+    const PartCommand* next = part->queue().active();
+    // A leg moves once the weight is over the other foot (HOLD needs no weight shift).
+    if (leg && next && next->mode != CommandMode::Hold && weight_shift_ < 1.0) continue;
+    part->startPending(now_, *desired_, world_to_model, resolver_, &updates_);
+  }
+  putDownReleasedLegs();
   buildTasks(now_, world_to_model);
 
   const auto start = std::chrono::steady_clock::now();

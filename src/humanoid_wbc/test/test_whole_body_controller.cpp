@@ -162,5 +162,51 @@ TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
   EXPECT_NE(last["again"].reason.find("the robot fell"), std::string::npos) << last["again"].reason;
 }
 
+TEST_F(ControllerLoop, ALegLiftsOnlyOnceTheWeightIsOverTheOtherFootAndHoldGivesItBack) {
+  const RobotModel& model = controller->model();
+  const int left_sole = model.linkIndex("left_sole_frame"), right_sole = model.linkIndex("right_sole_frame");
+  const Eigen::Isometry3d left = model.linkPose(left_sole);
+  const Eigen::Vector2d right = model.linkPose(right_sole).translation().head<2>();
+  PartCommand lift;
+  lift.id = "lift";
+  lift.part = BodyPart::LeftLeg;
+  lift.mode = CommandMode::Taskspace;
+  lift.waypoints = {FramePose{"world", Eigen::Translation3d(0, 0, 0.05) * left}};
+  lift.duration = 1.0;
+  for (int i = 0; i < 500; ++i) tick();  // the start's weight shift between the feet ends
+  ASSERT_FALSE(controller->walking());
+  controller->submit(lift);
+  for (int i = 0; i < 400; ++i) tick();  // 0.8 s: still shifting the weight
+  EXPECT_FALSE(last.count("lift") && last["lift"].state == CommandState::Executing);
+  EXPECT_NEAR(model.linkPose(left_sole).translation().z(), left.translation().z(), 1e-3);
+  const CommandStatusUpdate status = runUntilDone("lift", 4.0);
+  ASSERT_EQ(status.state, CommandState::Completed) << status.reason;
+  EXPECT_NEAR(model.linkPose(left_sole).translation().z(), left.translation().z() + 0.05, 0.005);
+  EXPECT_LT((controller->comReference().head<2>() - right).norm(), 0.02);
+
+  PartCommand lower = lift;
+  lower.id = "lower";
+  lower.waypoints = {FramePose{"world", left}};
+  controller->submit(lower);
+  ASSERT_EQ(runUntilDone("lower", 4.0).state, CommandState::Completed);
+  PartCommand hold;
+  hold.id = "give back";
+  hold.part = BodyPart::LeftLeg;
+  hold.mode = CommandMode::Hold;
+  controller->submit(hold);
+  ASSERT_EQ(runUntilDone("give back", 1.0).state, CommandState::Completed);
+  for (int i = 0; i < 1000; ++i) tick();  // the CoM goes back between the feet
+  const Eigen::Vector2d middle = 0.5 * (left.translation().head<2>() + right);
+  EXPECT_LT((controller->comReference().head<2>() - middle).norm(), 0.01);
+  // Both feet stand again: footstep plans are accepted.
+  PlannedFootstep step;
+  step.side = FootSide::Left;
+  step.sole_pose = flattenedPose(left);
+  step.sole_pose.translation().x() += 0.1;
+  controller->submitFootsteps("walk", {step}, false);
+  tick();
+  EXPECT_EQ(last["walk"].state, CommandState::Queued) << last["walk"].reason;
+}
+
 }  // namespace
 }  // namespace humanoid_wbc

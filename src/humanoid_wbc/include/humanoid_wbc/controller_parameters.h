@@ -43,6 +43,8 @@ struct ControllerParameters {
   // this far. It fails every command that runs, and footstep plans are refused while it lasts.
   double fall_pelvis_height = 0.6;  // m
   double fall_tilt_deg = 45.0;
+  // A leg command first moves the CoM over the other foot, in this long.
+  double leg_weight_shift_time = 1.0;  // s
   IkSettings ik;
   // IK weights of the always-on tasks and the defaults of commanded parts.
   double sole_weight = 3000.0;

@@ -66,6 +66,8 @@ class WholeBodyController {
   void initialize(const MeasuredState& measured);
   void updateWalking(const MeasuredState& measured);
   void detectFall(const MeasuredState& measured);
+  void shiftWeightForLiftedLeg();
+  void putDownReleasedLegs();
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
   void addSwayDamping(JointTargets* targets) const;
@@ -110,6 +112,9 @@ class WholeBodyController {
   Eigen::Vector3d measured_com_ = Eigen::Vector3d::Zero(), measured_com_velocity_ = Eigen::Vector3d::Zero();
   double pelvis_height_above_soles_ = 0.0;
   std::string fall_reason_;
+  double weight_shift_ = 0.0;  // 0..1 of the way from the CoM reference to over the standing foot
+  int standing_side_ = -1;     // the foot a lifted leg leaves the weight on
+  bool leg_lifted_[2] = {false, false};
   std::vector<IkTask> tasks_;
   std::vector<int> task_owner_;  // body part index, -1 for the controller's own tasks
   std::vector<bool> fixed_;

@@ -27,6 +27,7 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("swing_aim/blend_time", p.aim_blend_time, p.aim_blend_time);
   pnh.param("fall/pelvis_height", p.fall_pelvis_height, p.fall_pelvis_height);
   pnh.param("fall/tilt_deg", p.fall_tilt_deg, p.fall_tilt_deg);
+  pnh.param("leg_weight_shift_time", p.leg_weight_shift_time, p.leg_weight_shift_time);
   XmlRpc::XmlRpcValue gains;
   if (pnh.getParam("gains", gains) && gains.getType() == XmlRpc::XmlRpcValue::TypeArray) {
     for (int i = 0; i < gains.size(); ++i) {

@@ -1,0 +1,59 @@
+// A leg commanded on the real simulator, standing without the pelvis support: the weight goes
+// over the other foot, the left sole rises 5 cm and comes back down, and HOLD gives the foot back
+// to balance. Tests run in order on one robot.
+#include <gtest/gtest.h>
+
+#include "wbc_test_client.h"
+
+namespace humanoid_wbc::test {
+namespace {
+
+using behavior_msgs::BodyPartCommand;
+using behavior_msgs::CommandStatus;
+
+WbcTestClient& client() {
+  static WbcTestClient instance;
+  return instance;
+}
+
+TEST(WbcLegs, ControllerComesUp) {
+  ASSERT_TRUE(client().waitForController(60.0));
+  // Legs are refused while the start's weight shift between the feet runs (0.6 s of sim time).
+  const ros::Time start = ros::Time::now();
+  ASSERT_TRUE(WbcTestClient::waitFor([&] { return (ros::Time::now() - start).toSec() > 1.5; }, 30.0));
+}
+
+TEST(WbcLegs, LiftsTheLeftFootFiveCentimetersOnTheRightLegAndPutsItBack) {
+  const Eigen::Isometry3d right = client().framePose("right_sole_frame");
+  const Eigen::Isometry3d left_before = client().framePose("left_sole_frame");
+  client().send(WbcTestClient::taskspace("lift", BodyPartCommand::LEFT_LEG, "left_sole_frame",
+                                         Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.05)), 2.0));
+  auto status = client().waitDone("lift", 20.0);
+  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
+  EXPECT_LT(status.position_error, 0.005);
+  const Eigen::Isometry3d left_up = client().framePose("left_sole_frame");
+  EXPECT_NEAR(left_up.translation().z() - left_before.translation().z(), 0.05, 0.01);
+  // Balanced on the right foot: the pelvis is over it, not between the feet.
+  const Eigen::Vector3d pelvis = client().framePose("pelvis").translation();
+  EXPECT_LT((pelvis - right.translation()).head<2>().norm(), 0.06);
+
+  client().send(WbcTestClient::taskspace("lower", BodyPartCommand::LEFT_LEG, "world", left_before, 2.0));
+  status = client().waitDone("lower", 20.0);
+  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
+  BodyPartCommand hold;
+  hold.command_id = "give back";
+  hold.part = BodyPartCommand::LEFT_LEG;
+  hold.mode = BodyPartCommand::HOLD;
+  client().send(hold);
+  ASSERT_EQ(client().waitDone("give back", 10.0).status, CommandStatus::COMPLETED);
+  // Both feet carry the robot again: the pelvis comes back between them.
+  const Eigen::Vector3d middle = 0.5 * (left_before.translation() + right.translation());
+  ASSERT_TRUE(WbcTestClient::waitFor([&] {
+    return (client().framePose("pelvis").translation() - middle).head<2>().norm() < 0.04;
+  }, 10.0));
+  EXPECT_LT((client().framePose("left_sole_frame").translation() - left_before.translation()).norm(), 0.01);
+  EXPECT_GT(client().lowestPelvisHeight(), 0.95);
+}
+
+}  // namespace
+}  // namespace humanoid_wbc::test
