@@ -85,6 +85,8 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(tests test_${rostest_name})
     add_rostest(test/${rostest_name}.test DEPENDENCIES test_${rostest_name} wbc)
   endforeach()
+  # The walking test binary, run alone on the doorway world.
+  add_rostest(test/wbc_doorway.test DEPENDENCIES test_wbc_walking wbc)
 
   # One gtest per walking test file (the walking generator's own tests); none is fine.
   file(GLOB WALKING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/walking/test_*.cpp)

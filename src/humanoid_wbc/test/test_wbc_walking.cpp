@@ -3,6 +3,7 @@
 // then 2 m straight. Each plan must complete without a fall, with the feet near where the plan put
 // them. Tests run in order on one robot. Not yet met (README): the 2 cm / 3 deg on every
 // walk; the turn and the 2 m walk assert what the controller reliably does today.
+// wbc_doorway.test runs WalksThroughADoorway alone, in world doorway_posts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -173,6 +174,34 @@ TEST(WbcWalking, WalksTwoMetersStraight) {
   EXPECT_GT(client().lowestPelvisHeight(), 0.9);
   expectFeetOnPlan(straight, kLongWalkTolerance, kLongWalkToleranceDeg);
   EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.8);
+}
+
+// World doorway_posts: two fixed posts 0.91 m apart, 1 m ahead. Through them, 2 m straight.
+TEST(WbcWalking, WalksThroughADoorway) {
+  behavior_msgs::SimObjectState left_post, right_post;
+  ASSERT_TRUE(WbcTestClient::waitFor([&] {
+    return client().truth("left_post", &left_post) && client().truth("right_post", &right_post);
+  }, 10.0));
+  const Stance start = currentStance();
+  const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
+  const Eigen::Vector2d doorway(0.5 * (left_post.pose.position.x + right_post.pose.position.x),
+                                0.5 * (left_post.pose.position.y + right_post.pose.position.y));
+  ASSERT_NEAR((doorway - start.middle).dot(heading), 1.0, 0.05) << "the posts are not 1 m ahead";
+  const FootstepPlan through = plan("doorway", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT);
+  client().send(through);
+  const auto status = client().waitDone("doorway", 90.0);
+  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
+  EXPECT_GT(client().lowestPelvisHeight(), 0.9);
+  const Stance end = currentStance();
+  EXPECT_GT((end.middle - start.middle).dot(heading), 1.8);  // past the posts
+  // Still between the posts' lines: it went through, not around.
+  const Eigen::Vector2d left_of_heading(-heading.y(), heading.x());
+  EXPECT_LT(std::abs((end.middle - doorway).dot(left_of_heading)), 0.2);
+  expectFeetOnPlan(through, kLongWalkTolerance, kLongWalkToleranceDeg);
+  // The fixed posts still stand where the world put them.
+  behavior_msgs::SimObjectState left_after;
+  ASSERT_TRUE(client().truth("left_post", &left_after));
+  EXPECT_NEAR(left_after.pose.position.y, left_post.pose.position.y, 1e-3);
 }
 
 }  // namespace
