@@ -10,11 +10,6 @@ namespace {
 using behavior_msgs::BodyPartCommand;
 using behavior_msgs::CommandStatus;
 
-WbcTestClient& client() {
-  static WbcTestClient instance;
-  return instance;
-}
-
 double angleDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() * 180.0 / M_PI;
 }

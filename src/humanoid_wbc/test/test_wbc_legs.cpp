@@ -11,11 +11,6 @@ namespace {
 using behavior_msgs::BodyPartCommand;
 using behavior_msgs::CommandStatus;
 
-WbcTestClient& client() {
-  static WbcTestClient instance;
-  return instance;
-}
-
 TEST(WbcLegs, ControllerComesUp) {
   ASSERT_TRUE(client().waitForController(60.0));
   // Legs are refused while the start's weight shift between the feet runs (0.6 s of sim time).

@@ -26,11 +26,6 @@ constexpr double kFootToleranceDeg = 5.0;
 constexpr double kLongWalkTolerance = 0.2;      // m
 constexpr double kLongWalkToleranceDeg = 20.0;
 
-WbcTestClient& client() {
-  static WbcTestClient instance;
-  return instance;
-}
-
 struct Stance {
   Eigen::Vector2d middle;
   double yaw;

@@ -54,6 +54,14 @@ class ControllerLoop : public ::testing::Test {
     command.duration = 1.0;
     return command;
   }
+  static PartCommand neckTurn(const std::string& id, double duration) {
+    PartCommand neck;
+    neck.id = id;
+    neck.part = BodyPart::Neck;
+    neck.joint_positions = {0.3, 0.2};
+    neck.duration = duration;
+    return neck;
+  }
   MeasuredState state;
   std::unique_ptr<WholeBodyController> controller;
   std::map<std::string, CommandStatusUpdate> last;
@@ -94,12 +102,7 @@ TEST_F(ControllerLoop, OverrideAbortsTheHeldCommandAndQueueWaits) {
 }
 
 TEST_F(ControllerLoop, JointspaceNeckAndUnknownFrameAndStop) {
-  PartCommand neck;
-  neck.id = "look";
-  neck.part = BodyPart::Neck;
-  neck.joint_positions = {0.3, 0.2};
-  neck.duration = 0.5;
-  controller->submit(neck);
+  controller->submit(neckTurn("look", 0.5));
   PartCommand bad = palmGoal("bad", BodyPart::RightArm, {0, 0, 0});
   bad.waypoints[0].frame_id = "no_such_frame";
   controller->submit(bad);
@@ -135,12 +138,7 @@ TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
   step.sole_pose = flattenedPose(model.linkPose(model.linkIndex("left_sole_frame")));
   step.sole_pose.translation().x() += 0.1;
   controller->submitFootsteps("walk", {step}, false);
-  PartCommand neck;
-  neck.id = "look";
-  neck.part = BodyPart::Neck;
-  neck.joint_positions = {0.3, 0.2};
-  neck.duration = 3.0;
-  controller->submit(neck);
+  controller->submit(neckTurn("look", 3.0));
   for (int i = 0; i < 100; ++i) tick();
   ASSERT_EQ(last["walk"].state, CommandState::Queued);
   EXPECT_TRUE(controller->fallen().empty());

@@ -146,4 +146,10 @@ class WbcTestClient {
   std::atomic<long> commands_seen_{0};
 };
 
+// The one client of a test process: its tests run in order on one robot.
+inline WbcTestClient& client() {
+  static WbcTestClient instance;
+  return instance;
+}
+
 }  // namespace humanoid_wbc::test
