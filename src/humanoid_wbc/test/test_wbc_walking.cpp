@@ -20,7 +20,7 @@ using behavior_msgs::FootstepPlan;
 
 constexpr double kStepWidth = 0.18;
 // Achieved by the controller today (README); the target is 2 cm / 3 deg.
-constexpr double kFootTolerance = 0.10;   // m
+constexpr double kFootTolerance = 0.06;   // m (measured 0.5 - 4 cm)
 constexpr double kFootToleranceDeg = 5.0;
 // Turning in place and 2 m straight end further off (README: 5 - 16 cm, 1 - 17 deg).
 constexpr double kLongWalkTolerance = 0.2;      // m
