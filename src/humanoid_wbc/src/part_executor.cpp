@@ -86,8 +86,7 @@ void PartExecutor::startCommand(const PartCommand& command, double now, const Ro
   const Eigen::Isometry3d model_to_world = world_to_model.inverse();
 
   if (command.mode == CommandMode::Hold) {
-    const bool leg = part_ == BodyPart::LeftLeg || part_ == BodyPart::RightLeg;
-    if (leg && !command.hold_pose_in_world)
+    if (isLeg(part_) && !command.hold_pose_in_world)
       release();  // the foot goes back to balance (the controller puts it down where it is)
     else if (command.hold_pose_in_world && control_link_ >= 0)
       holdFrame(model_to_world * desired.linkPose(control_link_));
@@ -284,7 +283,7 @@ void PartExecutor::abort(double now, const std::string& id, const std::string& r
 }
 
 bool PartExecutor::keepsFrame() const {
-  return hold_in_world_ || part_ == BodyPart::Pelvis || part_ == BodyPart::LeftLeg || part_ == BodyPart::RightLeg;
+  return hold_in_world_ || part_ == BodyPart::Pelvis || isLeg(part_);
 }
 
 }  // namespace humanoid_wbc

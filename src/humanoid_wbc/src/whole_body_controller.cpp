@@ -1,6 +1,7 @@
 #include "humanoid_wbc/whole_body_controller.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,7 +94,7 @@ void WholeBodyController::initialize(const MeasuredState& measured) {
   for (BodyPart part : {BodyPart::LeftArm, BodyPart::RightArm, BodyPart::LeftHand, BodyPart::RightHand,
                         BodyPart::Spine, BodyPart::Neck})
     executor(part).holdJoints(home_q_);
-  walking_->reset(sole_reference_[0], sole_reference_[1], measured_com_);
+  standOn({sole_reference_[0], sole_reference_[1]}, measured_com_);
   initialized_ = true;
 }
 
@@ -107,7 +108,7 @@ void WholeBodyController::submit(const PartCommand& command) {
     updates_.push_back(refusal);
     return;
   }
-  if ((command.part == BodyPart::LeftLeg || command.part == BodyPart::RightLeg) && walking()) {
+  if (isLeg(command.part) && walking()) {
     refusal.reason = "command '" + command.id + "': " + bodyPartInfo(command.part).name + " is walking";
     updates_.push_back(refusal);
     return;
@@ -131,12 +132,7 @@ void WholeBodyController::submitFootsteps(const std::string& command_id, const s
     if (!walking_->isWalking() && initialized_) {
       // Standing: start the plan from where the feet really are (they may have slipped), so the
       // plan's limits apply to the real stance and the model agrees with the robot.
-      Eigen::Isometry3d soles[2];
-      for (int side = 0; side < 2; ++side) {
-        soles[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
-        sole_offset_[side] = swing_start_offset_[side] = SoleOffset{};
-      }
-      walking_->reset(soles[0], soles[1], measured_com_);
+      standOn(measuredSoles(), measured_com_);
     }
     std::vector<PlannedFootstep> planned = steps;
     for (PlannedFootstep& step : planned) step.command_id = command_id;
@@ -191,20 +187,25 @@ void WholeBodyController::detectFall(const MeasuredState& measured) {
     update.state = CommandState::Failed;
     updates_.push_back(update);
   }
-  // The generator drops its plans quietly (they are reported above) and stands where the feet are.
-  Eigen::Isometry3d soles[2];
-  for (int side = 0; side < 2; ++side) {
-    soles[side] = flattenedPose(measured_->linkPose(sole_link_[side]));
-    sole_offset_[side] = swing_start_offset_[side] = SoleOffset{};
-  }
-  walking_->reset(soles[0], soles[1], measured_com_);
+  standOn(measuredSoles(), measured_com_);  // its plans are reported above
+}
+
+std::array<Eigen::Isometry3d, 2> WholeBodyController::measuredSoles() const {
+  return {flattenedPose(measured_->linkPose(sole_link_[0])), flattenedPose(measured_->linkPose(sole_link_[1]))};
+}
+
+void WholeBodyController::standOn(const std::array<Eigen::Isometry3d, 2>& soles, const Eigen::Vector3d& com) {
+  // The model's feet take these soles as they are (no offsets). The generator drops any plans
+  // without reporting them: callers have, or none ran.
+  for (int side = 0; side < 2; ++side) sole_offset_[side] = swing_start_offset_[side] = SoleOffset{};
+  walking_->reset(soles[0], soles[1], com);
   walking_->takeEvents();
 }
 
 void WholeBodyController::shiftWeightForLiftedLeg() {
   int lifting = -1;
   for (int side = 0; side < 2; ++side) {
-    PartExecutor& leg = executor(side == 0 ? BodyPart::LeftLeg : BodyPart::RightLeg);
+    PartExecutor& leg = executor(legOf(side));
     const PartCommand* next = leg.queue().active();
     if (leg.drive() == PartExecutor::Drive::Frame || (next && next->mode != CommandMode::Hold)) lifting = side;
   }
@@ -221,7 +222,7 @@ void WholeBodyController::shiftWeightForLiftedLeg() {
   const double s = minimumJerk(weight_shift_);
   com_reference_.head<2>() += s * (sole_reference_[standing_side_].translation() - com_reference_).head<2>();
   left_share_ = (1 - s) * left_share_ + s * (standing_side_ == 0 ? 1.0 : 0.0);
-  if (executor(standing_side_ == 0 ? BodyPart::RightLeg : BodyPart::LeftLeg).drive() == PartExecutor::Drive::Frame)
+  if (executor(legOf(1 - standing_side_)).drive() == PartExecutor::Drive::Frame)
     sole_contact_[1 - standing_side_] = false;
 }
 
@@ -229,18 +230,16 @@ void WholeBodyController::putDownReleasedLegs() {
   // HOLD on a lifted leg gives the foot back to balance where it now is, on the floor: the
   // standing reference restarts from the model's soles and brings the CoM back between them.
   for (int side = 0; side < 2; ++side) {
-    PartExecutor& leg = executor(side == 0 ? BodyPart::LeftLeg : BodyPart::RightLeg);
+    PartExecutor& leg = executor(legOf(side));
     const bool lifted = leg.drive() == PartExecutor::Drive::Frame;
     if (leg_lifted_[side] && !lifted) {
       leg.release();
-      Eigen::Isometry3d soles[2];
-      for (int s = 0; s < 2; ++s) soles[s] = flattenedPose(desired_->linkPose(sole_link_[s]));
+      std::array<Eigen::Isometry3d, 2> soles = {flattenedPose(desired_->linkPose(sole_link_[0])),
+                                                flattenedPose(desired_->linkPose(sole_link_[1]))};
       soles[side].translation().z() = soles[1 - side].translation().z();
       Eigen::Vector3d com = measured_com_;
       com.head<2>() = soles[1 - side].translation().head<2>();
-      walking_->reset(soles[0], soles[1], com);
-      walking_->takeEvents();
-      for (int s = 0; s < 2; ++s) sole_offset_[s] = swing_start_offset_[s] = SoleOffset{};
+      standOn(soles, com);
       weight_shift_ = 0.0;
     }
     leg_lifted_[side] = lifted;
@@ -394,7 +393,7 @@ void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_
     // Legs, pelvis: world goals as they are (the feet are the world anchor); upper body: goals
     // relative to the measured pelvis, so the hands land where asked despite base offsets.
     const BodyPart p = part->part();
-    const bool anchored = p == BodyPart::LeftLeg || p == BodyPart::RightLeg || p == BodyPart::Pelvis;
+    const bool anchored = isLeg(p) || p == BodyPart::Pelvis;
     part->contribute(now, anchored ? Eigen::Isometry3d::Identity() : world_to_model, &tasks_, &task_owner_, &fixed_,
                      &fixed_position_);
   }
@@ -415,10 +414,9 @@ void WholeBodyController::update(const MeasuredState& measured, JointTargets* ta
   desired_->update(desired_base_, desired_q_);
   const Eigen::Isometry3d world_to_model = desired_base_ * measured.base_pose.inverse();
   for (auto& part : executors_) {
-    const bool leg = part->part() == BodyPart::LeftLeg || part->part() == BodyPart::RightLeg;
     const PartCommand* next = part->queue().active();
     // A leg moves once the weight is over the other foot (HOLD needs no weight shift).
-    if (leg && next && next->mode != CommandMode::Hold && weight_shift_ < 1.0) continue;
+    if (isLeg(part->part()) && next && next->mode != CommandMode::Hold && weight_shift_ < 1.0) continue;
     part->startPending(now_, *desired_, world_to_model, resolver_, &updates_);
   }
   putDownReleasedLegs();

@@ -32,6 +32,9 @@ struct BodyPartInfo {
 };
 
 const BodyPartInfo& bodyPartInfo(BodyPart part);
+inline bool isLeg(BodyPart part) { return part == BodyPart::LeftLeg || part == BodyPart::RightLeg; }
+// The leg of a foot side (0 left, 1 right, as FootSide).
+inline BodyPart legOf(int side) { return side == 0 ? BodyPart::LeftLeg : BodyPart::RightLeg; }
 // False when `index` is no part constant.
 bool bodyPartFromIndex(int index, BodyPart* part);
 

@@ -5,6 +5,7 @@
 // polygon from the walking generator and the balance stabilizer, pelvis, commanded parts), and
 // sends its joint part with gravity feed-forward to the servos. Single-threaded; no ROS.
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,9 @@ class WholeBodyController {
   void initialize(const MeasuredState& measured);
   void updateWalking(const MeasuredState& measured);
   void detectFall(const MeasuredState& measured);
+  std::array<Eigen::Isometry3d, 2> measuredSoles() const;  // flattened, by FootSide
+  // The walking generator stands on these soles with the CoM from `com`, dropping any plan.
+  void standOn(const std::array<Eigen::Isometry3d, 2>& soles, const Eigen::Vector3d& com);
   void shiftWeightForLiftedLeg();
   void putDownReleasedLegs();
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
