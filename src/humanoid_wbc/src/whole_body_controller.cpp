@@ -9,9 +9,6 @@
 #include "humanoid_wbc/motion_interpolation.h"
 
 namespace humanoid_wbc {
-namespace {
-
-}  // namespace
 
 // Only x, y, z and yaw of a sole pose matter on flat ground.
 Eigen::Isometry3d flattenedPose(const Eigen::Isometry3d& pose) {
@@ -23,6 +20,9 @@ Eigen::Isometry3d flattenedPose(const Eigen::Isometry3d& pose) {
 }
 
 namespace {
+
+// A leg command that moves the leg (HOLD only gives it back or keeps it).
+bool movesLeg(const PartCommand* command) { return command && command->mode != CommandMode::Hold; }
 
 double yawOf(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d x = pose.linear().col(0);
@@ -207,7 +207,7 @@ void WholeBodyController::shiftWeightForLiftedLeg() {
   for (int side = 0; side < 2; ++side) {
     PartExecutor& leg = executor(legOf(side));
     const PartCommand* next = leg.queue().active();
-    if (leg.drive() == PartExecutor::Drive::Frame || (next && next->mode != CommandMode::Hold)) lifting = side;
+    if (leg.drive() == PartExecutor::Drive::Frame || movesLeg(next)) lifting = side;
   }
   const double step = parameters_.control_period / std::max(parameters_.leg_weight_shift_time, 1e-3);
   if (lifting >= 0 && !walking()) {
@@ -305,10 +305,7 @@ void WholeBodyController::aimSwingFoot(int side, bool in_contact, const WalkingR
     const double s = parameters_.aim_blend_time > 0
                          ? std::clamp((now_ - swing_since_[side]) / parameters_.aim_blend_time, 0.0, 1.0)
                          : 1.0;
-    const double b = minimumJerk(s);
-    const SoleOffset& from = swing_start_offset_[side];
-    sole_offset_[side].shift = from.shift + b * (target.shift - from.shift);
-    sole_offset_[side].yaw = from.yaw + b * std::remainder(target.yaw - from.yaw, 2 * M_PI);
+    sole_offset_[side] = SoleOffset::interpolated(swing_start_offset_[side], target, minimumJerk(s));
   }
   sole_reference_[side] = sole_offset_[side].applyTo(plan);
 }
@@ -319,6 +316,11 @@ WholeBodyController::SoleOffset WholeBodyController::SoleOffset::between(const E
   offset.shift = (model.translation() - plan.translation()).head<2>();
   offset.yaw = std::remainder(yawOf(model) - yawOf(plan), 2 * M_PI);
   return offset;
+}
+
+WholeBodyController::SoleOffset WholeBodyController::SoleOffset::interpolated(const SoleOffset& from,
+                                                                            const SoleOffset& to, double s) {
+  return {from.shift + s * (to.shift - from.shift), from.yaw + s * std::remainder(to.yaw - from.yaw, 2 * M_PI)};
 }
 
 Eigen::Isometry3d WholeBodyController::SoleOffset::applyTo(const Eigen::Isometry3d& sole) const {
@@ -414,9 +416,8 @@ void WholeBodyController::update(const MeasuredState& measured, JointTargets* ta
   desired_->update(desired_base_, desired_q_);
   const Eigen::Isometry3d world_to_model = desired_base_ * measured.base_pose.inverse();
   for (auto& part : executors_) {
-    const PartCommand* next = part->queue().active();
     // A leg moves once the weight is over the other foot (HOLD needs no weight shift).
-    if (isLeg(part->part()) && next && next->mode != CommandMode::Hold && weight_shift_ < 1.0) continue;
+    if (isLeg(part->part()) && movesLeg(part->queue().active()) && weight_shift_ < 1.0) continue;
     part->startPending(now_, *desired_, world_to_model, resolver_, &updates_);
   }
   putDownReleasedLegs();

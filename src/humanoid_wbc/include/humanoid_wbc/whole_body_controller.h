@@ -84,7 +84,8 @@ class WholeBodyController {
     double yaw = 0.0;
     Eigen::Isometry3d applyTo(const Eigen::Isometry3d& sole) const;
     static SoleOffset between(const Eigen::Isometry3d& plan, const Eigen::Isometry3d& model);
-    SoleOffset scaled(double s) const { return {s * shift, s * yaw}; }
+    // s of the way from `from` to `to` (yaw the short way round).
+    static SoleOffset interpolated(const SoleOffset& from, const SoleOffset& to, double s);
   };
   void aimSwingFoot(int side, bool in_contact, const WalkingReference& reference);
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
