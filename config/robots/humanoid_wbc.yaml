@@ -78,6 +78,13 @@ com_feedback: {gain: 1.0, damping: 0.1, max: 0.05}
 # it also carries the legs' own landing bias into the stance width (1.7 cm narrower per foot) and
 # 2 m walks fell (README); it needs that bias learned first.
 swing_aim: {from_measured_stance: false, blend_time: 0.3}
+# Corrective steps after each footstep plan (humanoid_wbc StanceCorrection): the feet land where
+# the legs put them relative to each other, and that error sums over a plan (2 m of 0.2 m steps
+# ended 3 - 14 cm off). Once the weight is back between the feet, the foot furthest from its last
+# planned pose steps to it (a foot's next correction aims past by what its last one missed), until
+# both are within the tolerances or max_steps are spent. Measured: 2 - 4 steps end 2 m, a 90 deg
+# turn and a 0.3 m side step within 0.3 - 1.9 cm and 1.4 deg (README). max_steps 0: off.
+stance_correction: {max_steps: 6, position_tolerance: 0.01, yaw_tolerance_deg: 1.5, max_aim_offset: 0.03, max_aim_offset_yaw_deg: 3.0}
 # A fall (pelvis this low above the soles, or tilted this far) fails every running command with
 # the reason, and footstep plans are refused until the robot is up again.
 fall: {pelvis_height: 0.6, tilt_deg: 45.0}

@@ -29,6 +29,7 @@ set(CORE_SOURCES
   src/part_command_queue.cpp
   src/motion_interpolation.cpp
   src/part_executor.cpp
+  src/stance_correction.cpp
   src/whole_body_controller.cpp)
 # Walking needs the generator and the stabilizer; without them the controller stands and refuses
 # footstep plans.
@@ -69,6 +70,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_whole_body_ik.cpp
     test/test_part_command_queue.cpp
     test/test_whole_body_controller.cpp
+    test/test_stance_correction.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   if(TARGET test_humanoid_wbc_core)
     target_link_libraries(test_humanoid_wbc_core humanoid_wbc ${GTEST_MAIN_LIBRARIES})

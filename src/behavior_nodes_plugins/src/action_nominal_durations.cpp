@@ -11,8 +11,6 @@ namespace behavior_nodes_plugins {
 
 double WalkActionDefinition::nominalDuration() const {
   const WalkingLimits limits;
-  const double step_time = (swingDuration > 0.0 ? swingDuration : limits.default_swing_duration) +
-                           (transferDuration > 0.0 ? transferDuration : limits.default_transfer_duration);
   std::size_t steps = footsteps.size();
   if (mode == kWalkToGoal) {
     const GroundPose origin;
@@ -21,7 +19,7 @@ double WalkActionDefinition::nominalDuration() const {
                              resolveGoalStance(Eigen::Isometry3d::Identity(), x, y, yawDeg), limits)
                 .size();
   }
-  return static_cast<double>(steps) * step_time;
+  return walkNominalDuration(steps, swingDuration, transferDuration, limits);
 }
 
 double ScrewPrimitiveActionDefinition::nominalDuration() const {

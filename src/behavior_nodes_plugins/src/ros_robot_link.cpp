@@ -66,6 +66,7 @@ class RosRobotLink : public RobotLink {
     ros::param::getCached("/wbc/walking/max_step_yaw_deg", limits.max_step_yaw_deg);
     ros::param::getCached("/wbc/walking/default_swing_duration", limits.default_swing_duration);
     ros::param::getCached("/wbc/walking/default_transfer_duration", limits.default_transfer_duration);
+    ros::param::getCached("/wbc/stance_correction/max_steps", limits.stance_correction_steps);
     return limits;
   }
 

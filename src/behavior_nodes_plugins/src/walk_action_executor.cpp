@@ -57,9 +57,7 @@ std::string WalkActionExecutor::sendCommand(RobotLink& link, const std::string& 
     plan.footsteps.push_back(footstep);
   }
   link.send(plan);
-  const double step_time = (walk.swingDuration > 0.0 ? walk.swingDuration : limits.default_swing_duration) +
-                           (walk.transferDuration > 0.0 ? walk.transferDuration : limits.default_transfer_duration);
-  sent.nominal_duration = step_time * static_cast<double>(steps.size());
+  sent.nominal_duration = walkNominalDuration(steps.size(), walk.swingDuration, walk.transferDuration, limits);
   sent.summary = "walking " + std::to_string(steps.size()) + " steps (" + walk.mode + " in '" + walk.parentFrame + "')";
   return {};
 }

@@ -257,7 +257,8 @@ TEST_F(ActionExecution, AGoalWalkPlansFromTheSolesAndSendsWorldFootsteps) {
   EXPECT_NEAR(last.pose.position.x, 1.2, 1e-9);
   EXPECT_DOUBLE_EQ(plan.footsteps[0].swing_duration, 0.5);
   EXPECT_TRUE(logged(runner.leaf("Approach"), "walking 7 steps"));
-  EXPECT_TRUE(logged(runner.leaf("Approach"), "(nominal 5.25 s)"));
+  // 7 steps of 0.75 s, and time for the controller's 6 corrective steps of two steps' time each.
+  EXPECT_TRUE(logged(runner.leaf("Approach"), "(nominal 14.25 s)"));
   link.report(plan.command_id, CommandStatus::COMPLETED);
   runner.runUntilStopped(1.0);
   EXPECT_EQ(runner.order(), "start Approach | success Approach | done ");

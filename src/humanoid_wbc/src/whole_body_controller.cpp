@@ -38,7 +38,7 @@ JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joi
 }
 
 WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, const ControllerParameters& parameters)
-    : parameters_(parameters), desired_(std::move(model)) {
+    : parameters_(parameters), desired_(std::move(model)), stance_correction_(parameters.stance_correction) {
   measured_ = std::make_unique<RobotModel>(*desired_);
   ik_ = std::make_unique<WholeBodyIk>(desired_.get(), parameters_.ik);
   for (int p = 0; p < kBodyPartCount; ++p)
@@ -141,6 +141,8 @@ void WholeBodyController::submitFootsteps(const std::string& command_id, const s
     if (update.reason.empty()) {
       update.state = CommandState::Queued;
       pending_plans_.push_back(command_id);
+      auto& final_soles = plan_final_soles_[command_id];
+      for (const PlannedFootstep& step : planned) final_soles[static_cast<int>(step.side)] = step.sole_pose;
     }
   }
   updates_.push_back(update);
@@ -181,6 +183,8 @@ void WholeBodyController::detectFall(const MeasuredState& measured) {
     updates_.push_back(update);
   }
   pending_plans_.clear();
+  plan_final_soles_.clear();
+  stance_correction_.cancel();
   std::vector<CommandStatusUpdate> stopped;
   for (auto& part : executors_) part->abort(now_, "", fall_reason_, *desired_, &stopped);
   for (CommandStatusUpdate& update : stopped) {
@@ -265,22 +269,62 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
     update.command_id = event.command_id;
-    if (event.kind == FootstepEvent::Kind::StepStarted && event.step_index == 0) {
+    const bool correcting = stance_correction_.active() && stance_correction_.commandId() == event.command_id;
+    if (event.kind == FootstepEvent::Kind::StepStarted && event.step_index == 0 && !correcting) {
       update.state = CommandState::Executing;
     } else if (event.kind == FootstepEvent::Kind::PlanCompleted) {
+      if (correctStance(event.command_id)) continue;
       update.state = CommandState::Completed;
+      auto final_soles = plan_final_soles_.find(event.command_id);
+      if (final_soles != plan_final_soles_.end()) {
+        // The achieved error: the foot furthest from its last planned pose.
+        const std::array<Eigen::Isometry3d, 2> soles = measuredSoles();
+        for (int side = 0; side < 2; ++side) {
+          if (!final_soles->second[side]) continue;
+          const SoleError error = soleError(*final_soles->second[side], soles[side]);
+          update.position_error = std::max(update.position_error, error.position);
+          update.orientation_error_deg = std::max(update.orientation_error_deg, error.yaw_deg);
+        }
+      }
     } else if (event.kind == FootstepEvent::Kind::PlanAborted) {
       update.state = CommandState::Aborted;
       update.reason = event.reason;
+      if (correcting) stance_correction_.cancel();
     } else {
       continue;
     }
-    if (update.state != CommandState::Executing)
+    if (update.state != CommandState::Executing) {
       pending_plans_.erase(std::remove(pending_plans_.begin(), pending_plans_.end(), event.command_id),
                            pending_plans_.end());
+      plan_final_soles_.erase(event.command_id);
+    }
     updates_.push_back(update);
   }
   (void)measured;
+}
+
+bool WholeBodyController::correctStance(const std::string& command_id) {
+  const bool correcting = stance_correction_.active() && stance_correction_.commandId() == command_id;
+  if (walking_->isWalking()) {
+    // Another plan's steps follow at once: they decide where the feet go.
+    if (correcting) stance_correction_.cancel();
+    return false;
+  }
+  if (!correcting) {
+    auto final_soles = plan_final_soles_.find(command_id);
+    if (final_soles == plan_final_soles_.end()) return false;
+    stance_correction_.start(command_id, final_soles->second);
+  }
+  const std::array<Eigen::Isometry3d, 2> soles = measuredSoles();
+  const std::optional<PlannedFootstep> step = stance_correction_.next(soles);
+  if (!step) return false;
+  // From where the feet really are, as a plan sent while standing.
+  standOn(soles, measured_com_);
+  if (!walking_->addFootsteps({*step}, false).empty()) {
+    stance_correction_.cancel();  // beyond one step's limits: the plan ends where it is
+    return false;
+  }
+  return true;
 }
 
 void WholeBodyController::aimSwingFoot(int side, bool in_contact, const WalkingReference& reference) {
@@ -297,11 +341,11 @@ void WholeBodyController::aimSwingFoot(int side, bool in_contact, const WalkingR
     // Taken once at lift-off, when the stance foot carries the weight: following it live would
     // make the swing foot chase every rock of the stance foot on its edges.
     const Eigen::Isometry3d real_stance = flattenedPose(measured_->linkPose(sole_link_[stance]));
-    stance_correction_[side] = sole_reference_[stance] * real_stance.inverse();
+    stance_to_model_[side] = sole_reference_[stance] * real_stance.inverse();
   }
   sole_contact_[side] = in_contact;
   if (!in_contact && parameters_.aim_from_measured_stance && reference.in_contact[stance]) {
-    const SoleOffset target = SoleOffset::between(plan, stance_correction_[side] * plan);
+    const SoleOffset target = SoleOffset::between(plan, stance_to_model_[side] * plan);
     const double s = parameters_.aim_blend_time > 0
                          ? std::clamp((now_ - swing_since_[side]) / parameters_.aim_blend_time, 0.0, 1.0)
                          : 1.0;

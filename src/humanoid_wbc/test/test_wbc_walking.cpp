@@ -1,9 +1,9 @@
 // Walking on the real simulator without the pelvis support (world open_floor): a 0.3 m side step,
 // 1 m straight while an arm swings forward and back and the neck turns, a 90 deg turn in place,
-// then 2 m straight. Each plan must complete without a fall, with the feet near where the plan put
-// them. Tests run in order on one robot. Not yet met (README): the 2 cm / 3 deg on every
-// walk; the turn and the 2 m walk assert what the controller reliably does today.
-// wbc_doorway.test runs WalksThroughADoorway alone, in world doorway_posts.
+// then 2 m straight. Each plan must complete without a fall, with both feet within 2 cm / 3 deg of
+// where the plan's last steps put them (the controller's corrective steps end it there).
+// Tests run in order on one robot. wbc_doorway.test runs WalksThroughADoorway alone, in world
+// doorway_posts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,12 +19,9 @@ using behavior_msgs::Footstep;
 using behavior_msgs::FootstepPlan;
 
 constexpr double kStepWidth = 0.18;
-// Achieved by the controller today (README); the target is 2 cm / 3 deg.
-constexpr double kFootTolerance = 0.06;   // m (measured 0.5 - 4 cm)
-constexpr double kFootToleranceDeg = 5.0;
-// Turning in place and 2 m straight end further off (README: 5 - 16 cm, 1 - 17 deg).
-constexpr double kLongWalkTolerance = 0.2;      // m
-constexpr double kLongWalkToleranceDeg = 20.0;
+// The target; the controller corrects to 1 cm / 1.5 deg (stance_correction).
+constexpr double kFootTolerance = 0.02;  // m
+constexpr double kFootToleranceDeg = 3.0;
 
 struct Stance {
   Eigen::Vector2d middle;
@@ -82,8 +79,7 @@ FootstepPlan sidePlan(const std::string& id, const Stance& from, const Eigen::Ve
 }
 
 // After the plan: both soles (tf) where its last two steps put them.
-void expectFeetOnPlan(const FootstepPlan& p, double tolerance = kFootTolerance,
-                      double tolerance_deg = kFootToleranceDeg) {
+void expectFeetOnPlan(const FootstepPlan& p) {
   for (size_t i = p.footsteps.size() - 2; i < p.footsteps.size(); ++i) {
     const Footstep& step = p.footsteps[i];
     const Eigen::Isometry3d sole =
@@ -92,11 +88,23 @@ void expectFeetOnPlan(const FootstepPlan& p, double tolerance = kFootTolerance,
     tf2::fromMsg(step.sole_pose.pose, planned);
     const double error = (sole.translation() - planned.translation()).head<2>().norm();
     const double yaw_error = std::abs(std::remainder(yawOf(sole) - yawOf(planned), 2 * M_PI)) * 180 / M_PI;
-    EXPECT_LT(error, tolerance) << p.command_id << " step " << i;
-    EXPECT_LT(yaw_error, tolerance_deg) << p.command_id << " step " << i;
+    EXPECT_LT(error, kFootTolerance) << p.command_id << " step " << i;
+    EXPECT_LT(yaw_error, kFootToleranceDeg) << p.command_id << " step " << i;
     ::testing::Test::RecordProperty(p.command_id + "_step" + std::to_string(i) + "_error_m", std::to_string(error));
     std::printf("%s step %zu: foot error %.3f m, %.1f deg\n", p.command_id.c_str(), i, error, yaw_error);
   }
+}
+
+// Sends the plan and waits for it: completed, never fallen, the feet on the plan (as the
+// controller reports too).
+void walkAndExpectFeetOnPlan(const FootstepPlan& p, double timeout) {
+  client().send(p);
+  const auto status = client().waitDone(p.command_id, timeout);
+  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
+  EXPECT_GT(client().lowestPelvisHeight(), 0.9);
+  expectFeetOnPlan(p);
+  EXPECT_LT(status.position_error, kFootTolerance) << p.command_id;
+  EXPECT_LT(status.orientation_error_deg, kFootToleranceDeg) << p.command_id;
 }
 
 TEST(WbcWalking, ControllerComesUp) {
@@ -109,12 +117,7 @@ TEST(WbcWalking, ControllerComesUp) {
 TEST(WbcWalking, SideStepsThirtyCentimeters) {
   const Stance start = currentStance();
   const Eigen::Vector2d left(-std::sin(start.yaw), std::cos(start.yaw));
-  const FootstepPlan side = sidePlan("side", start, start.middle + 0.3 * left, 2);
-  client().send(side);
-  const auto status = client().waitDone("side", 60.0);
-  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
-  EXPECT_GT(client().lowestPelvisHeight(), 0.9);
-  expectFeetOnPlan(side);
+  walkAndExpectFeetOnPlan(sidePlan("side", start, start.middle + 0.3 * left, 2), 60.0);
 }
 
 TEST(WbcWalking, WalksOneMeterStraightWhileAnArmSwingsAndTheNeckTurns) {
@@ -149,25 +152,15 @@ TEST(WbcWalking, WalksOneMeterStraightWhileAnArmSwingsAndTheNeckTurns) {
 TEST(WbcWalking, TurnsNinetyDegreesInPlace) {
   const Stance start = currentStance();
   // Five 18 deg steps leading with the left foot (the turn is to the left), then the right closes.
-  const FootstepPlan turn = plan("turn", start, start.middle, start.yaw + M_PI / 2, 5, Footstep::LEFT);
-  client().send(turn);
-  const auto status = client().waitDone("turn", 60.0);
-  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
-  EXPECT_GT(client().lowestPelvisHeight(), 0.9);
-  expectFeetOnPlan(turn, kLongWalkTolerance, kLongWalkToleranceDeg);
+  walkAndExpectFeetOnPlan(plan("turn", start, start.middle, start.yaw + M_PI / 2, 5, Footstep::LEFT), 60.0);
   const Stance end = currentStance();
-  EXPECT_NEAR(std::remainder(end.yaw - start.yaw, 2 * M_PI) * 180 / M_PI, 90.0, kLongWalkToleranceDeg);
+  EXPECT_NEAR(std::remainder(end.yaw - start.yaw, 2 * M_PI) * 180 / M_PI, 90.0, kFootToleranceDeg);
 }
 
 TEST(WbcWalking, WalksTwoMetersStraight) {
   const Stance start = currentStance();
   const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
-  const FootstepPlan straight = plan("two meters", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT);
-  client().send(straight);
-  const auto status = client().waitDone("two meters", 90.0);
-  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
-  EXPECT_GT(client().lowestPelvisHeight(), 0.9);
-  expectFeetOnPlan(straight, kLongWalkTolerance, kLongWalkToleranceDeg);
+  walkAndExpectFeetOnPlan(plan("two meters", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT), 90.0);
   EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.8);
 }
 
@@ -182,17 +175,12 @@ TEST(WbcWalking, WalksThroughADoorway) {
   const Eigen::Vector2d doorway(0.5 * (left_post.pose.position.x + right_post.pose.position.x),
                                 0.5 * (left_post.pose.position.y + right_post.pose.position.y));
   ASSERT_NEAR((doorway - start.middle).dot(heading), 1.0, 0.05) << "the posts are not 1 m ahead";
-  const FootstepPlan through = plan("doorway", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT);
-  client().send(through);
-  const auto status = client().waitDone("doorway", 90.0);
-  ASSERT_EQ(status.status, CommandStatus::COMPLETED) << status.reason;
-  EXPECT_GT(client().lowestPelvisHeight(), 0.9);
+  walkAndExpectFeetOnPlan(plan("doorway", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT), 90.0);
   const Stance end = currentStance();
   EXPECT_GT((end.middle - start.middle).dot(heading), 1.8);  // past the posts
   // Still between the posts' lines: it went through, not around.
   const Eigen::Vector2d left_of_heading(-heading.y(), heading.x());
   EXPECT_LT(std::abs((end.middle - doorway).dot(left_of_heading)), 0.2);
-  expectFeetOnPlan(through, kLongWalkTolerance, kLongWalkToleranceDeg);
   // The fixed posts still stand where the world put them.
   behavior_msgs::SimObjectState left_after;
   ASSERT_TRUE(client().truth("left_post", &left_after));

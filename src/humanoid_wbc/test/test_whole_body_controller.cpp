@@ -131,6 +131,27 @@ TEST_F(ControllerLoop, InvalidCommandsFailAtOnceNamingTheProblem) {
   EXPECT_NE(last["wrong"].reason.find("expected 7 joint_positions"), std::string::npos) << last["wrong"].reason;
 }
 
+TEST_F(ControllerLoop, APlanOnTargetCompletesWithoutCorrectiveStepsAndReportsTheFootError) {
+  ControllerParameters parameters = test::testParameters(controller->model());
+  parameters.stance_correction.max_steps = 4;
+  controller = std::make_unique<WholeBodyController>(test::humanoidModel(), parameters);
+  tick();
+  const RobotModel& model = controller->model();
+  PlannedFootstep step;
+  step.side = FootSide::Left;
+  step.sole_pose = flattenedPose(model.linkPose(model.linkIndex("left_sole_frame")));
+  step.sole_pose.translation().x() += 0.1;
+  controller->submitFootsteps("walk", {step}, false);
+  const CommandStatusUpdate done = runUntilDone("walk", 10.0);
+  ASSERT_EQ(done.state, CommandState::Completed) << done.reason;
+  // The perfect robot puts the foot where the plan says: nothing to correct, and it says so.
+  EXPECT_LT(done.position_error, 1e-3);
+  EXPECT_LT(done.orientation_error_deg, 0.1);
+  EXPECT_FALSE(controller->walking());
+  const Eigen::Isometry3d left = flattenedPose(model.linkPose(model.linkIndex("left_sole_frame")));
+  EXPECT_LT((left.translation() - step.sole_pose.translation()).head<2>().norm(), 1e-3);
+}
+
 TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
   const RobotModel& model = controller->model();
   PlannedFootstep step;

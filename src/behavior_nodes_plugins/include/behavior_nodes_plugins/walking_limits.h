@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 namespace behavior_nodes_plugins {
 
 // The controller's step limits and default step timing (/wbc/walking/* on the parameter server);
@@ -11,6 +13,15 @@ struct WalkingLimits {
   double max_step_yaw_deg = 30.0;          // deg, yaw change of one step
   double default_swing_duration = 0.7;     // s
   double default_transfer_duration = 0.3;  // s
+  int stance_correction_steps = 6;         // the most corrective steps after a plan (/wbc/stance_correction/max_steps)
 };
+
+// How long a plan of `steps` steps takes (swing and transfer 0: the defaults), with its corrective
+// steps: each starts and ends standing, so it takes about two steps' time.
+inline double walkNominalDuration(std::size_t steps, double swing, double transfer, const WalkingLimits& limits) {
+  const double step_time = (swing > 0.0 ? swing : limits.default_swing_duration) +
+                           (transfer > 0.0 ? transfer : limits.default_transfer_duration);
+  return step_time * (static_cast<double>(steps) + 2.0 * limits.stance_correction_steps);
+}
 
 }  // namespace behavior_nodes_plugins

@@ -7,6 +7,7 @@
 
 #include "humanoid_wbc/balance_stabilizer.h"
 #include "humanoid_wbc/body_parts.h"
+#include "humanoid_wbc/stance_correction.h"
 #include "humanoid_wbc/walking_pattern_generator.h"
 #include "humanoid_wbc/whole_body_ik.h"
 
@@ -39,6 +40,8 @@ struct ControllerParameters {
   // model has it), the correction blended in over this much of the swing.
   bool aim_from_measured_stance = false;
   double aim_blend_time = 0.3;  // s
+  // Corrective steps after a footstep plan until the feet are on its last steps.
+  StanceCorrectionParameters stance_correction;
   // A fall: the measured pelvis this low above the support soles, or its vertical axis tilted
   // this far. It fails every command that runs, and footstep plans are refused while it lasts.
   double fall_pelvis_height = 0.6;  // m

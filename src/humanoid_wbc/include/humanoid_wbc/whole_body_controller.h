@@ -6,7 +6,9 @@
 // sends its joint part with gravity feed-forward to the servos. Single-threaded; no ROS.
 
 #include <array>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +90,8 @@ class WholeBodyController {
     static SoleOffset interpolated(const SoleOffset& from, const SoleOffset& to, double s);
   };
   void aimSwingFoot(int side, bool in_contact, const WalkingReference& reference);
+  // At the end of plan `command_id`: true when a corrective step now follows (StanceCorrection).
+  bool correctStance(const std::string& command_id);
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
 
   ControllerParameters parameters_;
@@ -98,6 +102,9 @@ class WholeBodyController {
   FrameResolver resolver_;
   std::vector<CommandStatusUpdate> updates_;
   std::vector<std::string> pending_plans_;  // footstep plans not yet reported executing
+  // The last sole pose per side of each pending plan (world), for the correction and its report.
+  std::map<std::string, std::array<std::optional<Eigen::Isometry3d>, 2>> plan_final_soles_;
+  StanceCorrection stance_correction_;
 
   bool initialized_ = false;
   double now_ = 0.0;
@@ -111,7 +118,7 @@ class WholeBodyController {
   bool sole_contact_[2] = {true, true};
   double swing_since_[2] = {0, 0};
   SoleOffset sole_offset_[2], swing_start_offset_[2];
-  Eigen::Isometry3d stance_correction_[2];  // of a swing foot: model stance * real stance^-1 at lift-off
+  Eigen::Isometry3d stance_to_model_[2];  // of a swing foot: model stance * real stance^-1 at lift-off
   double left_share_ = 0.5;
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_com_ = Eigen::Vector3d::Zero(), measured_com_velocity_ = Eigen::Vector3d::Zero();

@@ -25,6 +25,13 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("com_feedback/max", p.max_com_feedback, p.max_com_feedback);
   pnh.param("swing_aim/from_measured_stance", p.aim_from_measured_stance, p.aim_from_measured_stance);
   pnh.param("swing_aim/blend_time", p.aim_blend_time, p.aim_blend_time);
+  StanceCorrectionParameters& correction = p.stance_correction;
+  pnh.param("stance_correction/max_steps", correction.max_steps, correction.max_steps);
+  pnh.param("stance_correction/position_tolerance", correction.position_tolerance, correction.position_tolerance);
+  pnh.param("stance_correction/yaw_tolerance_deg", correction.yaw_tolerance_deg, correction.yaw_tolerance_deg);
+  pnh.param("stance_correction/max_aim_offset", correction.max_aim_offset, correction.max_aim_offset);
+  pnh.param("stance_correction/max_aim_offset_yaw_deg", correction.max_aim_offset_yaw_deg,
+            correction.max_aim_offset_yaw_deg);
   pnh.param("fall/pelvis_height", p.fall_pelvis_height, p.fall_pelvis_height);
   pnh.param("fall/tilt_deg", p.fall_tilt_deg, p.fall_tilt_deg);
   pnh.param("leg_weight_shift_time", p.leg_weight_shift_time, p.leg_weight_shift_time);
