@@ -7,6 +7,10 @@ gravity_compensation: true     # feed-forward gravity torques (feet carry the we
 # instead of 1.7 cm inward) but makes the lateral sway grow: 2 m walks fell at 0.8 m (README).
 floor_force_acceleration: 0.0
 velocity_feedforward: true     # the IK's joint rates as the servos' velocity targets
+# The swing legs' inertial torques (point-mass links, planned accelerations filtered over 20 ms)
+# added to the feed-forward: swing feet then land 0 - 0.3 cm from their command along the step,
+# was up to 2.6 cm short (README). share 0: off.
+swing_inertia_feedforward: {share: 1.0, filter: 0.02}
 ankle_sway_damping: 0.0        # N m s/rad per stance ankle on the measured CoM sway rate (off: it tips the stance foot while stepping)
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
 # explicit-servo stability bound (kd * dt < inertia of the joint's child links): the foot is

@@ -184,6 +184,19 @@ Eigen::VectorXd RobotModel::gravityTorques(const std::vector<std::pair<int, Eige
   return tau;
 }
 
+Eigen::Vector3d RobotModel::linkCom(int link) const { return link_pose_[link] * links_[link].cog; }
+
+Eigen::VectorXd RobotModel::inertialTorques(const std::vector<Eigen::Vector3d>& link_acceleration) const {
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(jointCount());
+  for (int l = 0; l < linkCount(); ++l) {
+    if (links_[l].mass <= 0) continue;
+    const Eigen::Vector3d force = links_[l].mass * link_acceleration[l];
+    const Eigen::Vector3d c = linkCom(l);
+    for (int j : links_[l].ancestor_joints) tau(j) += joint_axis_[j].dot((c - joint_origin_[j]).cross(force));
+  }
+  return tau;
+}
+
 void RobotModel::integrate(const Eigen::VectorXd& velocity, double dt, Eigen::Isometry3d* base_pose,
                            Eigen::VectorXd* q) {
   base_pose->translation() += dt * velocity.head<3>();

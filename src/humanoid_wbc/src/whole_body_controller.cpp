@@ -64,6 +64,9 @@ WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, cons
     }
   }
   sole_link_ = {desired_->linkIndex("left_sole_frame"), desired_->linkIndex("right_sole_frame")};
+  for (int side = 0; side < 2; ++side)
+    for (const std::string& joint : bodyPartInfo(legOf(side)).joints)
+      if (desired_->jointIndex(joint) >= 0) leg_joints_[side].push_back(desired_->jointIndex(joint));
   resolver_ = [](const FramePose& pose, Eigen::Isometry3d* world, std::string* error) {
     if (pose.frame_id == "world") {
       *world = pose.pose;
@@ -506,6 +509,7 @@ void WholeBodyController::fillTargets(JointTargets* targets) {
     targets->effort = targets->effort.cwiseMax(-desired_->effortLimits()).cwiseMin(desired_->effortLimits());
   }
   addSwayDamping(targets);
+  addSwingInertia(targets);
   targets->kp = kp_;
   targets->kd = kd_;
 }
@@ -525,6 +529,36 @@ void WholeBodyController::addSwayDamping(JointTargets* targets) const {
       const double tau = parameters_.ankle_sway_damping * measured_->jointAxis(j).dot(sway_rate);
       targets->effort(j) = std::clamp(targets->effort(j) + tau, -desired_->effortLimits()(j), desired_->effortLimits()(j));
     }
+  }
+}
+
+void WholeBodyController::addSwingInertia(JointTargets* targets) {
+  // The swing foot covers up to 0.5 m in half a second: without the torque that accelerates the
+  // leg, the servos only push once they lag, and the foot lands behind its target.
+  if (parameters_.swing_inertia_feedforward <= 0) return;
+  const double dt = parameters_.control_period;
+  const double blend = dt / (dt + parameters_.acceleration_filter);
+  const int links = desired_->linkCount();
+  if (static_cast<int>(link_com_.size()) != links) {
+    link_com_.resize(links);
+    for (int l = 0; l < links; ++l) link_com_[l] = desired_->linkCom(l);
+    link_velocity_.assign(links, Eigen::Vector3d::Zero());
+    link_acceleration_.assign(links, Eigen::Vector3d::Zero());
+  }
+  for (int l = 0; l < links; ++l) {
+    const Eigen::Vector3d com = desired_->linkCom(l);
+    const Eigen::Vector3d velocity = link_velocity_[l] + blend * ((com - link_com_[l]) / dt - link_velocity_[l]);
+    link_acceleration_[l] += blend * ((velocity - link_velocity_[l]) / dt - link_acceleration_[l]);
+    link_velocity_[l] = velocity;
+    link_com_[l] = com;
+  }
+  const Eigen::VectorXd inertial = desired_->inertialTorques(link_acceleration_);
+  const Eigen::VectorXd& limit = desired_->effortLimits();
+  for (int side = 0; side < 2; ++side) {
+    if (sole_contact_[side]) continue;
+    for (int j : leg_joints_[side])
+      targets->effort(j) =
+          std::clamp(targets->effort(j) + parameters_.swing_inertia_feedforward * inertial(j), -limit(j), limit(j));
   }
 }
 

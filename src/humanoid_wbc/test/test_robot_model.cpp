@@ -93,5 +93,28 @@ TEST_F(RobotModelJacobians, FeetCarryingTheWeightLoadTheKnees) {
   EXPECT_LT(std::abs(tau(model->jointIndex("left_elbow"))), 5.0);
 }
 
+TEST_F(RobotModelJacobians, InertialTorquesOfAUniformAccelerationOpposeItsGravityLikeLoad) {
+  // Accelerating every link by a is what a gravity of -a would load the joints with, reversed.
+  model->update(base, q);
+  const Eigen::Vector3d a(1.5, -0.7, 2.0);
+  const Eigen::VectorXd inertial = model->inertialTorques(std::vector<Eigen::Vector3d>(model->linkCount(), a));
+  const Eigen::VectorXd gravity_like = model->gravityTorques({}, -a);
+  for (int j = 0; j < model->jointCount(); ++j)
+    EXPECT_NEAR(inertial(j), gravity_like(j), 1e-9) << model->jointNames()[j];
+}
+
+TEST_F(RobotModelJacobians, InertialTorquesOfOneLinkLoadOnlyTheJointsAboveIt) {
+  model->update(base, q);
+  const int foot = model->linkIndex("left_foot");
+  ASSERT_GT(model->linkMass(foot), 0.0);
+  std::vector<Eigen::Vector3d> acceleration(model->linkCount(), Eigen::Vector3d::Zero());
+  acceleration[foot] = Eigen::Vector3d(3.0, 0.0, 0.0);  // the foot swinging forward
+  const Eigen::VectorXd tau = model->inertialTorques(acceleration);
+  EXPECT_EQ(tau(model->jointIndex("right_knee")), 0.0);
+  EXPECT_EQ(tau(model->jointIndex("left_elbow")), 0.0);
+  // The hip pitch swings the leg forward (the foot's m a, about 0.8 m below it).
+  EXPECT_GT(std::abs(tau(model->jointIndex("left_hip_pitch"))), 0.3 * model->linkMass(foot) * 3.0);
+}
+
 }  // namespace
 }  // namespace humanoid_wbc

@@ -31,6 +31,10 @@ struct ControllerParameters {
   bool gravity_compensation = true;
   double floor_force_acceleration = 0.0;  // share of the planned CoM acceleration in the soles' force
   bool velocity_feedforward = true;
+  // Share of the swing legs' inertial torques (their links' planned accelerations, filtered with
+  // this time constant) added to the feed-forward: the servos then need no error to swing the leg.
+  double swing_inertia_feedforward = 0.0;
+  double acceleration_filter = 0.02;  // s
   double ankle_sway_damping = 0.0;  // N m s/rad per stance ankle, on the CoM's sway rate
   // CoM lean feedback through the joint servos: model CoM -= gain * lean + damping * lean rate.
   double com_feedback_gain = 1.0;

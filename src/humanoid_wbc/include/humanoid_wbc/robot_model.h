@@ -53,6 +53,15 @@ class RobotModel {
   Eigen::VectorXd gravityTorques(const std::vector<std::pair<int, Eigen::Vector3d>>& link_forces,
                                  const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81)) const;
 
+  int linkCount() const { return static_cast<int>(links_.size()); }
+  // A link's own center of mass (world) and mass.
+  Eigen::Vector3d linkCom(int link) const;
+  double linkMass(int link) const { return links_[link].mass; }
+  // Joint torques that give each link's mass (a point at its center of mass) the world
+  // acceleration link_acceleration[link]: what the motors add to move the links beyond them, on
+  // top of gravityTorques (link rotational inertia left out).
+  Eigen::VectorXd inertialTorques(const std::vector<Eigen::Vector3d>& link_acceleration) const;
+
   // Integrates a generalized velocity over dt (base twist in world) into base_pose and q.
   static void integrate(const Eigen::VectorXd& velocity, double dt, Eigen::Isometry3d* base_pose,
                         Eigen::VectorXd* q);

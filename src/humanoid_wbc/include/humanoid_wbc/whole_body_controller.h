@@ -77,6 +77,7 @@ class WholeBodyController {
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
   void addSwayDamping(JointTargets* targets) const;
+  void addSwingInertia(JointTargets* targets);
   void applyComFeedback();
   // Where the model has a foot relative to its plan, on the floor: a shift in the world's x-y and
   // a turn about the sole's own vertical axis (so blending it never swings the foot about some
@@ -132,6 +133,9 @@ class WholeBodyController {
   std::vector<bool> fixed_;
   Eigen::VectorXd fixed_position_;
   double solve_us_ = 0.0;
+  // The model's link centers of mass, their filtered velocities and accelerations (world).
+  std::vector<Eigen::Vector3d> link_com_, link_velocity_, link_acceleration_;
+  std::vector<int> leg_joints_[2];  // by FootSide
 };
 
 }  // namespace humanoid_wbc

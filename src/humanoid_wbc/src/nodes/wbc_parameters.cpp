@@ -19,6 +19,8 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("gravity_compensation", p.gravity_compensation, p.gravity_compensation);
   pnh.param("floor_force_acceleration", p.floor_force_acceleration, p.floor_force_acceleration);
   pnh.param("velocity_feedforward", p.velocity_feedforward, p.velocity_feedforward);
+  pnh.param("swing_inertia_feedforward/share", p.swing_inertia_feedforward, p.swing_inertia_feedforward);
+  pnh.param("swing_inertia_feedforward/filter", p.acceleration_filter, p.acceleration_filter);
   pnh.param("ankle_sway_damping", p.ankle_sway_damping, p.ankle_sway_damping);
   pnh.param("com_feedback/gain", p.com_feedback_gain, p.com_feedback_gain);
   pnh.param("com_feedback/damping", p.com_feedback_damping, p.com_feedback_damping);
