@@ -1,14 +1,16 @@
 # Parameters of the simulated humanoid, loaded into the sim node's private namespace (~robot/...).
 urdf: humanoid.urdf            # relative to this file
 base_link: pelvis              # floating base
-# Standing pose: slightly bent knees keep the ankles away from their limits.
+# Standing pose: knees bent 0.7 rad (pelvis 0.99 m above the soles) keep the ankles away from
+# their limits and leave the trailing knee bent on 0.3 m strides (at 0.5 rad it nearly straightened
+# and 0.3 m strides fell).
 home_pose:
-  left_hip_pitch: -0.25
-  left_knee: 0.5
-  left_ankle_pitch: -0.25
-  right_hip_pitch: -0.25
-  right_knee: 0.5
-  right_ankle_pitch: -0.25
+  left_hip_pitch: -0.35
+  left_knee: 0.7
+  left_ankle_pitch: -0.35
+  right_hip_pitch: -0.35
+  right_knee: 0.7
+  right_ankle_pitch: -0.35
   left_shoulder_roll: 0.15
   right_shoulder_roll: -0.15
   left_elbow: -0.4

@@ -15,8 +15,9 @@ ankle_sway_damping: 0.0        # N m s/rad per stance ankle on the measured CoM 
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
 # explicit-servo stability bound (kd * dt < inertia of the joint's child links): the foot is
 # light, so the ankles keep a small kd (more makes the feet chatter and slide), and hips and knees
-# stay at the sim's hold gains (kd 60 there made the robot spin on its feet when shifting weight).
-# The ankles are stiffer than the sim's: near m g h (~650 N m/rad) the body sways on them.
+# stay at the sim's hold gains (kd 60 there made the robot spin on its feet when shifting weight;
+# kp 3000 landed 0.3 m strides within 1 cm, but the robot fell after pulling the door open in 3 of
+# 5 runs). The ankles are stiffer than the sim's: near m g h (~650 N m/rad) the body sways on them.
 gains:
   - {match: hip, kp: 1500.0, kd: 40.0}
   - {match: knee, kp: 1500.0, kd: 40.0}
@@ -30,12 +31,12 @@ gains:
 # Idle posture of the arms, hands, spine and neck, the pose held until physics runs, and the
 # IK's posture reference (the legs follow the feet and the CoM). As humanoid.yaml's home pose.
 home_pose:
-  left_hip_pitch: -0.25
-  left_knee: 0.5
-  left_ankle_pitch: -0.25
-  right_hip_pitch: -0.25
-  right_knee: 0.5
-  right_ankle_pitch: -0.25
+  left_hip_pitch: -0.35
+  left_knee: 0.7
+  left_ankle_pitch: -0.35
+  right_hip_pitch: -0.35
+  right_knee: 0.7
+  right_ankle_pitch: -0.35
   left_shoulder_roll: 0.15
   right_shoulder_roll: -0.15
   left_elbow: -0.4

@@ -50,13 +50,14 @@ SoleError StanceCorrection::worstError(const std::array<Eigen::Isometry3d, 2>& m
   return worst;
 }
 
-std::optional<PlannedFootstep> StanceCorrection::next(const std::array<Eigen::Isometry3d, 2>& measured) {
+std::optional<PlannedFootstep> StanceCorrection::next(const std::array<Eigen::Isometry3d, 2>& measured,
+                                                      int skip_side) const {
   if (!active()) return std::nullopt;
   // The foot furthest out of tolerance, in units of the tolerances.
   int side = -1;
   double worst = 0.0;
   for (int s = 0; s < 2; ++s) {
-    if (!targets_[s]) continue;
+    if (!targets_[s] || s == skip_side) continue;
     const SoleError error = soleError(*targets_[s], measured[s]);
     if (withinTolerance(error)) continue;
     const double badness = std::max(error.position / parameters_.position_tolerance,
@@ -66,10 +67,7 @@ std::optional<PlannedFootstep> StanceCorrection::next(const std::array<Eigen::Is
       side = s;
     }
   }
-  if (side < 0 || steps_taken_ >= parameters_.max_steps) {
-    cancel();
-    return std::nullopt;
-  }
+  if (side < 0 || steps_taken_ >= parameters_.max_steps) return std::nullopt;
   const Eigen::Isometry3d& target = *targets_[side];
   Eigen::Vector3d aim_position = target.translation();
   double aim_yaw = yawOf(target);
@@ -86,14 +84,18 @@ std::optional<PlannedFootstep> StanceCorrection::next(const std::array<Eigen::Is
     aim_position.head<2>() += past;
     aim_yaw += past_yaw;
   }
-  aims_[side] = floorPose(aim_position, aim_yaw);
-  stepped_[side] = true;
-  ++steps_taken_;
   PlannedFootstep step;
   step.side = static_cast<FootSide>(side);
-  step.sole_pose = aims_[side];
+  step.sole_pose = floorPose(aim_position, aim_yaw);
   step.command_id = command_id_;
   return step;
+}
+
+void StanceCorrection::accept(const PlannedFootstep& step) {
+  const int side = static_cast<int>(step.side);
+  aims_[side] = step.sole_pose;
+  stepped_[side] = true;
+  ++steps_taken_;
 }
 
 }  // namespace humanoid_wbc

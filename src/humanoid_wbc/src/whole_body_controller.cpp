@@ -319,15 +319,19 @@ bool WholeBodyController::correctStance(const std::string& command_id) {
     stance_correction_.start(command_id, final_soles->second);
   }
   const std::array<Eigen::Isometry3d, 2> soles = measuredSoles();
-  const std::optional<PlannedFootstep> step = stance_correction_.next(soles);
-  if (!step) return false;
-  // From where the feet really are, as a plan sent while standing.
-  standOn(soles, measured_com_);
-  if (!walking_->addFootsteps({*step}, false).empty()) {
-    stance_correction_.cancel();  // beyond one step's limits: the plan ends where it is
-    return false;
+  std::optional<PlannedFootstep> step = stance_correction_.next(soles);
+  if (step) standOn(soles, measured_com_);  // from where the feet really are, as a plan sent while standing
+  for (int attempt = 0; step && attempt < 2; ++attempt) {
+    if (walking_->addFootsteps({*step}, false).empty()) {
+      stance_correction_.accept(*step);
+      return true;
+    }
+    // Out of one step's limits from where the other foot stands (a foot that drifted inward
+    // would step too close to it): the other foot first.
+    step = attempt == 0 ? stance_correction_.next(soles, static_cast<int>(step->side)) : std::nullopt;
   }
-  return true;
+  stance_correction_.cancel();  // done, or nothing feasible: the plan ends where it is
+  return false;
 }
 
 void WholeBodyController::aimSwingFoot(int side, bool in_contact, const WalkingReference& reference) {

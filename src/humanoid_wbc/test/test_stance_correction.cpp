@@ -25,12 +25,18 @@ StanceCorrectionParameters parameters(int max_steps) {
 
 const std::array<std::optional<Eigen::Isometry3d>, 2> kTargets = {sole(2.0, 0.09), sole(2.0, -0.09)};
 
+// The next step, walked.
+std::optional<PlannedFootstep> take(StanceCorrection& correction, const std::array<Eigen::Isometry3d, 2>& feet) {
+  const std::optional<PlannedFootstep> step = correction.next(feet);
+  if (step) correction.accept(*step);
+  return step;
+}
+
 TEST(StanceCorrection, FeetWithinToleranceTakeNoStep) {
   StanceCorrection correction(parameters(4));
   correction.start("walk", kTargets);
   EXPECT_TRUE(correction.active());
   EXPECT_FALSE(correction.next({sole(2.005, 0.09, 1.0), sole(1.996, -0.092)}).has_value());
-  EXPECT_FALSE(correction.active());
 }
 
 TEST(StanceCorrectionOff, ZeroStepsNeverStarts) {
@@ -51,6 +57,21 @@ TEST(StanceCorrection, TheFootFurthestOutStepsToItsTarget) {
   EXPECT_TRUE(step->sole_pose.isApprox(*kTargets[1], 1e-12));
 }
 
+TEST(StanceCorrection, AProposedStepIsNotCountedUntilAccepted) {
+  StanceCorrection correction(parameters(1));
+  correction.start("walk", kTargets);
+  const std::array<Eigen::Isometry3d, 2> feet = {sole(1.95, 0.12), sole(1.85, -0.05)};
+  const auto worst = correction.next(feet);
+  ASSERT_TRUE(worst.has_value());
+  EXPECT_EQ(worst->side, FootSide::Right);
+  // Refused (say, too close to the other foot): the other foot instead, still the first step.
+  const auto other = correction.next(feet, static_cast<int>(worst->side));
+  ASSERT_TRUE(other.has_value());
+  EXPECT_EQ(other->side, FootSide::Left);
+  correction.accept(*other);
+  EXPECT_FALSE(correction.next(feet).has_value());  // the one step allowed is spent
+}
+
 TEST(StanceCorrection, YawAloneOutOfToleranceCorrects) {
   StanceCorrection correction(parameters(4));
   correction.start("turn", kTargets);
@@ -63,7 +84,7 @@ TEST(StanceCorrection, YawAloneOutOfToleranceCorrects) {
 TEST(StanceCorrection, ASecondCorrectionAimsPastByWhatTheFirstMissed) {
   StanceCorrection correction(parameters(4));
   correction.start("walk", kTargets);
-  ASSERT_TRUE(correction.next({sole(2.0, 0.09), sole(1.9, -0.09)}).has_value());
+  ASSERT_TRUE(take(correction, {sole(2.0, 0.09), sole(1.9, -0.09)}).has_value());
   // The right foot landed 1.7 cm inward (toward +y) and 1 cm short, 2 deg turned left.
   const auto second = correction.next({sole(2.0, 0.09), sole(1.99, -0.073, 2.0)});
   ASSERT_TRUE(second.has_value());
@@ -78,7 +99,7 @@ TEST(StanceCorrection, TheAimOffsetIsBounded) {
   p.max_aim_offset = 0.02;
   StanceCorrection correction(p);
   correction.start("walk", kTargets);
-  ASSERT_TRUE(correction.next({sole(1.8, 0.09), sole(2.0, -0.09)}).has_value());
+  ASSERT_TRUE(take(correction, {sole(1.8, 0.09), sole(2.0, -0.09)}).has_value());
   // Missed by 10 cm: the next aim goes only 2 cm past.
   const auto second = correction.next({sole(1.9, 0.09), sole(2.0, -0.09)});
   ASSERT_TRUE(second.has_value());
@@ -89,12 +110,9 @@ TEST(StanceCorrection, EndsWhenTheStepsAreSpent) {
   StanceCorrection correction(parameters(2));
   correction.start("walk", kTargets);
   const std::array<Eigen::Isometry3d, 2> off = {sole(1.9, 0.09), sole(1.9, -0.09)};
-  const auto first = correction.next(off);
-  const auto second = correction.next(off);
-  ASSERT_TRUE(first.has_value());
-  ASSERT_TRUE(second.has_value());
+  ASSERT_TRUE(take(correction, off).has_value());
+  ASSERT_TRUE(take(correction, off).has_value());
   EXPECT_FALSE(correction.next(off).has_value());
-  EXPECT_FALSE(correction.active());
   EXPECT_NEAR(correction.worstError(off).position, 0.1, 1e-9);
 }
 

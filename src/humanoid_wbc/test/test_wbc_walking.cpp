@@ -1,6 +1,6 @@
 // Walking on the real simulator without the pelvis support (world open_floor): a 0.3 m side step,
-// 1 m straight while an arm swings forward and back and the neck turns, a 90 deg turn in place,
-// then 2 m straight. Each plan must complete without a fall, with both feet within 2 cm / 3 deg of
+// 1 m straight in 0.2 m strides while an arm swings forward and back and the neck turns, a 90 deg
+// turn in place, then 2 m straight in 0.29 m strides. Each plan must complete without a fall, with both feet within 2 cm / 3 deg of
 // where the plan's last steps put them (the controller's corrective steps end it there).
 // Tests run in order on one robot. wbc_doorway.test runs WalksThroughADoorway alone, in world
 // doorway_posts.
@@ -160,11 +160,12 @@ TEST(WbcWalking, TurnsNinetyDegreesInPlace) {
 TEST(WbcWalking, WalksTwoMetersStraight) {
   const Stance start = currentStance();
   const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
-  walkAndExpectFeetOnPlan(plan("two meters", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT), 90.0);
+  walkAndExpectFeetOnPlan(plan("two meters", start, start.middle + 2.0 * heading, start.yaw, 7, Footstep::LEFT), 90.0);
   EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.8);
 }
 
-// World doorway_posts: two fixed posts 0.91 m apart, 1 m ahead. Through them, 2 m straight.
+// World doorway_posts: two fixed posts 0.91 m apart, 1 m ahead. Through them, 2 m straight in
+// 0.29 m strides.
 TEST(WbcWalking, WalksThroughADoorway) {
   behavior_msgs::SimObjectState left_post, right_post;
   ASSERT_TRUE(WbcTestClient::waitFor([&] {
@@ -175,7 +176,7 @@ TEST(WbcWalking, WalksThroughADoorway) {
   const Eigen::Vector2d doorway(0.5 * (left_post.pose.position.x + right_post.pose.position.x),
                                 0.5 * (left_post.pose.position.y + right_post.pose.position.y));
   ASSERT_NEAR((doorway - start.middle).dot(heading), 1.0, 0.05) << "the posts are not 1 m ahead";
-  walkAndExpectFeetOnPlan(plan("doorway", start, start.middle + 2.0 * heading, start.yaw, 10, Footstep::LEFT), 90.0);
+  walkAndExpectFeetOnPlan(plan("doorway", start, start.middle + 2.0 * heading, start.yaw, 7, Footstep::LEFT), 90.0);
   const Stance end = currentStance();
   EXPECT_GT((end.middle - start.middle).dot(heading), 1.8);  // past the posts
   // Still between the posts' lines: it went through, not around.

@@ -45,8 +45,11 @@ class StanceCorrection {
   const std::string& commandId() const { return command_id_; }
 
   // With the feet standing where `measured` (world, flattened) has them: the next corrective
-  // step, or none when both feet are within tolerance or no steps are left (the correction ends).
-  std::optional<PlannedFootstep> next(const std::array<Eigen::Isometry3d, 2>& measured);
+  // step (of the foot furthest out, other than `skip_side`), or none when the feet are within
+  // tolerance or no steps are left. accept() the step once it is walked; the correction ends with
+  // cancel().
+  std::optional<PlannedFootstep> next(const std::array<Eigen::Isometry3d, 2>& measured, int skip_side = -1) const;
+  void accept(const PlannedFootstep& step);
 
   // The larger error of the two feet against their targets (sides without a target count 0).
   SoleError worstError(const std::array<Eigen::Isometry3d, 2>& measured) const;
