@@ -2,8 +2,9 @@
 urdf: humanoid.urdf            # relative to this file
 base_link: pelvis              # floating base
 # Standing pose: knees bent 0.7 rad (pelvis 0.99 m above the soles) keep the ankles away from
-# their limits and leave the trailing knee bent on 0.3 m strides (at 0.5 rad it nearly straightened
-# and 0.3 m strides fell).
+# their limits and the trailing knee bent on 0.3 m strides (at 0.5 rad it nearly straightened and
+# 0.3 m strides fell). Walking lowers the pelvis 3.3 cm more (humanoid_wbc.yaml walking_posture).
+# Standing at 0.9 rad, the door behaviors' pull went out of the arm's reach.
 home_pose:
   left_hip_pitch: -0.35
   left_knee: 0.7

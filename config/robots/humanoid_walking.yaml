@@ -1,9 +1,9 @@
 # Walking pattern generator and balance stabilizer of the simulated 1.67 m / 70 kg humanoid
 # (humanoid_wbc: WalkingParameters, BalanceStabilizerParameters). Lengths in m, times in s.
 walking:
-  # CoM above the soles in the home pose of humanoid.yaml, from the URDF inertials: 0.935 m
-  # (pelvis origin 0.989 m above the soles, whole-body CoM 0.054 m below it).
-  com_height: 0.93
+  # CoM above the soles while walking, from the URDF inertials: 0.907 m (pelvis origin 0.956 m above
+  # the soles: humanoid.yaml's home pose at 0.989 m, less the walking posture's 0.033 m).
+  com_height: 0.905
   gravity: 9.81
   default_swing_duration: 0.7
   default_transfer_duration: 0.3
@@ -13,8 +13,9 @@ walking:
   preview_horizon: 1.6
   nominal_step_width: 0.18         # hips 0.18 m apart, soles below them
   max_step_length: 0.45            # forward/back along the stance sole (Alex: ~0.4 m steps)
-  # The stride footstep planners use (WalkAction): the controller walks 0.3 m steps stably in the
-  # simulator; 0.4 m steps fall at the second step (see the humanoid_wbc README).
+  # The stride footstep planners use (WalkAction) at the default timing. 0.4 m strides (the paper's
+  # Alex) walk with 0.9 s swings and 0.4 s transfers; at the default timing they fall at the second
+  # step (see the humanoid_wbc README).
   planned_step_length: 0.3
   max_step_width: 0.40             # lateral distance to the stance sole
   min_step_width: 0.14             # soles are 0.11 m wide: less and they would touch

@@ -83,6 +83,10 @@ com_feedback: {gain: 1.0, damping: 0.1, max: 0.05}
 # it also carries the legs' own landing bias into the stance width (1.7 cm narrower per foot) and
 # 2 m walks fell (README); it needs that bias learned first.
 swing_aim: {from_measured_stance: false, blend_time: 0.3}
+# While walking the pelvis goes pelvis_drop lower than standing (knees 0.9 instead of 0.7 rad),
+# blended over blend_time as the walk starts and ends: the trailing knee then stays bent on 0.4 m
+# strides (they fell at the standing height).
+walking_posture: {pelvis_drop: 0.033, blend_time: 0.6}
 # Corrective steps after each footstep plan (humanoid_wbc StanceCorrection): the feet land where
 # the legs put them relative to each other, and that error sums over a plan (2 m of 0.2 m steps
 # ended 3 - 14 cm off). Once the weight is back between the feet, the foot furthest from its last

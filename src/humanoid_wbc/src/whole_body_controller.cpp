@@ -269,6 +269,10 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
   com_reference_.head<2>() += left_share_ * sole_offset_[0].shift + (1.0 - left_share_) * sole_offset_[1].shift;
   shiftWeightForLiftedLeg();
   applyComFeedback();
+  // The walking posture is for footstep plans (the generator's own weight shifts while standing
+  // keep the standing height).
+  const double posture_step = parameters_.control_period / std::max(parameters_.walking_posture_time, 1e-3);
+  walking_posture_ = std::clamp(walking_posture_ + (pending_plans_.empty() ? -posture_step : posture_step), 0.0, 1.0);
   for (const FootstepEvent& event : walking_->takeEvents()) {
     CommandStatusUpdate update;
     update.command_id = event.command_id;
@@ -436,7 +440,8 @@ void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_
     const double yaw0 = yawOf(sole_reference_[0]), yaw1 = yawOf(sole_reference_[1]);
     const double yaw = yaw0 + 0.5 * std::remainder(yaw1 - yaw0, 2 * M_PI);
     pelvis.target.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    pelvis.target.translation().z() = sole_z + pelvis_height_above_soles_;
+    pelvis.target.translation().z() =
+        sole_z + pelvis_height_above_soles_ - minimumJerk(walking_posture_) * parameters_.walking_pelvis_drop;
     pelvis.position_weight.z() = parameters_.pelvis_height_weight;
     pelvis.orientation_weight.setConstant(parameters_.pelvis_orientation_weight);
     tasks_.push_back(pelvis);

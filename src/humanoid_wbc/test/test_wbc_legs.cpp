@@ -21,6 +21,7 @@ TEST(WbcLegs, ControllerComesUp) {
 TEST(WbcLegs, LiftsTheLeftFootFiveCentimetersOnTheRightLegAndPutsItBack) {
   const Eigen::Isometry3d right = client().framePose("right_sole_frame");
   const Eigen::Isometry3d left_before = client().framePose("left_sole_frame");
+  const double standing_pelvis = client().framePose("pelvis").translation().z();
   client().send(WbcTestClient::taskspace("lift", BodyPartCommand::LEFT_LEG, "left_sole_frame",
                                          Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.05)), 2.0));
   auto status = client().waitDone("lift", 20.0);
@@ -47,7 +48,7 @@ TEST(WbcLegs, LiftsTheLeftFootFiveCentimetersOnTheRightLegAndPutsItBack) {
     return (client().framePose("pelvis").translation() - middle).head<2>().norm() < 0.04;
   }, 10.0));
   EXPECT_LT((client().framePose("left_sole_frame").translation() - left_before.translation()).norm(), 0.01);
-  EXPECT_GT(client().lowestPelvisHeight(), 0.95);
+  EXPECT_GT(client().lowestPelvisHeight(), standing_pelvis - 0.03);  // it never sagged
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Walking on the real simulator without the pelvis support (world open_floor): a 0.3 m side step,
 // 1 m straight in 0.2 m strides while an arm swings forward and back and the neck turns, a 90 deg
-// turn in place, then 2 m straight in 0.29 m strides. Each plan must complete without a fall, with both feet within 2 cm / 3 deg of
-// where the plan's last steps put them (the controller's corrective steps end it there).
+// turn in place, 2 m straight in 0.29 m strides, then 1.6 m in 0.4 m strides. Each plan must
+// complete without a fall, with both feet within 2 cm / 3 deg of where the plan's last steps put
+// them (the controller's corrective steps end it there).
 // Tests run in order on one robot. wbc_doorway.test runs WalksThroughADoorway alone, in world
 // doorway_posts.
 #include <gtest/gtest.h>
@@ -162,6 +163,19 @@ TEST(WbcWalking, WalksTwoMetersStraight) {
   const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
   walkAndExpectFeetOnPlan(plan("two meters", start, start.middle + 2.0 * heading, start.yaw, 7, Footstep::LEFT), 90.0);
   EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.8);
+}
+
+// The paper's Alex takes about 0.4 m steps; this robot does with slower steps than its defaults.
+TEST(WbcWalking, WalksFortyCentimeterStridesWithSlowerSteps) {
+  const Stance start = currentStance();
+  const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
+  FootstepPlan strides = plan("strides", start, start.middle + 1.6 * heading, start.yaw, 4, Footstep::LEFT);
+  for (Footstep& step : strides.footsteps) {
+    step.swing_duration = 0.9;
+    step.transfer_duration = 0.4;
+  }
+  walkAndExpectFeetOnPlan(strides, 90.0);
+  EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.5);
 }
 
 // World doorway_posts: two fixed posts 0.91 m apart, 1 m ahead. Through them, 2 m straight in

@@ -152,6 +152,32 @@ TEST_F(ControllerLoop, APlanOnTargetCompletesWithoutCorrectiveStepsAndReportsThe
   EXPECT_LT((left.translation() - step.sole_pose.translation()).head<2>().norm(), 1e-3);
 }
 
+TEST_F(ControllerLoop, ThePelvisGoesLowerWhileAPlanWalksAndBackUpAfter) {
+  ControllerParameters parameters = test::testParameters(controller->model());
+  parameters.walking_pelvis_drop = 0.03;
+  controller = std::make_unique<WholeBodyController>(test::humanoidModel(), parameters);
+  for (int i = 0; i < 500; ++i) tick();  // the start's weight shift keeps the standing height
+  const double standing = controller->model().basePose().translation().z();
+  const RobotModel& model = controller->model();
+  std::vector<PlannedFootstep> steps(2);
+  for (int i = 0; i < 2; ++i) {
+    const char* sole = i == 0 ? "left_sole_frame" : "right_sole_frame";
+    steps[i].side = i == 0 ? FootSide::Left : FootSide::Right;
+    steps[i].sole_pose = flattenedPose(model.linkPose(model.linkIndex(sole)));
+    steps[i].sole_pose.translation().x() += 0.1;
+  }
+  controller->submitFootsteps("walk", steps, false);
+  double lowest = standing;
+  for (int i = 0; i < 4000 && last["walk"].state < CommandState::Completed; ++i) {
+    tick();
+    lowest = std::min(lowest, controller->model().basePose().translation().z());
+  }
+  ASSERT_EQ(last["walk"].state, CommandState::Completed) << last["walk"].reason;
+  EXPECT_NEAR(lowest, standing - 0.03, 0.005);
+  for (int i = 0; i < 600; ++i) tick();
+  EXPECT_NEAR(controller->model().basePose().translation().z(), standing, 0.003);
+}
+
 TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
   const RobotModel& model = controller->model();
   PlannedFootstep step;

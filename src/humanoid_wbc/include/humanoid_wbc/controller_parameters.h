@@ -44,6 +44,10 @@ struct ControllerParameters {
   // model has it), the correction blended in over this much of the swing.
   bool aim_from_measured_stance = false;
   double aim_blend_time = 0.3;  // s
+  // While walking the pelvis goes this much lower than standing (blended in and out over
+  // walking_posture_time), so the trailing knee stays bent on long strides.
+  double walking_pelvis_drop = 0.0;   // m
+  double walking_posture_time = 0.6;  // s
   // Corrective steps after a footstep plan until the feet are on its last steps.
   StanceCorrectionParameters stance_correction;
   // A fall: the measured pelvis this low above the support soles, or its vertical axis tilted

@@ -123,7 +123,8 @@ class WholeBodyController {
   double left_share_ = 0.5;
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_com_ = Eigen::Vector3d::Zero(), measured_com_velocity_ = Eigen::Vector3d::Zero();
-  double pelvis_height_above_soles_ = 0.0;
+  double pelvis_height_above_soles_ = 0.0;  // standing
+  double walking_posture_ = 0.0;            // 0 standing .. 1 the walking pelvis height
   std::string fall_reason_;
   double weight_shift_ = 0.0;  // 0..1 of the way from the CoM reference to over the standing foot
   int standing_side_ = -1;     // the foot a lifted leg leaves the weight on

@@ -27,6 +27,8 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("com_feedback/max", p.max_com_feedback, p.max_com_feedback);
   pnh.param("swing_aim/from_measured_stance", p.aim_from_measured_stance, p.aim_from_measured_stance);
   pnh.param("swing_aim/blend_time", p.aim_blend_time, p.aim_blend_time);
+  pnh.param("walking_posture/pelvis_drop", p.walking_pelvis_drop, p.walking_pelvis_drop);
+  pnh.param("walking_posture/blend_time", p.walking_posture_time, p.walking_posture_time);
   StanceCorrectionParameters& correction = p.stance_correction;
   pnh.param("stance_correction/max_steps", correction.max_steps, correction.max_steps);
   pnh.param("stance_correction/position_tolerance", correction.position_tolerance, correction.position_tolerance);
