@@ -30,7 +30,8 @@ std::string LegActionExecutor::sendCommand(RobotLink& link, const std::string& c
   }
   command.command_id = command_id;
   link.send(command);
-  sent.nominal_duration = leg.trajectoryDuration;
+  // The controller first moves the weight over the other foot.
+  sent.nominal_duration = leg.trajectoryDuration + link.walkingLimits().leg_weight_shift_time;
   return {};
 }
 

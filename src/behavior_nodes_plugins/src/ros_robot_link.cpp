@@ -67,6 +67,7 @@ class RosRobotLink : public RobotLink {
     ros::param::getCached("/wbc/walking/default_swing_duration", limits.default_swing_duration);
     ros::param::getCached("/wbc/walking/default_transfer_duration", limits.default_transfer_duration);
     ros::param::getCached("/wbc/stance_correction/max_steps", limits.stance_correction_steps);
+    ros::param::getCached("/wbc/leg_weight_shift_time", limits.leg_weight_shift_time);
     return limits;
   }
 

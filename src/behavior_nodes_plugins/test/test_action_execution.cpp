@@ -214,6 +214,17 @@ TEST_F(ActionExecution, AJointListOfTheWrongLengthCannotExecute) {
   EXPECT_EQ(runner.leaf("Lift").leaf.cannotExecuteReason, "jointAnglesDeg has 4 values; the leg has 6 joints");
 }
 
+TEST_F(ActionExecution, ALegActionsNominalTimeCountsTheControllersWeightShift) {
+  link.limits.leg_weight_shift_time = 1.5;
+  TreeRunner runner(leaf(R"("type": "LegAction", "name": "Lift", "side": "left", "mode": "jointspace",
+                        "jointAnglesDeg": [0, 0, -60, 90, -30, 0], "trajectoryDuration": 2.0)"));
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_EQ(link.commands.size(), 1u);
+  EXPECT_EQ(link.commands[0].part, BodyPartCommand::LEFT_LEG);
+  EXPECT_TRUE(logged(runner.leaf("Lift"), "(nominal 3.50 s)"));
+}
+
 TEST_F(ActionExecution, TheScrewPrimitiveSendsTheHelixFromTheCurrentPalmPose) {
   const Eigen::Isometry3d lever = poseFromXyzRpyDeg(1.0, 0.0, 1.0, 0.0, 0.0, 0.0);
   const Eigen::Isometry3d palm = poseFromXyzRpyDeg(0.95, 0.1, 1.0, 0.0, 0.0, 0.0);

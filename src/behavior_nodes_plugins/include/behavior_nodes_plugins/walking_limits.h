@@ -14,6 +14,7 @@ struct WalkingLimits {
   double default_swing_duration = 0.7;     // s
   double default_transfer_duration = 0.3;  // s
   int stance_correction_steps = 6;         // the most corrective steps after a plan (/wbc/stance_correction/max_steps)
+  double leg_weight_shift_time = 1.0;      // s the weight takes to move off a leg before it moves (/wbc/leg_weight_shift_time)
 };
 
 // How long a plan of `steps` steps takes (swing and transfer 0: the defaults), with its corrective
