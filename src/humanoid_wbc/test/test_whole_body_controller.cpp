@@ -54,6 +54,20 @@ class ControllerLoop : public ::testing::Test {
     command.duration = 1.0;
     return command;
   }
+  // A footstep putting `side`'s sole `forward` m ahead of where it stands.
+  PlannedFootstep stepAhead(FootSide side, double forward) const {
+    const RobotModel& model = controller->model();
+    PlannedFootstep step;
+    step.side = side;
+    step.sole_pose = flattenedPose(
+        model.linkPose(model.linkIndex(side == FootSide::Left ? "left_sole_frame" : "right_sole_frame")));
+    step.sole_pose.translation().x() += forward;
+    return step;
+  }
+  void restartWith(const ControllerParameters& parameters) {
+    controller = std::make_unique<WholeBodyController>(test::humanoidModel(), parameters);
+    tick();
+  }
   static PartCommand neckTurn(const std::string& id, double duration) {
     PartCommand neck;
     neck.id = id;
@@ -134,13 +148,9 @@ TEST_F(ControllerLoop, InvalidCommandsFailAtOnceNamingTheProblem) {
 TEST_F(ControllerLoop, APlanOnTargetCompletesWithoutCorrectiveStepsAndReportsTheFootError) {
   ControllerParameters parameters = test::testParameters(controller->model());
   parameters.stance_correction.max_steps = 4;
-  controller = std::make_unique<WholeBodyController>(test::humanoidModel(), parameters);
-  tick();
+  restartWith(parameters);
   const RobotModel& model = controller->model();
-  PlannedFootstep step;
-  step.side = FootSide::Left;
-  step.sole_pose = flattenedPose(model.linkPose(model.linkIndex("left_sole_frame")));
-  step.sole_pose.translation().x() += 0.1;
+  const PlannedFootstep step = stepAhead(FootSide::Left, 0.1);
   controller->submitFootsteps("walk", {step}, false);
   const CommandStatusUpdate done = runUntilDone("walk", 10.0);
   ASSERT_EQ(done.state, CommandState::Completed) << done.reason;
@@ -155,18 +165,10 @@ TEST_F(ControllerLoop, APlanOnTargetCompletesWithoutCorrectiveStepsAndReportsThe
 TEST_F(ControllerLoop, ThePelvisGoesLowerWhileAPlanWalksAndBackUpAfter) {
   ControllerParameters parameters = test::testParameters(controller->model());
   parameters.walking_pelvis_drop = 0.03;
-  controller = std::make_unique<WholeBodyController>(test::humanoidModel(), parameters);
+  restartWith(parameters);
   for (int i = 0; i < 500; ++i) tick();  // the start's weight shift keeps the standing height
   const double standing = controller->model().basePose().translation().z();
-  const RobotModel& model = controller->model();
-  std::vector<PlannedFootstep> steps(2);
-  for (int i = 0; i < 2; ++i) {
-    const char* sole = i == 0 ? "left_sole_frame" : "right_sole_frame";
-    steps[i].side = i == 0 ? FootSide::Left : FootSide::Right;
-    steps[i].sole_pose = flattenedPose(model.linkPose(model.linkIndex(sole)));
-    steps[i].sole_pose.translation().x() += 0.1;
-  }
-  controller->submitFootsteps("walk", steps, false);
+  controller->submitFootsteps("walk", {stepAhead(FootSide::Left, 0.1), stepAhead(FootSide::Right, 0.1)}, false);
   double lowest = standing;
   for (int i = 0; i < 4000 && last["walk"].state < CommandState::Completed; ++i) {
     tick();
@@ -179,11 +181,7 @@ TEST_F(ControllerLoop, ThePelvisGoesLowerWhileAPlanWalksAndBackUpAfter) {
 }
 
 TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
-  const RobotModel& model = controller->model();
-  PlannedFootstep step;
-  step.side = FootSide::Left;
-  step.sole_pose = flattenedPose(model.linkPose(model.linkIndex("left_sole_frame")));
-  step.sole_pose.translation().x() += 0.1;
+  const PlannedFootstep step = stepAhead(FootSide::Left, 0.1);
   controller->submitFootsteps("walk", {step}, false);
   controller->submit(neckTurn("look", 3.0));
   for (int i = 0; i < 100; ++i) tick();
