@@ -23,6 +23,7 @@ catkin_package(
 file(GLOB WALKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/*.cpp)
 set(CORE_SOURCES
   src/body_parts.cpp
+  src/floor_pose.cpp
   src/robot_model.cpp
   src/whole_body_ik.cpp
   src/part_command.cpp

@@ -3,22 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "humanoid_wbc/floor_pose.h"
+
 namespace humanoid_wbc {
-namespace {
-
-double yawOf(const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d x = pose.linear().col(0);
-  return std::atan2(x.y(), x.x());
-}
-
-Eigen::Isometry3d floorPose(const Eigen::Vector3d& position, double yaw) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = position;
-  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return pose;
-}
-
-}  // namespace
 
 SoleError soleError(const Eigen::Isometry3d& target, const Eigen::Isometry3d& measured) {
   SoleError error;
@@ -39,11 +26,12 @@ bool StanceCorrection::withinTolerance(const SoleError& error) const {
   return error.position <= parameters_.position_tolerance && error.yaw_deg <= parameters_.yaw_tolerance_deg;
 }
 
-SoleError StanceCorrection::worstError(const std::array<Eigen::Isometry3d, 2>& measured) const {
+SoleError worstSoleError(const std::array<std::optional<Eigen::Isometry3d>, 2>& targets,
+                         const std::array<Eigen::Isometry3d, 2>& measured) {
   SoleError worst;
   for (int side = 0; side < 2; ++side) {
-    if (!targets_[side]) continue;
-    const SoleError error = soleError(*targets_[side], measured[side]);
+    if (!targets[side]) continue;
+    const SoleError error = soleError(*targets[side], measured[side]);
     worst.position = std::max(worst.position, error.position);
     worst.yaw_deg = std::max(worst.yaw_deg, error.yaw_deg);
   }

@@ -10,24 +10,10 @@
 
 namespace humanoid_wbc {
 
-// Only x, y, z and yaw of a sole pose matter on flat ground.
-Eigen::Isometry3d flattenedPose(const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d x = pose.linear().col(0);
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = pose.translation();
-  out.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return out;
-}
-
 namespace {
 
 // A leg command that moves the leg (HOLD only gives it back or keeps it).
 bool movesLeg(const PartCommand* command) { return command && command->mode != CommandMode::Hold; }
-
-double yawOf(const Eigen::Isometry3d& pose) {
-  const Eigen::Vector3d x = pose.linear().col(0);
-  return std::atan2(x.y(), x.x());
-}
 
 }  // namespace
 
@@ -284,14 +270,9 @@ void WholeBodyController::updateWalking(const MeasuredState& measured) {
       update.state = CommandState::Completed;
       auto final_soles = plan_final_soles_.find(event.command_id);
       if (final_soles != plan_final_soles_.end()) {
-        // The achieved error: the foot furthest from its last planned pose.
-        const std::array<Eigen::Isometry3d, 2> soles = measuredSoles();
-        for (int side = 0; side < 2; ++side) {
-          if (!final_soles->second[side]) continue;
-          const SoleError error = soleError(*final_soles->second[side], soles[side]);
-          update.position_error = std::max(update.position_error, error.position);
-          update.orientation_error_deg = std::max(update.orientation_error_deg, error.yaw_deg);
-        }
+        const SoleError error = worstSoleError(final_soles->second, measuredSoles());
+        update.position_error = error.position;
+        update.orientation_error_deg = error.yaw_deg;
       }
     } else if (event.kind == FootstepEvent::Kind::PlanAborted) {
       update.state = CommandState::Aborted;
@@ -561,6 +542,7 @@ void WholeBodyController::addSwingInertia(JointTargets* targets) {
     link_velocity_[l] = velocity;
     link_com_[l] = com;
   }
+  if (sole_contact_[0] && sole_contact_[1]) return;  // the accelerations above stay current
   const Eigen::VectorXd inertial = desired_->inertialTorques(link_acceleration_);
   const Eigen::VectorXd& limit = desired_->effortLimits();
   for (int side = 0; side < 2; ++side) {

@@ -113,15 +113,16 @@ TEST(StanceCorrection, EndsWhenTheStepsAreSpent) {
   ASSERT_TRUE(take(correction, off).has_value());
   ASSERT_TRUE(take(correction, off).has_value());
   EXPECT_FALSE(correction.next(off).has_value());
-  EXPECT_NEAR(correction.worstError(off).position, 0.1, 1e-9);
+  EXPECT_NEAR(worstSoleError(kTargets, off).position, 0.1, 1e-9);
 }
 
 TEST(StanceCorrection, ASideThePlanDidNotMoveIsLeftWhereItIs) {
   StanceCorrection correction(parameters(4));
-  correction.start("one step", {sole(0.2, 0.09), std::nullopt});
+  const std::array<std::optional<Eigen::Isometry3d>, 2> targets = {sole(0.2, 0.09), std::nullopt};
+  correction.start("one step", targets);
   const std::array<Eigen::Isometry3d, 2> feet = {sole(0.195, 0.09), sole(-0.3, -0.2, 20.0)};
   EXPECT_FALSE(correction.next(feet).has_value());
-  EXPECT_NEAR(correction.worstError(feet).position, 0.005, 1e-9);
+  EXPECT_NEAR(worstSoleError(targets, feet).position, 0.005, 1e-9);
 }
 
 TEST(SoleError, MeasuresOnTheFloor) {

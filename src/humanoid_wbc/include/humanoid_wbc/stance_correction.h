@@ -32,6 +32,9 @@ struct SoleError {
   double yaw_deg = 0.0;   // absolute
 };
 SoleError soleError(const Eigen::Isometry3d& target, const Eigen::Isometry3d& measured);
+// The larger error of the two feet against their targets (sides without a target count 0).
+SoleError worstSoleError(const std::array<std::optional<Eigen::Isometry3d>, 2>& targets,
+                         const std::array<Eigen::Isometry3d, 2>& measured);
 
 class StanceCorrection {
  public:
@@ -50,9 +53,6 @@ class StanceCorrection {
   // cancel().
   std::optional<PlannedFootstep> next(const std::array<Eigen::Isometry3d, 2>& measured, int skip_side = -1) const;
   void accept(const PlannedFootstep& step);
-
-  // The larger error of the two feet against their targets (sides without a target count 0).
-  SoleError worstError(const std::array<Eigen::Isometry3d, 2>& measured) const;
 
  private:
   bool withinTolerance(const SoleError& error) const;

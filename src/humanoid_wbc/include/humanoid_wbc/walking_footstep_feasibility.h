@@ -8,13 +8,11 @@
 
 #include <Eigen/Geometry>
 
+#include "humanoid_wbc/floor_pose.h"
 #include "humanoid_wbc/walking_pattern_generator.h"
 
 namespace humanoid_wbc {
 
-// A sole pose reduced to what walking uses: position and yaw about the world z axis.
-Eigen::Isometry3d flatSolePose(const Eigen::Isometry3d& pose);
-double solePoseYaw(const Eigen::Isometry3d& pose);
 const char* footSideName(FootSide side);
 inline FootSide otherSide(FootSide side) {
   return side == FootSide::Left ? FootSide::Right : FootSide::Left;

@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "humanoid_wbc/controller_parameters.h"
+#include "humanoid_wbc/floor_pose.h"
 #include "humanoid_wbc/locomotion.h"
 #include "humanoid_wbc/part_executor.h"
 #include "humanoid_wbc/robot_model.h"
@@ -32,9 +33,6 @@ struct MeasuredState {
 struct JointTargets {  // model joint order
   Eigen::VectorXd position, velocity, effort, kp, kd;
 };
-
-// x, y, z and yaw of a pose (roll and pitch dropped): what matters of a sole on flat ground.
-Eigen::Isometry3d flattenedPose(const Eigen::Isometry3d& pose);
 
 class WholeBodyController {
  public:

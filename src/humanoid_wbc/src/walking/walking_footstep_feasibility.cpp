@@ -22,17 +22,6 @@ std::string describe(std::size_t index, FootSide side) {
 
 }  // namespace
 
-double solePoseYaw(const Eigen::Isometry3d& pose) {
-  return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
-}
-
-Eigen::Isometry3d flatSolePose(const Eigen::Isometry3d& pose) {
-  Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
-  flat.translation() = pose.translation();
-  flat.linear() = Eigen::AngleAxisd(solePoseYaw(pose), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return flat;
-}
-
 const char* footSideName(FootSide side) { return side == FootSide::Left ? "left" : "right"; }
 
 std::string checkFootstepPlan(const WalkingParameters& parameters,
@@ -40,7 +29,7 @@ std::string checkFootstepPlan(const WalkingParameters& parameters,
                               const Eigen::Isometry3d& right_sole,
                               const std::vector<PlannedFootstep>& steps) {
   if (steps.empty()) return "the plan has no footsteps";
-  Eigen::Isometry3d soles[2] = {flatSolePose(left_sole), flatSolePose(right_sole)};
+  Eigen::Isometry3d soles[2] = {flattenedPose(left_sole), flattenedPose(right_sole)};
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const PlannedFootstep& step = steps[i];
     const std::string which = describe(i, step.side);
@@ -61,14 +50,14 @@ std::string checkFootstepPlan(const WalkingParameters& parameters,
           << " m";
       return why.str();
     }
-    const Eigen::Isometry3d target = flatSolePose(step.sole_pose);
+    const Eigen::Isometry3d target = flattenedPose(step.sole_pose);
     const Eigen::Isometry3d& stance = soles[static_cast<int>(otherSide(step.side))];
     const Eigen::Isometry3d relative = stance.inverse() * target;
     const double forward = relative.translation().x();
     // Lateral distance outward from the stance sole: to the left of the right foot, and so on.
     const double outward =
         step.side == FootSide::Left ? relative.translation().y() : -relative.translation().y();
-    const double yaw_deg = std::abs(solePoseYaw(relative)) * kRadToDeg;
+    const double yaw_deg = std::abs(yawOf(relative)) * kRadToDeg;
     const double height = relative.translation().z();
     if (std::abs(forward) > parameters.max_step_length + kTolerance) {
       why << which << ": step too long, " << std::abs(forward)

@@ -68,7 +68,7 @@ struct WalkingPatternGenerator::Impl {
                      const std::shared_ptr<WalkingPlanRecord>& plan) const {
     QueuedStep queued;
     queued.side = step.side;
-    queued.target = flatSolePose(step.sole_pose);
+    queued.target = flattenedPose(step.sole_pose);
     queued.swing_duration =
         step.swing_duration > 0.0 ? step.swing_duration : parameters.default_swing_duration;
     queued.transfer_duration = step.transfer_duration > 0.0 ? step.transfer_duration

@@ -108,7 +108,7 @@ TEST_P(RandomCommands, StayBalancedAndConsistent) {
           in_air = 1;
         } else if (e.kind == Kind::StepLanded) {
           ASSERT_EQ(in_air, 1) << "landed without lifting: " << key;
-          landed[static_cast<int>(flying.side)] = flatSolePose(flying.sole_pose);
+          landed[static_cast<int>(flying.side)] = flattenedPose(flying.sole_pose);
           in_air = -1;
         } else {
           EXPECT_EQ(++ended[e.command_id], 1) << "plan ended twice: " << e.command_id;
