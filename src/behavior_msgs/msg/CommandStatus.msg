@@ -11,3 +11,7 @@ uint8 status
 float64 position_error          # m, achieved (or remaining) error of the control frame
 float64 orientation_error_deg   # deg
 string reason                   # why it failed or was aborted; empty otherwise
+# When the controller expects to finish this command, on its clock (sim time in simulation),
+# counting what it adds on its own (weight shifts, corrective steps); zero when it cannot tell.
+# Callers time out against this instead of modelling the controller's internals.
+time expected_completion
