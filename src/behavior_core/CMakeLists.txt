@@ -5,17 +5,20 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs)
+find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED)
 
 catkin_package(
-  INCLUDE_DIRS include
-  LIBRARIES behavior_core behavior_core_plugin_registry behavior_sync behavior_ros
-  CATKIN_DEPENDS pluginlib roslib roscpp behavior_msgs
+  INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
+  LIBRARIES behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros
+  CATKIN_DEPENDS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen
 )
 
 include_directories(include)
+# Message headers (robot_link.h) and Eigen; the core libraries still include no ros/ros.h.
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})
 
 # The model, execution semantics and persistence: no ROS headers, unit-tested without a master.
 add_library(behavior_core
@@ -23,8 +26,10 @@ add_library(behavior_core
   src/behavior_tree.cpp
   src/definition_fields.cpp
   src/dry_run.cpp
+  src/execute_after.cpp
   src/field.cpp
   src/mirror.cpp
+  src/mirror_table_file.cpp
   src/node_definition.cpp
   src/node_state.cpp
   src/node_type_registry.cpp
@@ -34,7 +39,7 @@ add_library(behavior_core
   src/tree_outline.cpp
   src/tree_validation.cpp
 )
-target_link_libraries(behavior_core nlohmann_json::nlohmann_json)
+target_link_libraries(behavior_core nlohmann_json::nlohmann_json yaml-cpp)
 
 # Node types from pluginlib, kept apart so the core stays free of ROS.
 add_library(behavior_core_plugin_registry src/plugin_node_type_registry.cpp)
@@ -57,27 +62,36 @@ add_dependencies(behavior_sync ${catkin_EXPORTED_TARGETS})
 add_library(behavior_ros src/ros/peer_clock_sync.cpp src/ros/operator_replica.cpp)
 target_link_libraries(behavior_ros behavior_sync ${catkin_LIBRARIES})
 
+# The robot side's link to the robot: tf2 and the whole-body controller's topics (robot_link.h).
+add_library(behavior_robot_ros src/ros/ros_robot_link.cpp)
+target_link_libraries(behavior_robot_ros ${catkin_LIBRARIES})
+target_include_directories(behavior_robot_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(behavior_robot_ros ${catkin_EXPORTED_TARGETS})
+
 add_executable(behavior_executor src/nodes/behavior_executor_main.cpp src/nodes/behavior_executor.cpp)
-target_link_libraries(behavior_executor behavior_ros behavior_core_plugin_registry)
+target_link_libraries(behavior_executor behavior_ros behavior_robot_ros behavior_core_plugin_registry)
 
 add_executable(behavior_cli src/tool/behavior_cli.cpp)
 target_link_libraries(behavior_cli behavior_ros behavior_core_plugin_registry)
 
 add_executable(behavior_tool src/tool/behavior_tool.cpp)
-target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry yaml-cpp)
+target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
+target_include_directories(behavior_tool SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(behavior_tool ${catkin_EXPORTED_TARGETS})
 target_compile_definitions(behavior_tool PRIVATE
   BEHAVIOR_DEFAULT_MIRROR_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/humanoid_mirror.yaml")
 
 # ./bench.sh core
 add_executable(core_benchmark bench/core_benchmark.cpp)
 target_link_libraries(core_benchmark behavior_core behavior_core_plugin_registry)
+add_dependencies(core_benchmark ${catkin_EXPORTED_TARGETS})
 # ./bench.sh sync
 add_executable(sync_benchmark bench/sync_benchmark.cpp)
 target_link_libraries(sync_benchmark behavior_ros behavior_core_plugin_registry)
 add_executable(make_bench_tree bench/make_bench_tree.cpp)
 target_link_libraries(make_bench_tree behavior_core behavior_core_plugin_registry)
 
-install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_tool behavior_executor behavior_cli
+install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros behavior_tool behavior_executor behavior_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -86,10 +100,14 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
-  foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror)
+  foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after
+                  tree_editor_mirror mirror_table_file)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
+    add_dependencies(test_${feature} ${catkin_EXPORTED_TARGETS})
   endforeach()
+  target_compile_definitions(test_mirror_table_file PRIVATE
+    HUMANOID_MIRROR_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/humanoid_mirror.yaml")
   catkin_add_gtest(test_sync_merge test/test_sync_merge.cpp)
   target_link_libraries(test_sync_merge behavior_sync gtest_main)
 

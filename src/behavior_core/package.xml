@@ -14,6 +14,9 @@
   <depend>roslib</depend>
   <depend>behavior_msgs</depend>
   <depend>roscpp</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>

@@ -10,7 +10,7 @@ find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES behavior_nodes_plugins behavior_actions_math behavior_robot_link
+  LIBRARIES behavior_nodes_plugins behavior_actions_math
   CATKIN_DEPENDS behavior_core behavior_msgs geometry_msgs pluginlib roscpp tf2_ros tf2_eigen
   DEPENDS EIGEN3
 )
@@ -28,14 +28,11 @@ add_library(behavior_actions_math
 )
 target_link_libraries(behavior_actions_math ${catkin_LIBRARIES})
 
-# The process-wide RobotLink and its ROS implementation (tf2, the controller's topics). One shared
-# library, so the plugins and a test that installs a fake link see the same instance.
-add_library(behavior_robot_link src/robot_link.cpp src/ros_robot_link.cpp)
-target_link_libraries(behavior_robot_link ${catkin_LIBRARIES})
-add_dependencies(behavior_robot_link ${catkin_EXPORTED_TARGETS})
-
+# The node types. Executors reach the robot only through the RobotContext they are created with
+# (behavior_core/robot_context.h); the executor node injects the ROS one.
 add_library(behavior_nodes_plugins
   src/arm_action_executor.cpp
+  src/command_building.cpp
   src/controller_command_executor.cpp
   src/goto_executor.cpp
   src/hand_action_executor.cpp
@@ -48,10 +45,10 @@ add_library(behavior_nodes_plugins
   src/wait_executor.cpp
   src/walk_action_executor.cpp
 )
-target_link_libraries(behavior_nodes_plugins behavior_actions_math behavior_robot_link ${catkin_LIBRARIES})
+target_link_libraries(behavior_nodes_plugins behavior_actions_math ${catkin_LIBRARIES})
 add_dependencies(behavior_nodes_plugins ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS behavior_nodes_plugins behavior_actions_math behavior_robot_link
+install(TARGETS behavior_nodes_plugins behavior_actions_math
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -69,13 +66,14 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_actions_math gtest_main)
   endforeach()
-  # The action types through the real tree executor, against a fake RobotLink.
+  # The action types through the real tree executor, against a fake robot injected as their context.
   foreach(feature action_fields action_execution)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
-    target_link_libraries(test_${feature} behavior_robot_link behavior_actions_math ${catkin_LIBRARIES} gtest_main)
+    target_link_libraries(test_${feature} behavior_actions_math ${catkin_LIBRARIES} gtest_main)
     add_dependencies(test_${feature} behavior_nodes_plugins)
   endforeach()
   target_compile_definitions(test_action_fields PRIVATE TEST_BEHAVIORS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/behaviors")
+  target_compile_definitions(test_plugin_loading PRIVATE PLUGIN_XML="${CMAKE_CURRENT_SOURCE_DIR}/behavior_nodes_plugins.xml")
   # The tool needs these plugins, so its test lives here.
   catkin_add_gtest(test_behavior_tool test/test_behavior_tool.cpp)
   target_compile_definitions(test_behavior_tool PRIVATE WORKSPACE_DIR="${CMAKE_SOURCE_DIR}/..")
@@ -85,6 +83,6 @@ if(CATKIN_ENABLE_TESTING)
   # The ROS RobotLink against a real master, tf2 static publisher and a stand-in controller topic.
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_ros_robot_link test/ros_robot_link.test test/test_ros_robot_link.cpp)
-  target_link_libraries(test_ros_robot_link behavior_robot_link behavior_actions_math ${catkin_LIBRARIES})
+  target_link_libraries(test_ros_robot_link behavior_actions_math ${catkin_LIBRARIES})
   add_dependencies(test_ros_robot_link behavior_nodes_plugins)
 endif()

@@ -2,6 +2,7 @@
 // never crash; whatever loads must serialize to a fixed point, mirror twice back to the same text
 // when it mirrors at all, and survive a short dry run.
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,16 +14,16 @@
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/dry_run.h>
 #include <behavior_core/mirror.h>
+#include <behavior_core/mirror_table_file.h>
 #include <behavior_core/node_type_registry.h>
-
-#include "fuzz_types_registry.h"
+#include <behavior_core/offline_robot.h>
 #include <behavior_core/tree_executor.h>
 
+#include "fuzz_types_registry.h"
 
 using namespace behavior_core;
 
 namespace {
-
 
 // A behaviors root with a file to reference and one that references itself.
 const std::filesystem::path& root() {
@@ -49,18 +50,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   LoadResult again = files.parse(once, "fuzz-again");
   if (!again.ok() || files.serialize(*again.root) != once) std::abort();
 
-  // The humanoid's joint groups (config/robots/humanoid_mirror.yaml).
-  static const MirrorTable table{{{"arm", {1, -1, -1, 1, -1, 1, -1}},
-                                  {"hand", {1, 1, 1, 1, 1, 1}},
-                                  {"leg", {-1, -1, 1, 1, 1, -1}},
-                                  {"spine", {-1, 1, -1}},
-                                  {"neck", {-1, 1}}}};
+  // The humanoid's joint groups, through the one loader of mirror tables.
+  static const MirrorTable table = [] {
+    MirrorTable loaded;
+    std::string error;
+    if (!loadMirrorTableFile(FUZZ_MIRROR_TABLE, loaded, error)) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      std::abort();
+    }
+    return loaded;
+  }();
   if (mirrorSubtree(*again.root, table).empty()) {
     if (!mirrorSubtree(*again.root, table).empty() || files.serialize(*again.root) != once) std::abort();
   }
 
   FailurePlan plan;
-  BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(fuzzTypesRegistry(), plan));
+  static OfflineRobot robot;
+  BehaviorTree tree(loaded.root, makeDryRunExecutorFactory(fuzzTypesRegistry(), plan, robot.context()));
   TreeExecutor executor(tree);
   tree.controls().automaticExecution = true;
   for (int tick = 0; tick < 20; ++tick) executor.tick(tick / 60.0);

@@ -10,6 +10,7 @@
 
 #include "behavior_core/behavior_files.h"
 #include "behavior_core/behavior_tree.h"
+#include "behavior_core/offline_robot.h"
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/tree_executor.h"
 
@@ -49,7 +50,8 @@ int main() {
     std::fprintf(stderr, "node type plugins not found: %s\n", registry.knownTypesText().c_str());
     return 1;
   }
-  auto factory = [&registry](NodeState& state) { return registry.find(state.definition().typeName())->createExecutor(state); };
+  OfflineRobot robot;  // the benchmark tree holds only control nodes and waits
+  auto factory = makeExecutorFactory(registry, robot.context());
 
   for (int leaves : {10, 100, 1000, 10000}) {
     BehaviorTree tree(buildTree(registry, leaves), factory);

@@ -6,7 +6,7 @@
   <arg name="tick_rate" default="60.0"/>
   <arg name="sync_rate" default="30.0"/>
   <arg name="node_name" default="behavior_executor"/>
-  <!-- Joint sign table for ~mirror_node. -->
+  <!-- Joint sign table: ~mirror_node and the action nodes' right-side joint presets. -->
   <arg name="mirror_table" default="$(find behavior_core)/../../config/robots/humanoid_mirror.yaml"/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
@@ -14,6 +14,6 @@
     <param name="auto" value="$(arg auto)"/>
     <param name="tick_rate" value="$(arg tick_rate)"/>
     <param name="sync_rate" value="$(arg sync_rate)"/>
-    <rosparam command="load" file="$(arg mirror_table)" ns="mirror_table"/>
+    <param name="mirror_table_file" value="$(arg mirror_table)"/>
   </node>
 </launch>

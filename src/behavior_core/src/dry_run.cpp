@@ -22,8 +22,8 @@ constexpr double kTimeEpsilon = 1e-9;
 // Stands in for a leaf's executor in a dry run. Flow leaves keep their real executor.
 class SimulatedLeafExecutor : public NodeExecutor {
  public:
-  SimulatedLeafExecutor(NodeState& state, std::unique_ptr<NodeExecutor> real, FailurePlan& plan)
-      : NodeExecutor(state), real_(std::move(real)), plan_(plan) {}
+  SimulatedLeafExecutor(NodeState& state, RobotContext& robot, std::unique_ptr<NodeExecutor> real, FailurePlan& plan)
+      : NodeExecutor(state, robot), real_(std::move(real)), plan_(plan) {}
 
   void update(ExecutionContext& context) override {
     if (state().definition().role() == NodeRole::Flow && real_) real_->update(context);
@@ -98,12 +98,12 @@ class TracePrinter : public ExecutionObserver {
 
 }  // namespace
 
-BehaviorTree::ExecutorFactory makeDryRunExecutorFactory(const NodeTypeRegistry& registry, FailurePlan& plan) {
-  return [&registry, &plan](NodeState& state) -> std::unique_ptr<NodeExecutor> {
-    const NodeType* type = registry.find(state.definition().typeName());
-    std::unique_ptr<NodeExecutor> real = type ? type->createExecutor(state) : nullptr;
+BehaviorTree::ExecutorFactory makeDryRunExecutorFactory(const NodeTypeRegistry& registry, FailurePlan& plan,
+                                                        RobotContext& robot) {
+  return [real_factory = makeExecutorFactory(registry, robot), &plan, &robot](NodeState& state) {
+    std::unique_ptr<NodeExecutor> real = real_factory(state);
     if (!state.isLeaf()) return real;
-    return std::make_unique<SimulatedLeafExecutor>(state, std::move(real), plan);
+    return std::unique_ptr<NodeExecutor>(std::make_unique<SimulatedLeafExecutor>(state, robot, std::move(real), plan));
   };
 }
 

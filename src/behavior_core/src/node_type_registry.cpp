@@ -28,3 +28,14 @@ std::vector<std::string> StaticNodeTypeRegistry::typeNames() const {
 }
 
 }  // namespace behavior_core
+
+namespace behavior_core {
+
+BehaviorTree::ExecutorFactory makeExecutorFactory(const NodeTypeRegistry& registry, RobotContext& robot) {
+  return [&registry, &robot](NodeState& state) -> std::unique_ptr<NodeExecutor> {
+    const NodeType* type = registry.find(state.definition().typeName());
+    return type ? type->createExecutor(state, robot) : nullptr;
+  };
+}
+
+}  // namespace behavior_core

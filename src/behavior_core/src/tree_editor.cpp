@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 
+#include <nlohmann/json.hpp>
+
 #include "behavior_core/tree_validation.h"
 
 namespace behavior_core {
@@ -27,6 +29,21 @@ NodeDefinition::Ptr findFileDefinition(const NodeDefinition::Ptr& node, const st
   return nullptr;
 }
 
+// Every definition of a subtree that lives in the same file as its root, with each field's JSON.
+using FieldValues = std::vector<std::pair<NodeDefinition*, std::vector<nlohmann::ordered_json>>>;
+void collectSameFile(NodeDefinition& node, bool is_root, FieldValues& out) {
+  if (!is_root && !node.filePath().empty()) return;
+  std::vector<nlohmann::ordered_json> values;
+  for (const auto& field : node.fields().all()) field->write(values.emplace_back());
+  out.emplace_back(&node, std::move(values));
+  for (const auto& child : node.children()) collectSameFile(*child, false, out);
+}
+
+void restore(const FieldValues& values) {
+  for (const auto& [definition, fields] : values)
+    for (std::size_t i = 0; i < fields.size(); ++i) definition->fields().all()[i]->read(fields[i]);
+}
+
 std::size_t positionInParent(const NodeState& node) {
   const auto& siblings = node.parent()->children();
   for (std::size_t i = 0; i < siblings.size(); ++i)
@@ -40,9 +57,13 @@ std::string describeNode(const NodeState& node) {
   return "node " + std::to_string(node.id()) + " (" + node.definition().typeName() + " '" + node.definition().name + "')";
 }
 
+std::vector<Problem> TreeEditor::treeProblems() const {
+  return validateReferences(*tree_.rootDefinition(), "tree", files_.root().string());
+}
+
 EditResult TreeEditor::commit(const std::function<void()>& undo, NodeId focus) {
   // Checked on the definitions alone, so a refused edit never touches the states or their ids.
-  auto problems = validateReferences(*tree_.rootDefinition(), "tree", files_.root().string());
+  auto problems = treeProblems();
   if (!problems.empty()) {
     undo();
     const Problem& problem = problems.front();
@@ -140,6 +161,46 @@ EditResult TreeEditor::move(NodeId node_id, NodeId new_parent_id, int index) {
       },
       node_id);
   if (result.ok) result.message = "moved " + description;
+  return result;
+}
+
+MirrorEditResult TreeEditor::mirror(NodeId node_id, const MirrorTable& table) {
+  MirrorEditResult result;
+  NodeState* node = tree_.find(node_id);
+  if (node == nullptr) {
+    result.edit = EditResult::refused("no node with id " + std::to_string(node_id));
+    return result;
+  }
+  FieldValues before;
+  collectSameFile(node->definition(), true, before);
+  // A tree may hold problems an operator's field writes made; the mirror must only add none.
+  const std::size_t problems_before = treeProblems().size();
+  std::string error = mirrorSubtree(node->definition(), table, &result.kept_files);
+  if (error.empty()) {
+    auto problems = treeProblems();
+    if (problems.size() > problems_before) {
+      error = "mirroring would leave a dangling reference: " + problems.back().node_path + ": " + problems.back().message;
+      restore(before);
+    }
+  }
+  if (!error.empty()) {
+    result.edit = EditResult::refused(error);
+    return result;
+  }
+  for (const auto& [definition, values] : before) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      nlohmann::ordered_json after;
+      definition->fields().all()[i]->write(after);
+      if (after != values[i]) result.changed_fields.emplace_back(definition, i);
+    }
+  }
+  result.mirrored_nodes = before.size();
+  tree_.markDefinitionsChanged();  // names changed: executeAfter and goto targets resolve anew
+  result.edit = {true,
+                 "mirrored " + std::to_string(result.changed_fields.size()) + " fields in " +
+                     std::to_string(before.size()) + " nodes",
+                 node_id};
+  for (const auto& file : result.kept_files) result.edit.message += "; kept " + file + " (another file: mirror it on its own)";
   return result;
 }
 

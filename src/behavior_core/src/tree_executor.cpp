@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "behavior_core/execute_after.h"
+
 namespace behavior_core {
 
 namespace {
@@ -60,22 +62,10 @@ void TreeExecutor::refreshDerivedInfo() {
     if (found != previous.end()) info.last = found->second;
     if (leaves[i]->leaf.isExecuting) ++executing_count_;
 
-    const std::string& after = leaves[i]->definition().executeAfter;
-    if (after == kExecuteAfterBeginning) {
-      info.execute_after = -1;
-    } else if (after == kExecuteAfterPrevious || after.empty()) {
-      info.execute_after = i - 1;
-    } else {
-      info.execute_after = i - 1;
-      bool found_earlier = false;
-      for (int j = i - 1; j >= 0 && !found_earlier; --j) {
-        if (leaves[j]->definition().name == after) {
-          info.execute_after = j;
-          found_earlier = true;
-        }
-      }
-      if (!found_earlier) info.execute_after_problem = "executeAfter '" + after + "' names no earlier leaf";
-    }
+    ExecuteAfterTarget after = resolveExecuteAfter(leaves[i]->definition().executeAfter, i,
+                                                   [&leaves](int j) -> const std::string& { return leaves[j]->definition().name; });
+    info.execute_after = after.index;
+    info.execute_after_problem = std::move(after.problem);
   }
 
   fallbacks_.clear();

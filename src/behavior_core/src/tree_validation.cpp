@@ -3,6 +3,9 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <vector>
+
+#include "behavior_core/execute_after.h"
 
 namespace behavior_core {
 
@@ -54,7 +57,7 @@ std::vector<Problem> validateReferences(const NodeDefinition& root, const std::s
     if (reported.insert({at.node, message}).second) problems.push_back({at.file, 0, 0, at.path, message});
   };
 
-  std::set<std::string> earlier_leaf_names;
+  std::vector<std::string> leaf_names;  // the leaves before the current node, depth-first
   for (const auto& located : nodes) {
     const NodeDefinition& node = *located.node;
     for (const auto& field : node.fields().all()) {
@@ -63,9 +66,11 @@ std::vector<Problem> validateReferences(const NodeDefinition& root, const std::s
       if (bound == nullptr) continue;
       const std::string& target = bound->value();
       if (field->name() == "executeAfter") {
-        if (target == kExecuteAfterPrevious || target == kExecuteAfterBeginning) continue;
-        if (!earlier_leaf_names.count(target))
-          report(located, "executeAfter '" + target + "' names no earlier leaf");
+        const ExecuteAfterTarget resolved = resolveExecuteAfter(
+            target, static_cast<int>(leaf_names.size()), [&leaf_names](int j) -> const std::string& { return leaf_names[j]; });
+        if (!resolved.named) continue;
+        if (!resolved.problem.empty())
+          report(located, resolved.problem);
         else if (auto message = ambiguity(target); !message.empty())
           report(located, "executeAfter " + message);
       } else {
@@ -78,7 +83,7 @@ std::vector<Problem> validateReferences(const NodeDefinition& root, const std::s
         }
       }
     }
-    if (node.isLeaf()) earlier_leaf_names.insert(node.name);
+    if (node.isLeaf()) leaf_names.push_back(node.name);
   }
   return problems;
 }

@@ -9,8 +9,22 @@
 
 namespace behavior_nodes_plugins {
 
+WalkingLimits dryRunWalkingLimits() {
+  WalkingLimits limits;
+  limits.max_step_length = 0.4;
+  limits.planned_step_length = 0.2;
+  limits.max_step_width = 0.4;
+  limits.min_step_width = 0.14;
+  limits.nominal_step_width = 0.2;
+  limits.max_step_yaw_deg = 30.0;
+  limits.default_swing_duration = 0.7;
+  limits.default_transfer_duration = 0.3;
+  limits.leg_weight_shift_time = 1.0;
+  return limits;
+}
+
 double WalkActionDefinition::nominalDuration() const {
-  const WalkingLimits limits;
+  const WalkingLimits limits = dryRunWalkingLimits();
   std::size_t steps = footsteps.size();
   if (mode == kWalkToGoal) {
     const GroundPose origin;

@@ -1,33 +1,35 @@
-#include "arm_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 #include "behavior_nodes_plugins/pose_math.h"
 
 namespace behavior_nodes_plugins {
 
 namespace {
-constexpr std::size_t kArmJoints = 7;
-}
 
-std::string ArmActionExecutor::jointGoal(const RobotLink& link, std::vector<double>& degrees) const {
-  const ArmActionDefinition& arm = definition();
+constexpr std::size_t kArmJoints = 7;
+
+std::string jointGoal(const ArmActionDefinition& arm, const RobotContext& robot, std::vector<double>& degrees) {
   if (arm.preset == kCustomPreset) {
     degrees = arm.jointAnglesDeg;
     return jointCountProblem(degrees, kArmJoints, "arm");
   }
   auto preset = leftArmPreset(arm.preset);
   if (!preset) return "unknown arm preset '" + arm.preset + "'";
-  return presetForSide(link, "arm", arm.side, *preset, degrees);
+  return presetForSide(robot.mirror_table, "arm", arm.side, *preset, degrees);
 }
 
-std::string ArmActionExecutor::cannotExecuteReason(const RobotLink& link) const {
-  const ArmActionDefinition& arm = definition();
+}  // namespace
+
+std::string actionBlocker(const ArmActionDefinition& arm, const RobotContext& robot) {
+  const RobotLink& link = robot.link;
   if (arm.mode == kTaskspace) return missingFrame(link, arm.parentFrame);
   std::vector<double> degrees;
-  return jointGoal(link, degrees);
+  return jointGoal(arm, robot, degrees);
 }
 
-std::string ArmActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const ArmActionDefinition& arm = definition();
+std::string sendAction(const ArmActionDefinition& arm, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   const std::uint8_t part =
       arm.side == "right" ? behavior_msgs::BodyPartCommand::RIGHT_ARM : behavior_msgs::BodyPartCommand::LEFT_ARM;
   behavior_msgs::BodyPartCommand command;
@@ -42,7 +44,7 @@ std::string ArmActionExecutor::sendCommand(RobotLink& link, const std::string& c
     sent.summary = "moving the " + arm.side + " palm to a pose in '" + arm.parentFrame + "'";
   } else {
     std::vector<double> degrees;
-    std::string error = jointGoal(link, degrees);
+    std::string error = jointGoal(arm, robot, degrees);
     if (!error.empty()) return error;
     command = jointCommand(part, degrees, arm.trajectoryDuration, arm.holdPoseInWorld);
     sent.summary = "moving the " + arm.side + " arm to " + (arm.preset == kCustomPreset ? "its joint goal" : arm.preset);

@@ -1,27 +1,31 @@
-#include "hand_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 namespace behavior_nodes_plugins {
 
-std::string HandActionExecutor::jointGoal(const RobotLink& link, std::vector<double>& degrees) const {
-  const HandActionDefinition& hand = definition();
+namespace {
+
+std::string jointGoal(const HandActionDefinition& hand, const RobotContext& robot, std::vector<double>& degrees) {
   if (hand.grip == kCustomPreset) {
     degrees = hand.jointAnglesDeg;
     return jointCountProblem(degrees, 6, "hand");
   }
   auto grip = leftHandGrip(hand.grip);
   if (!grip) return "unknown grip '" + hand.grip + "'";
-  return presetForSide(link, "hand", hand.side, *grip, degrees);
+  return presetForSide(robot.mirror_table, "hand", hand.side, *grip, degrees);
 }
 
-std::string HandActionExecutor::cannotExecuteReason(const RobotLink& link) const {
+}  // namespace
+
+std::string actionBlocker(const HandActionDefinition& hand, const RobotContext& robot) {
   std::vector<double> degrees;
-  return jointGoal(link, degrees);
+  return jointGoal(hand, robot, degrees);
 }
 
-std::string HandActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const HandActionDefinition& hand = definition();
+std::string sendAction(const HandActionDefinition& hand, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   std::vector<double> degrees;
-  std::string error = jointGoal(link, degrees);
+  std::string error = jointGoal(hand, robot, degrees);
   if (!error.empty()) return error;
   auto command = jointCommand(
       hand.side == "right" ? behavior_msgs::BodyPartCommand::RIGHT_HAND : behavior_msgs::BodyPartCommand::LEFT_HAND,

@@ -1,17 +1,18 @@
-#include "leg_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 #include "behavior_nodes_plugins/pose_math.h"
 
 namespace behavior_nodes_plugins {
 
-std::string LegActionExecutor::cannotExecuteReason(const RobotLink& link) const {
-  const LegActionDefinition& leg = definition();
+std::string actionBlocker(const LegActionDefinition& leg, const RobotContext& robot) {
+  const RobotLink& link = robot.link;
   if (leg.mode == kTaskspace) return missingFrame(link, leg.parentFrame);
   return jointCountProblem(leg.jointAnglesDeg, 6, "leg");
 }
 
-std::string LegActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const LegActionDefinition& leg = definition();
+std::string sendAction(const LegActionDefinition& leg, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   const std::uint8_t part =
       leg.side == "right" ? behavior_msgs::BodyPartCommand::RIGHT_LEG : behavior_msgs::BodyPartCommand::LEFT_LEG;
   behavior_msgs::BodyPartCommand command;
@@ -30,8 +31,9 @@ std::string LegActionExecutor::sendCommand(RobotLink& link, const std::string& c
   }
   command.command_id = command_id;
   link.send(command);
-  // The controller first moves the weight over the other foot.
-  sent.nominal_duration = leg.trajectoryDuration + link.walkingLimits().leg_weight_shift_time;
+  // The controller first moves the weight over the other foot (its status says when it expects to end).
+  const auto limits = link.walkingLimits();
+  sent.nominal_duration = leg.trajectoryDuration + (limits ? limits->leg_weight_shift_time : 0.0);
   return {};
 }
 

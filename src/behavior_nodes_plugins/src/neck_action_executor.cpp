@@ -1,4 +1,5 @@
-#include "neck_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 namespace behavior_nodes_plugins {
 
@@ -8,14 +9,14 @@ constexpr const char* kHead = "head";
 constexpr double kAnyPosition = 1.0;  // m
 }  // namespace
 
-std::string NeckActionExecutor::cannotExecuteReason(const RobotLink& link) const {
-  const NeckActionDefinition& neck = definition();
+std::string actionBlocker(const NeckActionDefinition& neck, const RobotContext& robot) {
+  const RobotLink& link = robot.link;
   if (neck.mode == kTaskspace) return firstReason({missingFrame(link, neck.parentFrame), missingFrame(link, kHead)});
   return jointCountProblem(neck.jointAnglesDeg, 2, "neck");
 }
 
-std::string NeckActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const NeckActionDefinition& neck = definition();
+std::string sendAction(const NeckActionDefinition& neck, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   behavior_msgs::BodyPartCommand command;
   if (neck.mode == kTaskspace) {
     Eigen::Isometry3d goal;

@@ -1,15 +1,16 @@
-#include "pelvis_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 #include "behavior_nodes_plugins/pose_math.h"
 
 namespace behavior_nodes_plugins {
 
-std::string PelvisActionExecutor::cannotExecuteReason(const RobotLink& link) const {
-  return missingFrame(link, definition().parentFrame);
+std::string actionBlocker(const PelvisActionDefinition& pelvis, const RobotContext& robot) {
+  return missingFrame(robot.link, pelvis.parentFrame);
 }
 
-std::string PelvisActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const PelvisActionDefinition& pelvis = definition();
+std::string sendAction(const PelvisActionDefinition& pelvis, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   Eigen::Isometry3d parent;
   std::string error;
   if (!link.lookupPose(pelvis.parentFrame, parent, error)) return error;

@@ -1,4 +1,5 @@
-#include "screw_primitive_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 #include <cstdio>
 
@@ -9,16 +10,16 @@
 
 namespace behavior_nodes_plugins {
 
-std::string ScrewPrimitiveActionExecutor::cannotExecuteReason(const RobotLink& link) const {
-  const ScrewPrimitiveActionDefinition& screw = definition();
+std::string actionBlocker(const ScrewPrimitiveActionDefinition& screw, const RobotContext& robot) {
+  const RobotLink& link = robot.link;
   if (screw.screwAxisPose.size() != 6)
     return "screwAxisPose has " + std::to_string(screw.screwAxisPose.size()) +
            " numbers; it needs 6: [x, y, z, rollDeg, pitchDeg, yawDeg]";
   return firstReason({missingFrame(link, screw.objectFrame), missingFrame(link, sideFrame(screw.side, "palm_frame"))});
 }
 
-std::string ScrewPrimitiveActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const ScrewPrimitiveActionDefinition& screw = definition();
+std::string sendAction(const ScrewPrimitiveActionDefinition& screw, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   Eigen::Isometry3d palm, object;
   std::string error;
   if (!link.lookupPose(sideFrame(screw.side, "palm_frame"), palm, error) ||
@@ -39,7 +40,7 @@ std::string ScrewPrimitiveActionExecutor::sendCommand(RobotLink& link, const std
   command.queue_mode = behavior_msgs::BodyPartCommand::OVERRIDE;
   for (std::size_t i = 0; i < trajectory.poses.size(); ++i) {
     geometry_msgs::PoseStamped waypoint;
-    waypoint.header.frame_id = kWorldFrame;
+    waypoint.header.frame_id = behavior_core::kWorldFrame;
     waypoint.pose = tf2::toMsg(trajectory.poses[i]);
     command.waypoints.push_back(waypoint);
     command.waypoint_times.push_back(trajectory.times[i]);

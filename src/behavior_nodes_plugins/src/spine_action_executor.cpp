@@ -1,4 +1,5 @@
-#include "spine_action_executor.h"
+#include "action_executors.h"
+#include "command_building.h"
 
 namespace behavior_nodes_plugins {
 
@@ -8,14 +9,14 @@ constexpr const char* kChest = "chest";
 constexpr double kAnyPosition = 1.0;  // m
 }  // namespace
 
-std::string SpineActionExecutor::cannotExecuteReason(const RobotLink& link) const {
-  const SpineActionDefinition& spine = definition();
+std::string actionBlocker(const SpineActionDefinition& spine, const RobotContext& robot) {
+  const RobotLink& link = robot.link;
   if (spine.mode == kTaskspace) return firstReason({missingFrame(link, spine.parentFrame), missingFrame(link, kChest)});
   return jointCountProblem(spine.jointAnglesDeg, 3, "spine");
 }
 
-std::string SpineActionExecutor::sendCommand(RobotLink& link, const std::string& command_id, Sent& sent) {
-  const SpineActionDefinition& spine = definition();
+std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+  RobotLink& link = robot.link;
   behavior_msgs::BodyPartCommand command;
   if (spine.mode == kTaskspace) {
     Eigen::Isometry3d goal;

@@ -1,16 +1,21 @@
 #pragma once
-// A RobotLink for tests: frames set by hand, every command recorded, statuses reported by hand.
+// A robot for tests, injected as the executors' RobotContext: frames set by hand, every command
+// recorded, statuses and walking limits reported by hand, a mirror table set by hand, log lines kept.
 
 #include <map>
-#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "behavior_nodes_plugins/robot_link.h"
+#include <behavior_core/behavior_scene.h>
+#include <behavior_core/robot_context.h>
+#include <behavior_core/robot_link.h>
 
 namespace behavior_nodes_plugins::test_support {
 
-class FakeRobotLink : public RobotLink {
+using behavior_core::CommandTopic;
+
+class FakeRobotLink : public behavior_core::RobotLink {
  public:
   bool hasFrame(const std::string& frame) const override { return frames.count(frame) > 0; }
   bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose, std::string& error) const override {
@@ -31,20 +36,17 @@ class FakeRobotLink : public RobotLink {
     if (found == statuses.end()) return std::nullopt;
     return found->second;
   }
-  WalkingLimits walkingLimits() const override { return limits; }
-  std::vector<double> jointMirrorSigns(const std::string& group) const override {
-    auto found = signs.find(group);
-    return found == signs.end() ? std::vector<double>{} : found->second;
-  }
+  std::optional<behavior_msgs::WalkingLimits> walkingLimits() const override { return limits; }
 
   void report(const std::string& id, std::uint8_t status, const std::string& reason = "", double position_error = 0.0,
-              double orientation_error_deg = 0.0) {
+              double orientation_error_deg = 0.0, double expected_completion = 0.0) {
     behavior_msgs::CommandStatus message;
     message.command_id = id;
     message.status = status;
     message.reason = reason;
     message.position_error = position_error;
     message.orientation_error_deg = orientation_error_deg;
+    if (expected_completion > 0.0) message.expected_completion.fromSec(expected_completion);
     statuses[id] = message;
   }
 
@@ -54,15 +56,30 @@ class FakeRobotLink : public RobotLink {
   std::vector<behavior_msgs::BodyPartCommand> commands;
   std::vector<behavior_msgs::WbcStop> stops;
   std::map<std::string, behavior_msgs::CommandStatus> statuses;
-  WalkingLimits limits;
-  std::map<std::string, std::vector<double>> signs;
+  std::optional<behavior_msgs::WalkingLimits> limits;
 };
 
-// Installs a fresh fake for the test's lifetime.
-struct FakeLinkInstalled {
-  FakeLinkInstalled() : link(std::make_shared<FakeRobotLink>()) { setRobotLink(link); }
-  ~FakeLinkInstalled() { setRobotLink(nullptr); }
-  std::shared_ptr<FakeRobotLink> link;
+struct LoggedLine {
+  behavior_core::LogLevel level;
+  std::string node;
+  std::string text;
+};
+
+class RecordingLogSink : public behavior_core::NodeLogSink {
+ public:
+  void write(behavior_core::LogLevel level, const std::string& node, const std::string& text) override {
+    lines.push_back({level, node, text});
+  }
+  std::vector<LoggedLine> lines;
+};
+
+// The whole injected world; tests read and script its parts.
+struct FakeRobot {
+  FakeRobotLink link;
+  behavior_core::EmptyScene scene;
+  behavior_core::MirrorTable mirror_table;
+  RecordingLogSink log;
+  behavior_core::RobotContext context{link, scene, mirror_table, log};
 };
 
 }  // namespace behavior_nodes_plugins::test_support

@@ -1,12 +1,12 @@
-// The action executors through the real tree executor against a fake RobotLink: when they can
-// execute, what they command, how controller status ends them, timeouts and halting.
+// The action executors through the real tree executor against a fake robot injected as their
+// RobotContext: when they can execute, what they command, how controller status ends them,
+// timeouts (the controller's expected completion included), halting and where their log goes.
 #include "tree_runner.h"
 
 #include <tf2_eigen/tf2_eigen.h>
 
 #include "behavior_nodes_plugins/joint_presets.h"
 #include "behavior_nodes_plugins/pose_math.h"
-#include "behavior_nodes_plugins/robot_link.h"
 #include "fake_robot_link.h"
 
 using namespace behavior_nodes_plugins::test_support;
@@ -38,16 +38,31 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Pose& pose) {
   return out;
 }
 
+// The limits the controller would publish: 0.2 m strides (at most 0.4), 0.2 m wide, 30 deg turns.
+behavior_msgs::WalkingLimits walkingLimits() {
+  behavior_msgs::WalkingLimits limits;
+  limits.max_step_length = 0.4;
+  limits.planned_step_length = 0.2;
+  limits.nominal_step_width = 0.2;
+  limits.max_step_yaw_deg = 30.0;
+  limits.default_swing_duration = 0.7;
+  limits.default_transfer_duration = 0.3;
+  limits.leg_weight_shift_time = 1.0;
+  return limits;
+}
+
 class ActionExecution : public ::testing::Test {
  protected:
-  FakeLinkInstalled installed;
-  FakeRobotLink& link = *installed.link;
+  ActionExecution() { link.limits = walkingLimits(); }
+  FakeRobot robot;
+  FakeRobotLink& link = robot.link;
+  RobotContext* context = &robot.context;
 };
 
 }  // namespace
 
 TEST_F(ActionExecution, AMissingFrameMakesCanExecuteFalseWithItsName) {
-  TreeRunner runner(leaf(kReachLever));
+  TreeRunner runner(leaf(kReachLever), context);
   runner.tick();
   EXPECT_FALSE(runner.leaf("Reach").leaf.canExecute);
   EXPECT_EQ(runner.leaf("Reach").leaf.cannotExecuteReason, "frame 'door_lever' is not in the tf tree");
@@ -60,10 +75,10 @@ TEST_F(ActionExecution, AMissingFrameMakesCanExecuteFalseWithItsName) {
 TEST_F(ActionExecution, SideSpecificFramesAreCheckedToo) {
   link.frames["door_lever"] = Eigen::Isometry3d::Identity();
   TreeRunner runner(leaf(R"("type": "ScrewPrimitiveAction", "name": "Turn", "side": "right", "objectFrame": "door_lever",
-                        "screwAxisPose": [0, 0, 0, 0, 0, 0], "rotationDeg": -45)"));
+                        "screwAxisPose": [0, 0, 0, 0, 0, 0], "rotationDeg": -45)"), context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Turn").leaf.cannotExecuteReason, "frame 'right_palm_frame' is not in the tf tree");
-  TreeRunner walk(leaf(R"("type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "goal", "x": 1)"));
+  TreeRunner walk(leaf(R"("type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "goal", "x": 1)"), context);
   link.frames["world"] = Eigen::Isometry3d::Identity();
   walk.tick();
   EXPECT_EQ(walk.leaf("Walk").leaf.cannotExecuteReason, "frame 'left_sole_frame' is not in the tf tree");
@@ -75,7 +90,7 @@ TEST_F(ActionExecution, WithoutAListeningControllerNothingCanExecute) {
   TreeRunner runner(control("Sequence", "Root", {
       R"({"type": "HandAction", "name": "Close", "side": "left", "grip": "close"})",
       R"({"type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "footsteps",
-          "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}]})"}));
+          "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}]})"}), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   EXPECT_EQ(runner.leaf("Close").leaf.cannotExecuteReason,
@@ -88,7 +103,7 @@ TEST_F(ActionExecution, WithoutAListeningControllerNothingCanExecute) {
 TEST_F(ActionExecution, ATaskspaceGoalIsSentInTheWorldAndCompletedStatusSucceeds) {
   const Eigen::Isometry3d lever = poseFromXyzRpyDeg(1.2, -0.3, 1.0, 0.0, 0.0, 90.0);
   link.frames["door_lever"] = lever;
-  TreeRunner runner(leaf(kReachLever));
+  TreeRunner runner(leaf(kReachLever), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -117,7 +132,7 @@ TEST_F(ActionExecution, ATaskspaceGoalIsSentInTheWorldAndCompletedStatusSucceeds
 
 TEST_F(ActionExecution, FailedStatusFailsTheActionAndLogsTheControllersReason) {
   link.frames["door_lever"] = Eigen::Isometry3d::Identity();
-  TreeRunner runner(leaf(kReachLever));
+  TreeRunner runner(leaf(kReachLever), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -130,7 +145,7 @@ TEST_F(ActionExecution, FailedStatusFailsTheActionAndLogsTheControllersReason) {
 }
 
 TEST_F(ActionExecution, AbortedStatusFailsWithTheReason) {
-  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close")"));
+  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close")"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -141,7 +156,7 @@ TEST_F(ActionExecution, AbortedStatusFailsWithTheReason) {
 }
 
 TEST_F(ActionExecution, NoResultWithinTwiceTheNominalDurationPlusTwoSecondsFailsAndStops) {
-  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"));
+  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -163,7 +178,8 @@ TEST_F(ActionExecution, HaltingTheTreeStopsWhatTheActionCommanded) {
   link.frames["world"] = Eigen::Isometry3d::Identity();
   TreeRunner runner(control("Sequence", "Root", {
       R"({"type": "ArmAction", "name": "Tuck", "side": "left", "mode": "jointspace", "preset": "tuck"})",
-      R"({"type": "PelvisAction", "name": "Crouch", "executeAfter": "Beginning", "parentFrame": "world", "z": 0.7})"}));
+      R"({"type": "PelvisAction", "name": "Crouch", "executeAfter": "Beginning", "parentFrame": "world", "z": 0.7})"}),
+                    context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 2u);
@@ -177,7 +193,7 @@ TEST_F(ActionExecution, HaltingTheTreeStopsWhatTheActionCommanded) {
 }
 
 TEST_F(ActionExecution, ARetryGetsAFreshCommandId) {
-  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Open", "side": "left", "grip": "open")"));
+  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Open", "side": "left", "grip": "open")"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   link.report(link.commands[0].command_id, CommandStatus::FAILED, "stuck");
@@ -190,34 +206,34 @@ TEST_F(ActionExecution, ARetryGetsAFreshCommandId) {
 }
 
 TEST_F(ActionExecution, RightSidePresetsComeFromTheLeftThroughTheMirrorTable) {
-  TreeRunner runner(leaf(R"("type": "ArmAction", "name": "Ready", "side": "right", "mode": "jointspace", "preset": "ready")"));
+  TreeRunner runner(leaf(R"("type": "ArmAction", "name": "Ready", "side": "right", "mode": "jointspace", "preset": "ready")"), context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Ready").leaf.cannotExecuteReason,
-            "the robot's mirror table has no 7-joint 'arm' group (~mirror_table/joint_groups/arm), which turns "
-            "left-side presets into right-side ones");
-  link.signs["arm"] = {1, -1, -1, 1, -1, 1, -1};
+            "the robot's mirror table has no 7-joint 'arm' group (joint_groups/arm in the executor's "
+            "~mirror_table_file), which turns left-side presets into right-side ones");
+  robot.mirror_table.joint_signs["arm"] = {1, -1, -1, 1, -1, 1, -1};
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
   const auto left = *behavior_nodes_plugins::leftArmPreset("ready");
   const auto& sent = link.commands[0].joint_positions;
   ASSERT_EQ(sent.size(), 7u);
-  for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(sent[i], left[i] * link.signs["arm"][i] * M_PI / 180.0, 1e-12);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(sent[i], left[i] * robot.mirror_table.joint_signs["arm"][i] * M_PI / 180.0, 1e-12);
   EXPECT_EQ(link.commands[0].part, BodyPartCommand::RIGHT_ARM);
   EXPECT_EQ(link.commands[0].mode, BodyPartCommand::JOINTSPACE);
 }
 
 TEST_F(ActionExecution, AJointListOfTheWrongLengthCannotExecute) {
   TreeRunner runner(leaf(R"("type": "LegAction", "name": "Lift", "side": "left", "mode": "jointspace",
-                        "jointAnglesDeg": [0, 0, -60, 90])"));
+                        "jointAnglesDeg": [0, 0, -60, 90])"), context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Lift").leaf.cannotExecuteReason, "jointAnglesDeg has 4 values; the leg has 6 joints");
 }
 
 TEST_F(ActionExecution, ALegActionsNominalTimeCountsTheControllersWeightShift) {
-  link.limits.leg_weight_shift_time = 1.5;
+  link.limits->leg_weight_shift_time = 1.5;
   TreeRunner runner(leaf(R"("type": "LegAction", "name": "Lift", "side": "left", "mode": "jointspace",
-                        "jointAnglesDeg": [0, 0, -60, 90, -30, 0], "trajectoryDuration": 2.0)"));
+                        "jointAnglesDeg": [0, 0, -60, 90, -30, 0], "trajectoryDuration": 2.0)"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -233,7 +249,7 @@ TEST_F(ActionExecution, TheScrewPrimitiveSendsTheHelixFromTheCurrentPalmPose) {
   // The axis: the lever's own x axis, shifted 0.05 m back.
   TreeRunner runner(leaf(R"("type": "ScrewPrimitiveAction", "name": "Turn", "side": "right", "objectFrame": "door_lever",
                         "screwAxisPose": [-0.05, 0, 0, 0, 0, 0], "rotationDeg": -60, "maxAngularSpeedDeg": 30,
-                        "maxLinearSpeed": 0.5)"));
+                        "maxLinearSpeed": 0.5)"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -257,7 +273,7 @@ TEST_F(ActionExecution, AGoalWalkPlansFromTheSolesAndSendsWorldFootsteps) {
   link.frames["door_frame"] = poseFromXyzRpyDeg(2.0, 0.0, 0.0, 0, 0, 180);  // facing the robot
   // Stand 0.8 m in front of the door, facing it: world (1.2, 0), heading 0.
   TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Approach", "parentFrame": "door_frame", "mode": "goal",
-                        "x": 0.8, "y": 0.0, "yawDeg": 180, "swingDuration": 0.5, "transferDuration": 0.25)"));
+                        "x": 0.8, "y": 0.0, "yawDeg": 180, "swingDuration": 0.5, "transferDuration": 0.25)"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.plans.size(), 1u);
@@ -268,8 +284,8 @@ TEST_F(ActionExecution, AGoalWalkPlansFromTheSolesAndSendsWorldFootsteps) {
   EXPECT_NEAR(last.pose.position.x, 1.2, 1e-9);
   EXPECT_DOUBLE_EQ(plan.footsteps[0].swing_duration, 0.5);
   EXPECT_TRUE(logged(runner.leaf("Approach"), "walking 7 steps"));
-  // 7 steps of 0.75 s, and time for the controller's 6 corrective steps of two steps' time each.
-  EXPECT_TRUE(logged(runner.leaf("Approach"), "(nominal 14.25 s)"));
+  // 7 steps of 0.75 s; the controller's corrective steps are its to report (expected_completion).
+  EXPECT_TRUE(logged(runner.leaf("Approach"), "(nominal 5.25 s)"));
   link.report(plan.command_id, CommandStatus::COMPLETED);
   runner.runUntilStopped(1.0);
   EXPECT_EQ(runner.order(), "start Approach | success Approach | done ");
@@ -279,7 +295,7 @@ TEST_F(ActionExecution, AuthoredFootstepsAreResolvedInTheirParentFrame) {
   link.frames["left_sole_frame"] = poseFromXyzRpyDeg(0.5, 0.0, 0.02, 0, 0, 90);
   TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Steps", "parentFrame": "left_sole_frame", "mode": "footsteps",
                         "footsteps": [{"side": "right", "x": 0.3, "y": -0.2, "yawDeg": -10},
-                                      {"side": "left", "x": 0.3, "y": 0.0, "z": 0.1, "yawDeg": 0}])"));
+                                      {"side": "left", "x": 0.3, "y": 0.0, "z": 0.1, "yawDeg": 0}])"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.plans.size(), 1u);
@@ -297,7 +313,7 @@ TEST_F(ActionExecution, AWalkAlreadyAtItsGoalSucceedsAtOnceWithoutSending) {
   link.frames["left_sole_frame"] = poseFromXyzRpyDeg(0.0, 0.1, 0.0, 0, 0, 0);
   link.frames["right_sole_frame"] = poseFromXyzRpyDeg(0.0, -0.1, 0.0, 0, 0, 0);
   link.frames["world"] = Eigen::Isometry3d::Identity();
-  TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Stay", "parentFrame": "world", "mode": "goal")"));
+  TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Stay", "parentFrame": "world", "mode": "goal")"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   EXPECT_EQ(runner.order(), "start Stay | success Stay | done ");
@@ -308,7 +324,7 @@ TEST_F(ActionExecution, OrientationPartsKeepTheirPositionAndTurnRelativeToThePar
   link.frames["pelvis"] = poseFromXyzRpyDeg(0.0, 0.0, 1.0, 0, 0, 30);
   link.frames["chest"] = poseFromXyzRpyDeg(0.02, 0.0, 1.3, 0, 0, 30);
   TreeRunner runner(leaf(R"("type": "SpineAction", "name": "Bow", "mode": "taskspace", "parentFrame": "pelvis",
-                        "pitchDeg": 20, "orientationToleranceDeg": 4)"));
+                        "pitchDeg": 20, "orientationToleranceDeg": 4)"), context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -321,7 +337,7 @@ TEST_F(ActionExecution, OrientationPartsKeepTheirPositionAndTurnRelativeToThePar
 
 TEST_F(ActionExecution, AFrameThatDisappearsBeforeTheTriggerBlocksIt) {
   link.frames["door_lever"] = Eigen::Isometry3d::Identity();
-  TreeRunner runner(leaf(kReachLever));
+  TreeRunner runner(leaf(kReachLever), context);
   runner.tick();
   ASSERT_TRUE(runner.leaf("Reach").leaf.canExecute);
   link.frames.erase("door_lever");  // the object was lost before the operator started the behavior
@@ -329,4 +345,59 @@ TEST_F(ActionExecution, AFrameThatDisappearsBeforeTheTriggerBlocksIt) {
   runner.runUntilStopped(0.5);
   EXPECT_TRUE(link.commands.empty());
   EXPECT_TRUE(runner.events.empty());  // not triggered: canExecute went false first
+}
+
+TEST_F(ActionExecution, AWalkWaitsForTheControllersPublishedLimits) {
+  link.limits.reset();
+  link.frames["world"] = Eigen::Isometry3d::Identity();
+  TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "footsteps",
+                        "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}])"), context);
+  runner.tick();
+  EXPECT_EQ(runner.leaf("Walk").leaf.cannotExecuteReason,
+            "the controller has not published its walking limits on /wbc/walking_limits");
+  link.limits = walkingLimits();
+  runner.tick();
+  EXPECT_TRUE(runner.leaf("Walk").leaf.canExecute) << runner.leaf("Walk").leaf.cannotExecuteReason;
+}
+
+TEST_F(ActionExecution, TheControllersExpectedCompletionLengthensTheTimeout) {
+  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"),
+                    context);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_EQ(link.commands.size(), 1u);
+  // Alone, the action would give up 2 x 1 s + 2 s after its start; the controller expects 10 s.
+  link.report(link.commands[0].command_id, CommandStatus::EXECUTING, "", 0.0, 0.0, 10.0);
+  runner.runFor(6.0);
+  EXPECT_TRUE(runner.leaf("Close").leaf.isExecuting);
+  runner.runUntilStopped(30.0);
+  EXPECT_EQ(runner.order(), "start Close | failure Close | halted Close");
+  EXPECT_GT(runner.now(), 2 * 10.0 + 2.0 - 0.1);
+  EXPECT_LT(runner.now(), 2 * 10.0 + 2.0 + 0.1);
+  EXPECT_TRUE(logged(runner.leaf("Close"), "(expected 10.00 s, limit 22.00 s)")) << lastLog(runner.leaf("Close"));
+}
+
+TEST_F(ActionExecution, ExecutorLogLinesReachTheInjectedLogSinkNamedAfterTheNode) {
+  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close")"), context);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_FALSE(robot.log.lines.empty());
+  EXPECT_EQ(robot.log.lines.back().node, "Close");
+  EXPECT_EQ(robot.log.lines.back().text, lastLog(runner.leaf("Close")));
+}
+
+TEST_F(ActionExecution, TwoRobotsInOneProcessDoNotShareState) {
+  // No process-wide link: each tree commands the robot it was given.
+  FakeRobot other;
+  other.link.limits = walkingLimits();
+  TreeRunner first(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close")"), context);
+  TreeRunner second(leaf(R"("type": "HandAction", "name": "Open", "side": "left", "grip": "open")"), &other.context);
+  first.controls().automaticExecution = true;
+  second.controls().automaticExecution = true;
+  first.tick();
+  second.tick();
+  ASSERT_EQ(link.commands.size(), 1u);
+  ASSERT_EQ(other.link.commands.size(), 1u);
+  EXPECT_NE(link.commands[0].command_id.find("Close"), std::string::npos);
+  EXPECT_NE(other.link.commands[0].command_id.find("Open"), std::string::npos);
 }

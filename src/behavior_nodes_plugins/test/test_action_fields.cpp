@@ -202,11 +202,11 @@ TEST(ActionFields, NominalDurationsFollowTheAuthoredMotion) {
   walk.mode = "footsteps";
   walk.footsteps.resize(4);
   walk.swingDuration = 1.0;
-  // 0.3 s: the default transfer; 2 x 6: time for the controller's corrective steps.
-  EXPECT_DOUBLE_EQ(walk.nominalDuration(), (4 + 2 * 6) * (1.0 + 0.3));
+  // 0.3 s: the dry run's default transfer (dryRunWalkingLimits); corrective steps are the controller's.
+  EXPECT_DOUBLE_EQ(walk.nominalDuration(), 4 * (1.0 + 0.3));
   walk.mode = "goal";
   walk.x = 2.0;
-  EXPECT_DOUBLE_EQ(walk.nominalDuration(), (11 + 2 * 6) * (1.0 + 0.3));  // 10 strides of 0.2 m and a squaring step
+  EXPECT_DOUBLE_EQ(walk.nominalDuration(), 11 * (1.0 + 0.3));  // 10 strides of 0.2 m and a squaring step
   behavior_nodes_plugins::ScrewPrimitiveActionDefinition screw;
   screw.rotationDeg = -90.0;
   screw.maxAngularSpeedDeg = 30.0;

@@ -1,6 +1,12 @@
 // The control and action types load by name through pluginlib and get JSON I/O from their field declarations.
 #include "tree_runner.h"
 
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include "behavior_nodes_plugins/node_type_list.h"
+
 using namespace behavior_nodes_plugins::test_support;
 
 TEST(PluginLoading, EveryTypeIsRegisteredWithItsRole) {
@@ -25,6 +31,27 @@ TEST(PluginLoading, EveryTypeIsRegisteredWithItsRole) {
   EXPECT_EQ(plugins.createDefinition("Fallback")->controlSemantics(), ControlSemantics::TryCatch);
   EXPECT_EQ(plugins.createDefinition("Sequence")->controlSemantics(), ControlSemantics::Sequence);
   EXPECT_EQ(plugins.createDefinition("NoSuchType"), nullptr);
+}
+
+// The one list of node types (node_type_list.h) and pluginlib's XML name the same classes.
+TEST(PluginLoading, ThePluginXmlDeclaresExactlyTheListedTypes) {
+  std::set<std::string> listed;
+#define LIST_TYPE(JsonName, Definition, Executor) listed.insert(#JsonName);
+  BEHAVIOR_NODES_PLUGINS_TYPES(LIST_TYPE)
+#undef LIST_TYPE
+  std::ifstream xml(PLUGIN_XML);
+  ASSERT_TRUE(xml) << PLUGIN_XML;
+  const std::string text((std::istreambuf_iterator<char>(xml)), std::istreambuf_iterator<char>());
+  std::set<std::string> declared;
+  const std::regex pattern(R"re(<class name="(\w+)" type="behavior_nodes_plugins::(\w+)Type")re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern); it != std::sregex_iterator(); ++it) {
+    EXPECT_EQ((*it)[1].str(), (*it)[2].str()) << "lookup name and class differ";
+    declared.insert((*it)[1].str());
+  }
+  EXPECT_EQ(declared, listed);
+  std::set<std::string> loaded;
+  for (const auto& name : registry().plugins().typeNames()) loaded.insert(name);
+  for (const auto& name : listed) EXPECT_TRUE(loaded.count(name)) << name << " is listed but pluginlib did not load it";
 }
 
 TEST(PluginLoading, ControlTypesRoundTripTheirFields) {

@@ -1,6 +1,7 @@
-// The ROS RobotLink against a real master: a frame from tf2_ros' static_transform_publisher
-// (ros_robot_link.test), commands on the controller's topics, status mapped to success, halt to
-// a stop. This test stands in for the controller.
+// The ROS RobotLink (behavior_core/ros/ros_robot_link.h) against a real master, injected into the
+// action executors as their RobotContext: a frame from tf2_ros' static_transform_publisher
+// (ros_robot_link.test), commands on the controller's topics, status mapped to success, halt to a
+// stop, the controller's latched walking limits. This test stands in for the controller.
 #include <ros/ros.h>
 
 #include <chrono>
@@ -9,12 +10,17 @@
 
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <behavior_core/behavior_scene.h>
+#include <behavior_core/offline_robot.h>
+#include <behavior_core/ros/ros_robot_link.h>
+
 #include "behavior_nodes_plugins/pose_math.h"
-#include "behavior_nodes_plugins/robot_link.h"
 #include "tree_runner.h"
 
 using namespace behavior_nodes_plugins;
 using namespace behavior_nodes_plugins::test_support;
+using behavior_core::CommandTopic;
+using behavior_core::RobotLink;
 using behavior_msgs::BodyPartCommand;
 using behavior_msgs::CommandStatus;
 
@@ -63,10 +69,21 @@ struct ControllerStandIn {
   }
 };
 
+// The executor node's world, built the way it builds it.
+class RosRobotLinkTest : public ::testing::Test {
+ protected:
+  ros::NodeHandle handle;
+  std::unique_ptr<RobotLink> owned = behavior_core::makeRosRobotLink(handle);
+  RobotLink& link = *owned;
+  behavior_core::EmptyScene scene;
+  behavior_core::MirrorTable table;
+  behavior_core::DiscardingLogSink log;
+  behavior_core::RobotContext robot{link, scene, table, log};
+};
+
 }  // namespace
 
-TEST(RosRobotLink, ResolvesAFrameFromAStaticTransformPublisher) {
-  RobotLink& link = robotLink();
+TEST_F(RosRobotLinkTest, ResolvesAFrameFromAStaticTransformPublisher) {
   ASSERT_TRUE(waitFor([&] { return link.hasFrame("door_lever"); }, 20.0)) << "no door_lever in tf";
   Eigen::Isometry3d pose;
   std::string error;
@@ -80,11 +97,10 @@ TEST(RosRobotLink, ResolvesAFrameFromAStaticTransformPublisher) {
   EXPECT_NE(error.find("no_such_frame"), std::string::npos) << error;
 }
 
-TEST(RosRobotLink, AnArmActionIsSentOnTheTopicAndCompletedStatusSucceeds) {
+TEST_F(RosRobotLinkTest, AnArmActionIsSentOnTheTopicAndCompletedStatusSucceeds) {
   ControllerStandIn controller;
-  RobotLink& link = robotLink();
   ASSERT_TRUE(waitFor([&] { return controller.connectedTo(link) && link.hasFrame("door_lever"); }, 20.0));
-  TreeRunner runner(kReach);
+  TreeRunner runner(kReach, &robot);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_TRUE(runner.leaf("Reach").leaf.isExecuting) << runner.leaf("Reach").leaf.cannotExecuteReason;
@@ -106,17 +122,31 @@ TEST(RosRobotLink, AnArmActionIsSentOnTheTopicAndCompletedStatusSucceeds) {
   EXPECT_EQ(runner.order(), "start Reach | success Reach | done ");
 }
 
-TEST(RosRobotLink, HaltingPublishesAStopForTheCommand) {
+TEST_F(RosRobotLinkTest, HaltingPublishesAStopForTheCommand) {
   ControllerStandIn controller;
-  RobotLink& link = robotLink();
   ASSERT_TRUE(waitFor([&] { return controller.connectedTo(link) && link.hasFrame("door_lever"); }, 20.0));
-  TreeRunner runner(kReach);
+  TreeRunner runner(kReach, &robot);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_TRUE(waitFor([&] { return !controller.commands.empty(); }, 10.0));
   runner.executor().haltAll(runner.now());
   ASSERT_TRUE(waitFor([&] { return !controller.stops.empty(); }, 10.0));
   EXPECT_EQ(controller.stops[0].command_ids, std::vector<std::string>{controller.commands[0].command_id});
+}
+
+TEST_F(RosRobotLinkTest, TheControllersLatchedWalkingLimitsArriveAndNothingElseStandsForThem) {
+  EXPECT_FALSE(link.walkingLimits().has_value());  // no defaults of its own
+  behavior_msgs::WalkingLimits limits;
+  limits.max_step_length = 0.45;
+  limits.planned_step_length = 0.3;
+  limits.max_step_yaw_deg = 35.0;
+  limits.default_swing_duration = 0.7;
+  ros::Publisher publisher = handle.advertise<behavior_msgs::WalkingLimits>("/wbc/walking_limits", 1, true);
+  publisher.publish(limits);
+  ASSERT_TRUE(waitFor([&] { return link.walkingLimits().has_value(); }, 10.0)) << "no limits on /wbc/walking_limits";
+  EXPECT_DOUBLE_EQ(link.walkingLimits()->max_step_length, 0.45);
+  EXPECT_DOUBLE_EQ(link.walkingLimits()->planned_step_length, 0.3);
+  EXPECT_DOUBLE_EQ(link.walkingLimits()->max_step_yaw_deg, 35.0);
 }
 
 int main(int argc, char** argv) {

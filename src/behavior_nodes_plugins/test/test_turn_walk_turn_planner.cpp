@@ -12,7 +12,8 @@ using namespace behavior_nodes_plugins;
 
 namespace {
 
-WalkingLimits limits() { return WalkingLimits{}; }  // strides of 0.2 m (at most 0.4), 0.2 m wide, 30 deg
+// Strides of 0.2 m (at most 0.4), 0.2 m wide, 30 deg: the dry run's limits.
+WalkingLimits limits() { return dryRunWalkingLimits(); }
 
 GroundPose stance(double x, double y, double yaw_deg) { return {x, y, degreesToRadians(yaw_deg)}; }
 
@@ -90,7 +91,7 @@ TEST(TurnWalkTurnPlanner, WalksBackwardWhenThatTurnsLess) {
 }
 
 TEST(TurnWalkTurnPlanner, EveryGoalOnAGridIsReachedWithinTheLimits) {
-  WalkingLimits tight;
+  WalkingLimits tight = limits();
   tight.max_step_length = 0.25;
   tight.planned_step_length = 0.3;  // capped by the maximum
   tight.max_step_yaw_deg = 20.0;

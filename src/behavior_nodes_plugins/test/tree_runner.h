@@ -11,6 +11,7 @@
 
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/behavior_tree.h>
+#include <behavior_core/offline_robot.h>
 #include <behavior_core/plugin_node_type_registry.h>
 #include <behavior_core/tree_executor.h>
 
@@ -98,16 +99,15 @@ class TreeRunner : public ExecutionObserver {
  public:
   static constexpr double kTickRate = 60.0;
 
-  explicit TreeRunner(const std::string& json)
+  // robot: the world the executors act in (outliving the runner); none: an offline robot.
+  explicit TreeRunner(const std::string& json, RobotContext* robot = nullptr)
       : files_(std::filesystem::temp_directory_path(), registry()), executor_(tree_) {
     LoadResult loaded = files_.parse(json, "inline");
     if (!loaded.ok()) {
       ADD_FAILURE() << formatProblems(loaded.problems);
       return;
     }
-    tree_.setExecutorFactory([](NodeState& state) {
-      return registry().find(state.definition().typeName())->createExecutor(state);
-    });
+    tree_.setExecutorFactory(makeExecutorFactory(registry(), robot ? *robot : offline_.context()));
     tree_.reset(loaded.root);
     executor_.setObserver(this);
   }
@@ -162,6 +162,7 @@ class TreeRunner : public ExecutionObserver {
   std::vector<Event> events;
 
  private:
+  OfflineRobot offline_;  // before the tree: executors hold a reference
   BehaviorFiles files_;
   BehaviorTree tree_;
   TreeExecutor executor_;

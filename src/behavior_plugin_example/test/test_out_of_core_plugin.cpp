@@ -4,6 +4,7 @@
 
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/behavior_tree.h>
+#include <behavior_core/offline_robot.h>
 #include <behavior_core/plugin_node_type_registry.h>
 #include <behavior_core/tree_executor.h>
 
@@ -32,9 +33,8 @@ TEST(OutOfCorePlugin, LoadsByNameRoundTripsAndExecutes) {
   ASSERT_TRUE(loaded.ok()) << formatProblems(loaded.problems);
   EXPECT_EQ(files.serialize(*loaded.root), text);
 
-  BehaviorTree tree(loaded.root, [&registry](NodeState& state) {
-    return registry.find(state.definition().typeName())->createExecutor(state);
-  });
+  OfflineRobot robot;  // the example type needs no robot
+  BehaviorTree tree(loaded.root, makeExecutorFactory(registry, robot.context()));
   TreeExecutor executor(tree);
   tree.controls().automaticExecution = true;
   int ticks = 0;

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "behavior_core/execute_after.h"
+
 namespace rviz_behavior_panel {
 
 using behavior_core::NodeDefinition;
@@ -141,16 +143,15 @@ std::vector<NodeGeometry> readSceneGeometry(const behavior_core::BehaviorTree& t
   for (auto& geometry : scene) {
     const NodeState* node = tree.find(geometry.id);
     if (node == nullptr || !node->isLeaf()) continue;
-    const std::string& after = node->definition().executeAfter;
-    const NodeState* target = nullptr;
-    if (after == behavior_core::kExecuteAfterPrevious) {
-      if (node->leaf.index > 0 && node->leaf.index <= static_cast<int>(leaves.size())) target = leaves[node->leaf.index - 1];
-    } else if (after != behavior_core::kExecuteAfterBeginning) {
-      target = tree.findByName(after);
-    }
+    const int index = node->leaf.index;
+    if (index < 0 || index >= static_cast<int>(leaves.size())) continue;
+    const behavior_core::ExecuteAfterTarget after = behavior_core::resolveExecuteAfter(
+        node->definition().executeAfter, index, [&leaves](int j) -> const std::string& { return leaves[j]->definition().name; });
+    if (!after.problem.empty()) continue;  // the leaf cannot execute; there is nothing to draw
+    const NodeState* target = after.index >= 0 ? leaves[after.index] : nullptr;
     if (target && target != node && position.count(target->id())) {
       geometry.execute_after = target->id();
-      geometry.execute_after_named = after != behavior_core::kExecuteAfterPrevious;
+      geometry.execute_after_named = after.named;
     }
   }
   return scene;

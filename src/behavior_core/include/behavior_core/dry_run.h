@@ -23,8 +23,10 @@ class FailurePlan {
   std::map<std::string, int> remaining_;
 };
 
-// Executors for a dry run; plan must outlive the tree.
-BehaviorTree::ExecutorFactory makeDryRunExecutorFactory(const NodeTypeRegistry& registry, FailurePlan& plan);
+// Executors for a dry run; registry, plan and robot (offline_robot.h: no robot behind it) must
+// outlive the tree.
+BehaviorTree::ExecutorFactory makeDryRunExecutorFactory(const NodeTypeRegistry& registry, FailurePlan& plan,
+                                                        RobotContext& robot);
 
 struct DryRunOptions {
   double tick_rate_hz = 60.0;

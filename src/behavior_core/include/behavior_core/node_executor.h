@@ -4,6 +4,7 @@
 #include <string>
 
 #include "behavior_core/node_state.h"
+#include "behavior_core/robot_context.h"
 
 namespace behavior_core {
 
@@ -22,7 +23,8 @@ class ExecutionContext {
 
 class NodeExecutor {
  public:
-  explicit NodeExecutor(NodeState& state) : state_(state) {}
+  // robot: the world this executor acts in (robot_context.h); it outlives the executor.
+  NodeExecutor(NodeState& state, RobotContext& robot) : state_(state), robot_(robot) {}
   virtual ~NodeExecutor() = default;
   NodeExecutor(const NodeExecutor&) = delete;
   NodeExecutor& operator=(const NodeExecutor&) = delete;
@@ -39,14 +41,18 @@ class NodeExecutor {
   virtual void halt(ExecutionContext& /*context*/) {}
 
   NodeState& state() const { return state_; }
+  RobotContext& robot() const { return robot_; }
 
  protected:
+  // Into the node's log ring (what operators see) and the process's log sink.
   void log(ExecutionContext& context, LogLevel level, std::string text) {
+    robot_.log.write(level, state_.definition().name, text);
     state_.log.push(context.now(), level, std::move(text));
   }
 
  private:
   NodeState& state_;
+  RobotContext& robot_;
 };
 
 // Base for executors of a known definition type.

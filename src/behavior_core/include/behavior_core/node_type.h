@@ -15,16 +15,17 @@ class NodeType {
  public:
   virtual ~NodeType() = default;
   virtual std::unique_ptr<NodeDefinition> createDefinition() const = 0;
-  // Robot side only. The state's definition was created by createDefinition() of this type.
-  virtual std::unique_ptr<NodeExecutor> createExecutor(NodeState& state) const = 0;
+  // Robot side only. The state's definition was created by createDefinition() of this type; robot
+  // is the world the executor acts in and outlives it.
+  virtual std::unique_ptr<NodeExecutor> createExecutor(NodeState& state, RobotContext& robot) const = 0;
 };
 
 template <class DefinitionT, class ExecutorT>
 class NodeTypeOf : public NodeType {
  public:
   std::unique_ptr<NodeDefinition> createDefinition() const override { return std::make_unique<DefinitionT>(); }
-  std::unique_ptr<NodeExecutor> createExecutor(NodeState& state) const override {
-    return std::make_unique<ExecutorT>(state);
+  std::unique_ptr<NodeExecutor> createExecutor(NodeState& state, RobotContext& robot) const override {
+    return std::make_unique<ExecutorT>(state, robot);
   }
 };
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "behavior_core/behavior_tree.h"
 #include "behavior_core/node_type.h"
 
 namespace behavior_core {
@@ -37,5 +38,9 @@ class StaticNodeTypeRegistry : public NodeTypeRegistry {
  private:
   std::map<std::string, std::shared_ptr<const NodeType>> types_;
 };
+
+// Executors of the registry's types, each given robot; nodes of unknown types get none.
+// registry and robot must outlive the tree.
+BehaviorTree::ExecutorFactory makeExecutorFactory(const NodeTypeRegistry& registry, RobotContext& robot);
 
 }  // namespace behavior_core

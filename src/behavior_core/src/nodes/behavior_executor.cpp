@@ -2,8 +2,10 @@
 
 #include <behavior_msgs/EditRefusal.h>
 #include <behavior_msgs/TreeSnapshot.h>
-#include <nlohmann/json.hpp>
 
+#include "behavior_core/mirror_table_file.h"
+#include "behavior_core/robot_link.h"
+#include "behavior_core/ros/ros_robot_link.h"
 #include "behavior_core/tree_validation.h"
 
 namespace behavior_core {
@@ -11,40 +13,29 @@ namespace behavior_core {
 namespace {
 constexpr std::size_t kInboxLimit = 200;  // a flooding operator cannot grow the robot's memory
 
-// ~mirror_table/joint_groups: {group: [sign per joint]}, as config/robots/<robot>_mirror.yaml holds it.
+// rosconsole, named after the node: "[behavior.Grasp lever] cannot start: ...".
+class RosconsoleLogSink : public NodeLogSink {
+ public:
+  void write(LogLevel level, const std::string& node_name, const std::string& text) override {
+    switch (level) {
+      case LogLevel::Debug: ROS_DEBUG_STREAM_NAMED("behavior", "[" << node_name << "] " << text); break;
+      case LogLevel::Info: ROS_INFO_STREAM_NAMED("behavior", "[" << node_name << "] " << text); break;
+      case LogLevel::Warn: ROS_WARN_STREAM_NAMED("behavior", "[" << node_name << "] " << text); break;
+      case LogLevel::Error: ROS_ERROR_STREAM_NAMED("behavior", "[" << node_name << "] " << text); break;
+    }
+  }
+};
+
+// ~mirror_table_file: config/robots/<robot>_mirror.yaml (behavior_core executor.launch).
 MirrorTable loadMirrorTable(ros::NodeHandle& private_handle) {
   MirrorTable table;
-  XmlRpc::XmlRpcValue groups;
-  if (!private_handle.getParam("mirror_table/joint_groups", groups)) {
-    ROS_WARN("no ~mirror_table/joint_groups: mirroring joint angles will be refused");
-    return table;
-  }
-  if (groups.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    ROS_ERROR("~mirror_table/joint_groups must map group names to lists of signs");
-    return table;
-  }
-  for (auto& [name, signs] : groups) {
-    bool valid = signs.getType() == XmlRpc::XmlRpcValue::TypeArray;
-    std::vector<double> values;
-    for (int i = 0; valid && i < signs.size(); ++i) {
-      if (signs[i].getType() == XmlRpc::XmlRpcValue::TypeInt) values.push_back(static_cast<int>(signs[i]));
-      else if (signs[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) values.push_back(static_cast<double>(signs[i]));
-      else valid = false;
-    }
-    if (valid) table.joint_signs[name] = std::move(values);
-    else ROS_ERROR_STREAM("~mirror_table/joint_groups/" << name << " must be a list of numbers; group ignored");
+  std::string path, error;
+  if (!private_handle.getParam("mirror_table_file", path)) {
+    ROS_WARN("no ~mirror_table_file: mirroring joint angles and right-side presets will be refused");
+  } else if (!loadMirrorTableFile(path, table, error)) {
+    ROS_ERROR_STREAM("~mirror_table_file: " << error << "; mirroring joint angles will be refused");
   }
   return table;
-}
-
-// Every definition of a subtree that lives in the same file as its root, with each field's JSON.
-using FieldValues = std::vector<std::pair<NodeDefinition*, std::vector<nlohmann::ordered_json>>>;
-void collectSameFile(NodeDefinition& node, bool is_root, FieldValues& out) {
-  if (!is_root && !node.filePath().empty()) return;
-  std::vector<nlohmann::ordered_json> values;
-  for (const auto& field : node.fields().all()) field->write(values.emplace_back());
-  out.emplace_back(&node, std::move(values));
-  for (const auto& child : node.children()) collectSameFile(*child, false, out);
 }
 }
 
@@ -57,14 +48,14 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   double tick_rate = private_handle.param("tick_rate", 60.0);
   double sync_rate = private_handle.param("sync_rate", 30.0);
   files_ = std::make_unique<BehaviorFiles>(behaviors_dir, registry_);
-  tree_.setExecutorFactory([this](NodeState& state) -> std::unique_ptr<NodeExecutor> {
-    const NodeType* type = registry_.find(state.definition().typeName());
-    return type ? type->createExecutor(state) : nullptr;
-  });
+  mirror_table_ = loadMirrorTable(private_handle);
+  robot_link_ = makeRosRobotLink(node_handle);
+  log_sink_ = std::make_unique<RosconsoleLogSink>();
+  robot_ = std::make_unique<RobotContext>(RobotContext{*robot_link_, scene_, mirror_table_, *log_sink_});
+  tree_.setExecutorFactory(makeExecutorFactory(registry_, *robot_));
   executor_.setObserver(this);
   sync_ = std::make_unique<sync::RobotTreeSync>(tree_, robot_id_, randomId());
   editor_ = std::make_unique<TreeEditor>(tree_, *files_);
-  mirror_table_ = loadMirrorTable(private_handle);
   clock_ = std::make_unique<PeerClockSync>(private_handle, "clock", robot_id_);
 
   std::string behavior = private_handle.param<std::string>("behavior", "");
@@ -206,44 +197,16 @@ bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request, beh
 
 bool BehaviorExecutorNode::onMirror(behavior_msgs::MirrorNode::Request& request,
                                     behavior_msgs::MirrorNode::Response& response) {
-  NodeState* node = tree_.find(request.node_id);
-  if (node == nullptr) {
-    response.message = "no node with id " + std::to_string(request.node_id);
-    return true;
-  }
-  FieldValues before;
-  collectSameFile(node->definition(), true, before);
-  const std::size_t problems_before = validateReferences(*tree_.rootDefinition(), "", "").size();
-  std::vector<std::string> kept_files;
-  std::string error = mirrorSubtree(node->definition(), mirror_table_, &kept_files);
-  if (error.empty()) {
-    auto problems = validateReferences(*tree_.rootDefinition(), "", "");
-    if (problems.size() > problems_before) {
-      error = "mirroring would leave a dangling reference: " + problems.back().node_path + ": " + problems.back().message;
-      for (auto& [definition, values] : before)
-        for (std::size_t i = 0; i < values.size(); ++i) definition->fields().all()[i]->read(values[i]);
-    }
-  }
-  if (!error.empty()) {
-    ROS_WARN_STREAM("mirror_node refused: " << error);
-    response.message = error;
+  MirrorEditResult result = editor_->mirror(request.node_id, mirror_table_);
+  response.success = result.edit.ok;
+  response.message = result.edit.message;
+  if (!result.edit.ok) {
+    ROS_WARN_STREAM("mirror_node refused: " << result.edit.message);
     return true;
   }
   const double now = ros::Time::now().toSec();
-  int changed = 0;
-  for (auto& [definition, values] : before) {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      nlohmann::ordered_json after;
-      definition->fields().all()[i]->write(after);
-      if (after == values[i]) continue;
-      sync_->recordRobotFieldWrite(*definition, i, now);
-      ++changed;
-    }
-  }
-  response.success = true;
-  response.message = "mirrored " + std::to_string(changed) + " fields in " + std::to_string(before.size()) + " nodes";
-  for (const auto& file : kept_files) response.message += "; kept " + file + " (another file: mirror it on its own)";
-  ROS_INFO_STREAM("mirror_node " << request.node_id << ": " << response.message);
+  for (const auto& [definition, field] : result.changed_fields) sync_->recordRobotFieldWrite(*definition, field, now);
+  ROS_INFO_STREAM("mirror_node " << request.node_id << ": " << result.edit.message);
   return true;
 }
 

@@ -19,9 +19,12 @@
 #include <behavior_msgs/ValidateBehavior.h>
 
 #include "behavior_core/behavior_files.h"
+#include "behavior_core/behavior_scene.h"
 #include "behavior_core/behavior_tree.h"
 #include "behavior_core/mirror.h"
 #include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/robot_context.h"
+#include "behavior_core/robot_link.h"
 #include "behavior_core/ros/peer_clock_sync.h"
 #include "behavior_core/sync/robot_tree_sync.h"
 #include "behavior_core/tree_editor.h"
@@ -59,12 +62,17 @@ class BehaviorExecutorNode : public ExecutionObserver {
   PluginNodeTypeRegistry registry_;
   std::uint64_t robot_id_;
   std::unique_ptr<BehaviorFiles> files_;
+  // What every executor is given (robot_context.h); declared before the tree, which holds executors.
+  MirrorTable mirror_table_;
+  std::unique_ptr<RobotLink> robot_link_;
+  EmptyScene scene_;  // until the behavior scene lands
+  std::unique_ptr<NodeLogSink> log_sink_;
+  std::unique_ptr<RobotContext> robot_;
   BehaviorTree tree_;
   TreeExecutor executor_{tree_};
   std::unique_ptr<sync::RobotTreeSync> sync_;
   std::unique_ptr<TreeEditor> editor_;
   std::unique_ptr<PeerClockSync> clock_;
-  MirrorTable mirror_table_;
   std::string behavior_file_;
   std::deque<behavior_msgs::OperatorEdits::ConstPtr> inbox_;
 

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "behavior_core/behavior_files.h"
 #include "behavior_core/behavior_tree.h"
 #include "behavior_core/dry_run.h"
 #include "behavior_core/mirror.h"
+#include "behavior_core/mirror_table_file.h"
+#include "behavior_core/offline_robot.h"
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/tree_outline.h"
 
@@ -52,26 +52,10 @@ bool parseFailure(const std::string& spec, FailurePlan& plan) {
   }
 }
 
-// config/robots/<robot>_mirror.yaml: joint_groups: {group: [sign, ...]}.
-bool loadMirrorTable(const std::string& path, MirrorTable& table, std::string& error) {
-  try {
-    YAML::Node groups = YAML::LoadFile(path)["joint_groups"];
-    if (!groups || !groups.IsMap()) {
-      error = path + ": expected a map 'joint_groups' of group names to lists of signs";
-      return false;
-    }
-    for (const auto& group : groups) table.joint_signs[group.first.as<std::string>()] = group.second.as<std::vector<double>>();
-    return true;
-  } catch (const YAML::Exception& e) {
-    error = path + ": " + e.what();
-    return false;
-  }
-}
-
 int mirrorFile(const BehaviorFiles& files, const std::string& in, const std::string& out, const std::string& table_path) {
   MirrorTable table;
   std::string error;
-  if (!loadMirrorTable(table_path, table, error)) {
+  if (!loadMirrorTableFile(table_path, table, error)) {
     std::cerr << error << "\n";
     return 1;
   }
@@ -178,7 +162,8 @@ int main(int argc, char** argv) {
       std::cerr << formatProblems(result.problems);
       return 1;
     }
-    BehaviorTree tree(result.root, makeDryRunExecutorFactory(registry, plan));
+    OfflineRobot robot;  // a dry run commands no robot
+    BehaviorTree tree(result.root, makeDryRunExecutorFactory(registry, plan, robot.context()));
     DryRunOutcome outcome = runDryRun(tree, options, std::cout);
     return outcome == DryRunOutcome::Done ? 0 : outcome == DryRunOutcome::Halted ? 1 : 3;
   }

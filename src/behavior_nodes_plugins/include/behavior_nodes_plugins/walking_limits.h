@@ -1,28 +1,28 @@
 #pragma once
+// The controller's walking limits as the footstep planners use them: behavior_msgs/WalkingLimits,
+// which the controller publishes (latched, /wbc/walking_limits) from its own parameters. The
+// behavior side keeps no copy of the robot's values; only a dry run, which has no controller,
+// plans with the estimate below.
 
 #include <cstddef>
 
+#include <behavior_msgs/WalkingLimits.h>
+
 namespace behavior_nodes_plugins {
 
-// The controller's step limits and default step timing (/wbc/walking/* on the parameter server);
-// these defaults stand where a parameter is absent.
-struct WalkingLimits {
-  double max_step_length = 0.4;            // m, forward offset of the landing foot from the standing foot
-  double planned_step_length = 0.2;        // m, what planners use (at most max_step_length): a stable stride
-  double nominal_step_width = 0.2;         // m, lateral distance between the soles when standing
-  double max_step_yaw_deg = 30.0;          // deg, yaw change of one step
-  double default_swing_duration = 0.7;     // s
-  double default_transfer_duration = 0.3;  // s
-  int stance_correction_steps = 6;         // the most corrective steps after a plan (/wbc/stance_correction/max_steps)
-  double leg_weight_shift_time = 1.0;      // s the weight takes to move off a leg before it moves (/wbc/leg_weight_shift_time)
-};
+using WalkingLimits = behavior_msgs::WalkingLimits;
 
-// How long a plan of `steps` steps takes (swing and transfer 0: the defaults), with its corrective
-// steps: each starts and ends standing, so it takes about two steps' time.
+// How long the steps of a plan take (swing and transfer <= 0: the limits' defaults). What the
+// controller adds on its own (weight shifts, corrective steps) it reports in its status
+// (CommandStatus.expected_completion); this does not guess it.
 inline double walkNominalDuration(std::size_t steps, double swing, double transfer, const WalkingLimits& limits) {
   const double step_time = (swing > 0.0 ? swing : limits.default_swing_duration) +
                            (transfer > 0.0 ? transfer : limits.default_transfer_duration);
-  return step_time * (static_cast<double>(steps) + 2.0 * limits.stance_correction_steps);
+  return step_time * static_cast<double>(steps);
 }
+
+// The step limits a dry run plans with, in place of a controller's: 0.2 m strides (at most 0.4),
+// 0.2 m stance, 30 deg turns, 1 s steps. A dry run's durations are estimates for authoring, not the robot's.
+WalkingLimits dryRunWalkingLimits();
 
 }  // namespace behavior_nodes_plugins

@@ -1,30 +1,32 @@
 #pragma once
-// What the action executors need from the robot, without ROS: frames from tf2, the whole-body
-// controller's command topics and its status reports, and its walking limits. The executor
-// process gets the ROS implementation (src/ros_robot_link.cpp) on first use; tests install a fake.
+// What node executors need from the robot, without ROS headers: frames from tf2, the whole-body
+// controller's command topics, its status reports and its walking limits. The behavior executor
+// node hosts the ROS implementation (behavior_core/ros/ros_robot_link.h); behavior_tool dry-run an
+// offline one (offline_robot.h); tests a fake. Executors reach it through their RobotContext.
 
-#include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include <Eigen/Geometry>
 
 #include <behavior_msgs/BodyPartCommand.h>
 #include <behavior_msgs/CommandStatus.h>
 #include <behavior_msgs/FootstepPlan.h>
+#include <behavior_msgs/WalkingLimits.h>
 #include <behavior_msgs/WbcStop.h>
 
-#include "behavior_nodes_plugins/walking_limits.h"
-
-namespace behavior_nodes_plugins {
+namespace behavior_core {
 
 // The frame every resolved pose is sent in.
 constexpr const char* kWorldFrame = "world";
 
 enum class CommandTopic { Footsteps, BodyPartCommand };
 // "/wbc/footsteps", "/wbc/body_part_command".
-const char* topicName(CommandTopic topic);
+inline const char* topicName(CommandTopic topic) {
+  return topic == CommandTopic::Footsteps ? "/wbc/footsteps" : "/wbc/body_part_command";
+}
+// Where the controller publishes its walking limits (latched).
+constexpr const char* kWalkingLimitsTopic = "/wbc/walking_limits";
 
 class RobotLink {
  public:
@@ -43,15 +45,8 @@ class RobotLink {
   // The latest status the controller reported for command_id, if any.
   virtual std::optional<behavior_msgs::CommandStatus> latestStatus(const std::string& command_id) const = 0;
 
-  virtual WalkingLimits walkingLimits() const = 0;
-  // The robot's mirror-table signs for a joint group ("arm", "hand", ...); empty when unknown.
-  virtual std::vector<double> jointMirrorSigns(const std::string& group) const = 0;
+  // The limits the controller published; none until it has.
+  virtual std::optional<behavior_msgs::WalkingLimits> walkingLimits() const = 0;
 };
 
-// The link the executors use. The first call in a process where ROS is initialized creates the
-// ROS implementation; before that (or without ROS) a link with no frames and no controller.
-RobotLink& robotLink();
-// Replaces the process-wide link (tests); null goes back to the default.
-void setRobotLink(std::shared_ptr<RobotLink> link);
-
-}  // namespace behavior_nodes_plugins
+}  // namespace behavior_core

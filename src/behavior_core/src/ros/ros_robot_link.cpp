@@ -1,4 +1,4 @@
-#include "ros_robot_link.h"
+#include "behavior_core/ros/ros_robot_link.h"
 
 #include <deque>
 #include <mutex>
@@ -9,20 +9,19 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
-namespace behavior_nodes_plugins {
+namespace behavior_core {
 
 namespace {
 
 class RosRobotLink : public RobotLink {
  public:
-  RosRobotLink() : listener_(buffer_) {
-    ros::NodeHandle handle;
+  explicit RosRobotLink(ros::NodeHandle& handle) : listener_(buffer_) {
     footsteps_ = handle.advertise<behavior_msgs::FootstepPlan>(topicName(CommandTopic::Footsteps), 10);
     body_part_ = handle.advertise<behavior_msgs::BodyPartCommand>(topicName(CommandTopic::BodyPartCommand), 20);
     stop_ = handle.advertise<behavior_msgs::WbcStop>("/wbc/stop", 10);
     status_ = handle.subscribe("/wbc/command_status", 100, &RosRobotLink::onStatus, this);
-    loadMirrorSigns();
-    ROS_INFO("behavior actions: commanding the whole-body controller on /wbc/*, frames from tf2 in '%s'", kWorldFrame);
+    limits_ = handle.subscribe(kWalkingLimitsTopic, 1, &RosRobotLink::onWalkingLimits, this);
+    ROS_INFO("robot link: commanding the whole-body controller on /wbc/*, frames from tf2 in '%s'", kWorldFrame);
   }
 
   // The world frame is there before anything is published in it.
@@ -58,26 +57,13 @@ class RosRobotLink : public RobotLink {
     return found->second;
   }
 
-  WalkingLimits walkingLimits() const override {
-    WalkingLimits limits;
-    ros::param::getCached("/wbc/walking/max_step_length", limits.max_step_length);
-    ros::param::getCached("/wbc/walking/planned_step_length", limits.planned_step_length);
-    ros::param::getCached("/wbc/walking/nominal_step_width", limits.nominal_step_width);
-    ros::param::getCached("/wbc/walking/max_step_yaw_deg", limits.max_step_yaw_deg);
-    ros::param::getCached("/wbc/walking/default_swing_duration", limits.default_swing_duration);
-    ros::param::getCached("/wbc/walking/default_transfer_duration", limits.default_transfer_duration);
-    ros::param::getCached("/wbc/stance_correction/max_steps", limits.stance_correction_steps);
-    ros::param::getCached("/wbc/leg_weight_shift_time", limits.leg_weight_shift_time);
-    return limits;
-  }
-
-  std::vector<double> jointMirrorSigns(const std::string& group) const override {
-    auto found = mirror_signs_.find(group);
-    return found == mirror_signs_.end() ? std::vector<double>{} : found->second;
+  std::optional<behavior_msgs::WalkingLimits> walkingLimits() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return walking_limits_;
   }
 
  private:
-  // Runs between ticks: only stores the message.
+  // Callbacks run between ticks: they only store the message.
   void onStatus(const behavior_msgs::CommandStatus& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto [entry, inserted] = statuses_.insert_or_assign(status.command_id, status);
@@ -90,24 +76,10 @@ class RosRobotLink : public RobotLink {
     }
   }
 
-  // The executor loads config/robots/<robot>_mirror.yaml as ~mirror_table (behavior_core executor.launch).
-  void loadMirrorSigns() {
-    XmlRpc::XmlRpcValue groups;
-    if (!ros::NodeHandle("~").getParam("mirror_table/joint_groups", groups) ||
-        groups.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-      ROS_WARN("behavior actions: no ~mirror_table/joint_groups; right-side presets are unavailable");
-      return;
-    }
-    for (auto& [name, signs] : groups) {
-      if (signs.getType() != XmlRpc::XmlRpcValue::TypeArray) continue;
-      std::vector<double> values;
-      for (int i = 0; i < signs.size(); ++i) {
-        const auto type = signs[i].getType();
-        if (type == XmlRpc::XmlRpcValue::TypeInt) values.push_back(static_cast<int>(signs[i]));
-        else if (type == XmlRpc::XmlRpcValue::TypeDouble) values.push_back(static_cast<double>(signs[i]));
-      }
-      if (values.size() == static_cast<std::size_t>(signs.size())) mirror_signs_[name] = values;
-    }
+  void onWalkingLimits(const behavior_msgs::WalkingLimits& limits) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!walking_limits_) ROS_INFO("robot link: the controller's walking limits arrived on %s", kWalkingLimitsTopic);
+    walking_limits_ = limits;
   }
 
   static constexpr std::size_t kKeptStatuses = 256;
@@ -115,18 +87,17 @@ class RosRobotLink : public RobotLink {
   tf2_ros::Buffer buffer_;
   tf2_ros::TransformListener listener_;  // its own thread fills the buffer
   ros::Publisher footsteps_, body_part_, stop_;
-  ros::Subscriber status_;
+  ros::Subscriber status_, limits_;
   mutable std::mutex mutex_;
   std::unordered_map<std::string, behavior_msgs::CommandStatus> statuses_;
   std::deque<std::string> order_;
-  std::unordered_map<std::string, std::vector<double>> mirror_signs_;
+  std::optional<behavior_msgs::WalkingLimits> walking_limits_;
 };
 
 }  // namespace
 
-std::shared_ptr<RobotLink> makeRosRobotLinkIfRosIsUp() {
-  if (!ros::isInitialized()) return nullptr;
-  return std::make_shared<RosRobotLink>();
+std::unique_ptr<RobotLink> makeRosRobotLink(ros::NodeHandle& node_handle) {
+  return std::make_unique<RosRobotLink>(node_handle);
 }
 
-}  // namespace behavior_nodes_plugins
+}  // namespace behavior_core
