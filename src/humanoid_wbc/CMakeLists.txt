@@ -23,6 +23,9 @@ catkin_package(
 file(GLOB WALKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/*.cpp)
 set(CORE_SOURCES
   src/body_parts.cpp
+  src/controller_parameters.cpp
+  src/fall_monitor.cpp
+  src/feed_forward.cpp
   src/floor_pose.cpp
   src/robot_model.cpp
   src/whole_body_ik.cpp
@@ -31,6 +34,10 @@ set(CORE_SOURCES
   src/motion_interpolation.cpp
   src/part_executor.cpp
   src/stance_correction.cpp
+  src/swing_aim.cpp
+  src/walking_coordinator.cpp
+  src/walking_posture.cpp
+  src/weight_shift.cpp
   src/whole_body_controller.cpp)
 # Walking needs the generator and the stabilizer; without them the controller stands and refuses
 # footstep plans.

@@ -20,6 +20,7 @@ class StandingLocomotion : public Locomotion {
   bool isWalking() const override { return false; }
   const WalkingReference& update(const Eigen::Vector3d&, const Eigen::Vector3d&, bool) override { return reference_; }
   std::vector<FootstepEvent> takeEvents() override { return {}; }
+  double plannedTimeLeft(const std::string&) const override { return -1.0; }
 
  private:
   WalkingReference reference_;

@@ -29,6 +29,9 @@ class WalkingLocomotion : public Locomotion {
     return reference_;
   }
   std::vector<FootstepEvent> takeEvents() override { return generator_.takeEvents(); }
+  double plannedTimeLeft(const std::string& command_id) const override {
+    return generator_.plannedTimeLeft(command_id);
+  }
 
  private:
   WalkingPatternGenerator generator_;

@@ -46,4 +46,17 @@ std::string validateCommand(const PartCommand& command) {
   return what + "unknown mode";
 }
 
+double nominalDuration(const PartCommand& command) {
+  switch (command.mode) {
+    case CommandMode::Hold:
+      return 0.0;
+    case CommandMode::Trajectory:
+      return command.waypoint_times.empty() ? -1.0 : command.waypoint_times.back();
+    case CommandMode::Jointspace:
+    case CommandMode::Taskspace:
+      break;
+  }
+  return command.duration > 0 ? command.duration : -1.0;
+}
+
 }  // namespace humanoid_wbc

@@ -141,9 +141,37 @@ void PartExecutor::startCommand(const PartCommand& command, double now, const Ro
     drive_ = Drive::Frame;
     end_time_ = now + trajectory_->duration();
   }
-  CommandStatusUpdate update = report(CommandState::Executing, "");
-  updates->push_back(update);
+  updates->push_back(executingReport(now));
   last_report_ = now;
+}
+
+CommandStatusUpdate PartExecutor::executingReport(double now) const {
+  CommandStatusUpdate update = report(CommandState::Executing, "");
+  update.expected_completion = expectedCompletion(now);
+  return update;
+}
+
+double PartExecutor::expectedCompletion(double now) const {
+  if (!executing_) return 0.0;
+  return now < end_time_ ? end_time_ : now + parameters_.status_period;
+}
+
+double PartExecutor::expectedCompletionOfQueue(double now, double start_delay) const {
+  const PartCommand* active = queue_.active();
+  double end = now;
+  if (active && queue_.started()) {
+    end = std::max(now, expectedCompletion(now));
+  } else if (active) {
+    const double duration = nominalDuration(*active);
+    if (duration < 0) return 0.0;
+    end = now + start_delay + duration;
+  }
+  for (const PartCommand& command : queue_.queued()) {
+    const double duration = nominalDuration(command);
+    if (duration < 0) return 0.0;
+    end += duration;
+  }
+  return end;
 }
 
 Eigen::Isometry3d PartExecutor::frameGoal(double now) const {
@@ -243,7 +271,7 @@ void PartExecutor::evaluate(double now, const RobotModel& measured, const RobotM
     }
   }
   if (now - last_report_ >= parameters_.status_period) {
-    updates->push_back(report(CommandState::Executing, ""));
+    updates->push_back(executingReport(now));
     last_report_ = now;
   }
 }

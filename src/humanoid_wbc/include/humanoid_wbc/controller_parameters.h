@@ -78,11 +78,18 @@ struct ControllerParameters {
   double max_taskspace_correction = 0.03;   // m
   double com_velocity_filter = 0.02;        // s time constant of the measured CoM velocity
   WalkingParameters walking;
+  // m: the stride footstep planners use at the default timing (walking/planned_step_length, at
+  // most walking.max_step_length). The controller only publishes it (behavior_msgs/WalkingLimits).
+  double planned_step_length = 0.3;
   BalanceStabilizerParameters balance;
   bool balance_enabled = true;
 };
 
 // Gains for a joint from the ordered substring list (0, 0 when none matches).
 JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joint);
+
+// Empty when the parameters are usable, otherwise which one is wrong and why (the walking
+// parameters' checks, then the controller's own).
+std::string checkControllerParameters(const ControllerParameters& parameters);
 
 }  // namespace humanoid_wbc

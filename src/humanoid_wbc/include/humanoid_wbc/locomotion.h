@@ -27,6 +27,8 @@ class Locomotion {
   virtual const WalkingReference& update(const Eigen::Vector3d& measured_com,
                                          const Eigen::Vector3d& measured_com_velocity, bool balance) = 0;
   virtual std::vector<FootstepEvent> takeEvents() = 0;
+  // s from now until plan `command_id` completes as queued now; -1 when it cannot tell.
+  virtual double plannedTimeLeft(const std::string& command_id) const = 0;
 };
 
 }  // namespace humanoid_wbc

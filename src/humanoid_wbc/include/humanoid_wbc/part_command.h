@@ -43,9 +43,15 @@ struct CommandStatusUpdate {
   double position_error = 0.0;         // m
   double orientation_error_deg = 0.0;  // deg
   std::string reason;
+  // s on the controller's clock when it expects the command to finish, counting what it adds on
+  // its own (weight shifts, corrective steps); 0 when it cannot tell (and in final states).
+  double expected_completion = 0.0;
 };
 
 // Empty when the command is well formed for its part, else what is wrong with it.
 std::string validateCommand(const PartCommand& command);
+// s a well-formed command takes once started, when the command itself says (its duration, its
+// last waypoint time; HOLD 0); -1 when that depends on where the part is (duration 0).
+double nominalDuration(const PartCommand& command);
 
 }  // namespace humanoid_wbc

@@ -29,6 +29,7 @@ class PartCommandQueue {
   bool abort(const std::string& id, const std::string& reason, std::vector<CommandStatusUpdate>* updates);
 
   size_t queuedCount() const { return queued_.size(); }
+  const std::deque<PartCommand>& queued() const { return queued_; }  // in the order they will run
 
  private:
   std::deque<PartCommand> active_;  // zero or one

@@ -54,6 +54,14 @@ class PartExecutor {
   void evaluate(double now, const RobotModel& measured, const RobotModel& desired,
                 const IkTaskError* model_error, std::vector<CommandStatusUpdate>* updates);
 
+  // When the running command should end (s, controller clock): its duration's end, or, running
+  // late (settling into tolerance after it), now + one status period; 0 when none runs.
+  double expectedCompletion(double now) const;
+  // When the command queued last would complete: after the running command (or, when the active
+  // command has not started yet, `start_delay` s and its nominal duration), each queued command
+  // for its nominal duration; 0 when one of them cannot tell.
+  double expectedCompletionOfQueue(double now, double start_delay) const;
+
   // Aborts through the queue and holds where the part is now (desired model).
   void abort(double now, const std::string& id, const std::string& reason, const RobotModel& desired,
              std::vector<CommandStatusUpdate>* updates);
@@ -66,6 +74,7 @@ class PartExecutor {
   void holdAfter(const RobotModel& desired);
   bool keepsFrame() const;
   CommandStatusUpdate report(CommandState state, const std::string& reason) const;
+  CommandStatusUpdate executingReport(double now) const;  // with the expected completion
   void measure(const RobotModel& measured, double* position_error, double* orientation_error) const;
   Eigen::Isometry3d frameGoal(double now) const;
 

@@ -8,6 +8,7 @@
 // aims past the target by what its previous one missed by, since that miss barely depends on the
 // aim. Pure logic, no ROS: the controller measures the soles and walks the steps.
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -46,6 +47,8 @@ class StanceCorrection {
   void cancel() { command_id_.clear(); }
   bool active() const { return !command_id_.empty(); }
   const std::string& commandId() const { return command_id_; }
+  // Corrective steps still allowed to the correction in progress.
+  int stepsLeft() const { return active() ? std::max(0, parameters_.max_steps - steps_taken_) : 0; }
 
   // With the feet standing where `measured` (world, flattened) has them: the next corrective
   // step (of the foot furthest out, other than `skip_side`), or none when the feet are within

@@ -106,6 +106,10 @@ class WalkingPatternGenerator {
   Eigen::Vector2d plannedZmp() const;
   double time() const;          // s since construction
   int queuedStepCount() const;  // steps not yet lifted off
+  // s from now until plan `command_id` completes as queued now (its last step landed and, unless
+  // another plan's steps follow at once, the weight back between the feet); -1 when no step or
+  // completion of it is pending.
+  double plannedTimeLeft(const std::string& command_id) const;
 
  private:
   struct Impl;

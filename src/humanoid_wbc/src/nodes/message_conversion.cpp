@@ -63,4 +63,19 @@ std::string fromMessage(const behavior_msgs::FootstepPlan& msg, const FrameResol
   return "";
 }
 
+behavior_msgs::WalkingLimits walkingLimits(const ControllerParameters& parameters) {
+  const WalkingParameters& w = parameters.walking;
+  behavior_msgs::WalkingLimits msg;
+  msg.max_step_length = w.max_step_length;
+  msg.planned_step_length = parameters.planned_step_length;
+  msg.max_step_width = w.max_step_width;
+  msg.min_step_width = w.min_step_width;
+  msg.nominal_step_width = w.nominal_step_width;
+  msg.max_step_yaw_deg = w.max_step_yaw_deg;
+  msg.default_swing_duration = w.default_swing_duration;
+  msg.default_transfer_duration = w.default_transfer_duration;
+  msg.leg_weight_shift_time = parameters.leg_weight_shift_time;
+  return msg;
+}
+
 }  // namespace humanoid_wbc

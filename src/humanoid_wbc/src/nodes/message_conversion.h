@@ -7,6 +7,9 @@
 
 #include <behavior_msgs/BodyPartCommand.h>
 #include <behavior_msgs/FootstepPlan.h>
+#include <behavior_msgs/WalkingLimits.h>
+
+#include "humanoid_wbc/controller_parameters.h"
 
 #include "humanoid_wbc/part_executor.h"
 #include "humanoid_wbc/walking_pattern_generator.h"
@@ -17,5 +20,7 @@ std::string fromMessage(const behavior_msgs::BodyPartCommand& msg, PartCommand* 
 // Footstep poses are resolved to the world when the plan arrives.
 std::string fromMessage(const behavior_msgs::FootstepPlan& msg, const FrameResolver& resolver,
                         std::vector<PlannedFootstep>* steps);
+// The controller's step limits and default timing, as it publishes them (/wbc/walking_limits).
+behavior_msgs::WalkingLimits walkingLimits(const ControllerParameters& parameters);
 
 }  // namespace humanoid_wbc

@@ -24,7 +24,13 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ROS_FATAL("wbc: %s", error.c_str());
     return;
   }
-  controller_ = std::make_unique<WholeBodyController>(std::move(model), loadControllerParameters(pnh));
+  const ControllerParameters parameters = loadControllerParameters(pnh);
+  error = checkControllerParameters(parameters);
+  if (!error.empty()) {
+    ROS_FATAL("wbc: %s", error.c_str());
+    return;
+  }
+  controller_ = std::make_unique<WholeBodyController>(std::move(model), parameters);
   controller_->setFrameResolver([this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) {
     return resolve(pose, world, why);
   });
@@ -32,6 +38,9 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   joint_command_pub_ = nh.advertise<behavior_msgs::JointCommand>("joint_commands", 10);
   status_pub_ = nh.advertise<behavior_msgs::CommandStatus>("wbc/command_status", 100);
+  // Latched: footstep planners plan nothing until they have the controller's limits.
+  walking_limits_pub_ = nh.advertise<behavior_msgs::WalkingLimits>("wbc/walking_limits", 1, true);
+  walking_limits_pub_.publish(walkingLimits(parameters));
   joint_state_sub_ = nh.subscribe("joint_states", 1, &WbcNode::onJointState, this, ros::TransportHints().tcpNoDelay());
   command_sub_ = nh.subscribe("wbc/body_part_command", 50, &WbcNode::onBodyPartCommand, this);
   footstep_sub_ = nh.subscribe("wbc/footsteps", 20, &WbcNode::onFootsteps, this);
@@ -243,6 +252,7 @@ void WbcNode::publishStatus(const CommandStatusUpdate& update) {
   msg.position_error = update.position_error;
   msg.orientation_error_deg = update.orientation_error_deg;
   msg.reason = update.reason;
+  if (update.expected_completion > 0) msg.expected_completion = ros::Time(update.expected_completion);
   if (update.state == CommandState::Failed || update.state == CommandState::Aborted)
     ROS_INFO("wbc: %s %s: %s", update.command_id.c_str(),
              update.state == CommandState::Failed ? "failed" : "aborted", update.reason.c_str());

@@ -1,7 +1,8 @@
 #pragma once
 // The `wbc` node: a thin ROS wrapper around WholeBodyController. Callbacks only convert and hand
 // messages over; a control thread runs one controller tick per /joint_states message (500 Hz of
-// sim time), reads the base pose from tf, publishes /joint_commands and /wbc/command_status.
+// sim time), reads the base pose from tf, publishes /joint_commands and /wbc/command_status, and
+// at startup its walking limits (/wbc/walking_limits, latched).
 
 #include <condition_variable>
 #include <deque>
@@ -56,7 +57,7 @@ class WbcNode {
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber joint_state_sub_, command_sub_, footstep_sub_, stop_sub_;
-  ros::Publisher joint_command_pub_, status_pub_;
+  ros::Publisher joint_command_pub_, status_pub_, walking_limits_pub_;
 
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -97,6 +97,7 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("walking/min_step_width", w.min_step_width, w.min_step_width);
   pnh.param("walking/max_step_yaw_deg", w.max_step_yaw_deg, w.max_step_yaw_deg);
   pnh.param("walking/max_step_height", w.max_step_height, w.max_step_height);
+  pnh.param("walking/planned_step_length", p.planned_step_length, p.planned_step_length);
 
   BalanceStabilizerParameters& b = p.balance;
   pnh.param("balance/dcm_gain", b.dcm_gain, b.dcm_gain);

@@ -199,6 +199,37 @@ struct WalkingPatternGenerator::Impl {
       emit(FootstepEvent::Kind::PlanCompleted, plan, plan.steps_landed);
   }
 
+  // When plan `id` completes, from a copy of the walk moved ahead along the phase schedule (as
+  // advanceTo() and land() would report it); -1 when nothing of it is pending.
+  double timeLeft(const std::string& id) const {
+    const double t = now();
+    std::size_t last = queue.size();
+    for (std::size_t i = 0; i < queue.size(); ++i)
+      if (!queue[i].ghost && queue[i].plan && !queue[i].plan->aborted && queue[i].plan->command_id == id) last = i;
+    if (last == queue.size()) {
+      for (const auto& plan : awaiting_completion)
+        if (plan->command_id == id && !plan->aborted)
+          return cursor.phase.kind == WalkingPhase::Kind::Transfer ? std::max(0.0, cursor.phase.end() - t) : 0.0;
+      return -1.0;
+    }
+    const bool follows_at_once =
+        std::any_of(queue.begin() + last + 1, queue.end(), [](const QueuedStep& s) { return !s.ghost; }) &&
+        !queue[last + 1].settle_first;
+    WalkingCursor future = cursor;
+    bool landed = false;
+    for (std::size_t guard = 0; guard < 4 * queue.size() + 8; ++guard) {
+      if (future.phase.kind == WalkingPhase::Kind::Standing) break;
+      const WalkingPhase finished = future.phase;
+      const bool landing = finished.kind == WalkingPhase::Kind::Swing && future.step == last;
+      advancePhase(parameters, queue, future);
+      if (landing && follows_at_once) return std::max(0.0, finished.end() - t);
+      if (landed && finished.kind == WalkingPhase::Kind::Transfer && !finished.prepares_step)
+        return std::max(0.0, finished.end() - t);
+      landed = landed || landing;
+    }
+    return -1.0;
+  }
+
   // The ZMP reference over the preview horizon, from a copy of the walk moved ahead in time.
   void fillPreview(double t) {
     WalkingCursor future = cursor;
@@ -391,6 +422,10 @@ Eigen::Vector2d WalkingPatternGenerator::plannedZmp() const {
 }
 
 double WalkingPatternGenerator::time() const { return impl_->now(); }
+
+double WalkingPatternGenerator::plannedTimeLeft(const std::string& command_id) const {
+  return impl_->timeLeft(command_id);
+}
 
 int WalkingPatternGenerator::queuedStepCount() const {
   const auto& queue = impl_->queue;
