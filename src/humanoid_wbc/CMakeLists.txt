@@ -79,6 +79,14 @@ if(CATKIN_ENABLE_TESTING)
     test/test_part_command_queue.cpp
     test/test_whole_body_controller.cpp
     test/test_stance_correction.cpp
+    test/test_controller_parameters.cpp
+    test/test_expected_completion.cpp
+    test/test_fall_monitor.cpp
+    test/test_feed_forward.cpp
+    test/test_swing_aim.cpp
+    test/test_walking_coordinator.cpp
+    test/test_walking_posture.cpp
+    test/test_weight_shift.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   if(TARGET test_humanoid_wbc_core)
     target_link_libraries(test_humanoid_wbc_core humanoid_wbc ${GTEST_MAIN_LIBRARIES})

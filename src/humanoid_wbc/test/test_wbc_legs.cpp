@@ -1,7 +1,13 @@
 // A leg commanded on the real simulator, standing without the pelvis support: the weight goes
 // over the other foot, the left sole rises 5 cm and comes back down, and HOLD gives the foot back
-// to balance. Tests run in order on one robot.
+// to balance; and the controller's walking limits on /wbc/walking_limits. Tests run in order on
+// one robot.
 #include <gtest/gtest.h>
+
+#include <mutex>
+#include <utility>
+
+#include <behavior_msgs/WalkingLimits.h>
 
 #include "wbc_test_client.h"
 
@@ -16,6 +22,41 @@ TEST(WbcLegs, ControllerComesUp) {
   // Legs are refused while the start's weight shift between the feet runs (0.6 s of sim time).
   const ros::Time start = ros::Time::now();
   ASSERT_TRUE(WbcTestClient::waitFor([&] { return (ros::Time::now() - start).toSec() > 1.5; }, 30.0));
+}
+
+// The controller publishes its own walking limits, latched, from its parameters.
+TEST(WbcLegs, PublishesItsWalkingLimitsLatched) {
+  behavior_msgs::WalkingLimits limits;
+  bool received = false;
+  std::mutex mutex;
+  ros::NodeHandle nh;
+  ros::Subscriber sub = nh.subscribe<behavior_msgs::WalkingLimits>(
+      "wbc/walking_limits", 1, [&](const behavior_msgs::WalkingLimits::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(mutex);
+        limits = *msg;
+        received = true;
+      });
+  ASSERT_TRUE(WbcTestClient::waitFor([&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return received;
+  }, 10.0)) << "nothing on /wbc/walking_limits";
+  std::lock_guard<std::mutex> lock(mutex);
+  const std::pair<const char*, double> expected[] = {
+      {"/wbc/walking/max_step_length", limits.max_step_length},
+      {"/wbc/walking/planned_step_length", limits.planned_step_length},
+      {"/wbc/walking/max_step_width", limits.max_step_width},
+      {"/wbc/walking/min_step_width", limits.min_step_width},
+      {"/wbc/walking/nominal_step_width", limits.nominal_step_width},
+      {"/wbc/walking/max_step_yaw_deg", limits.max_step_yaw_deg},
+      {"/wbc/walking/default_swing_duration", limits.default_swing_duration},
+      {"/wbc/walking/default_transfer_duration", limits.default_transfer_duration},
+      {"/wbc/leg_weight_shift_time", limits.leg_weight_shift_time}};
+  for (const auto& [name, published] : expected) {
+    double configured = 0.0;
+    ASSERT_TRUE(ros::param::get(name, configured)) << name;
+    EXPECT_DOUBLE_EQ(published, configured) << name;
+  }
+  EXPECT_LE(limits.planned_step_length, limits.max_step_length);
 }
 
 TEST(WbcLegs, LiftsTheLeftFootFiveCentimetersOnTheRightLegAndPutsItBack) {

@@ -129,6 +129,15 @@ TEST(WbcWalking, WalksOneMeterStraightWhileAnArmSwingsAndTheNeckTurns) {
   ASSERT_TRUE(WbcTestClient::waitFor([] {
     return client().hasStatus("straight") && client().status("straight").status == CommandStatus::EXECUTING;
   }, 30.0));
+  // The controller says when it expects to be done: after the start, at least the plan's steps
+  // at the default timing (its corrective steps come on top).
+  const CommandStatus executing = client().status("straight");
+  double swing = 0.0, transfer = 0.0;
+  ASSERT_TRUE(ros::param::get("/wbc/walking/default_swing_duration", swing));
+  ASSERT_TRUE(ros::param::get("/wbc/walking/default_transfer_duration", transfer));
+  const double steps = static_cast<double>(straight.footsteps.size());
+  EXPECT_GE((executing.expected_completion - executing.header.stamp).toSec(), steps * swing + (steps - 1) * transfer)
+      << "expected completion " << executing.expected_completion << ", status at " << executing.header.stamp;
   // Body-part motions while walking: the right arm swings forward and, queued, back to its home
   // posture (held forward, it would reach the door at the end of the walk), and the head turns.
   // All must finish, and the swing's reaction must not turn the robot off its heading.
