@@ -13,9 +13,10 @@ walking:
   preview_horizon: 1.6
   nominal_step_width: 0.18         # hips 0.18 m apart, soles below them
   max_step_length: 0.45            # forward/back along the stance sole (Alex: ~0.4 m steps)
-  # The stride footstep planners use (WalkAction) at the default timing. 0.4 m strides (the paper's
-  # Alex) walk with 0.9 s swings and 0.4 s transfers; at the default timing they fall at the second
-  # step (see the humanoid_wbc README).
+  # The stride footstep planners use (WalkAction) at the default timing; the controller checks it
+  # (at most max_step_length) and publishes it with its limits on /wbc/walking_limits. 0.4 m strides
+  # (the paper's Alex) walk with 0.9 s swings and 0.4 s transfers; at the default timing they fall
+  # at the second step (see docs/humanoid_wbc_lab_notes.md).
   planned_step_length: 0.3
   max_step_width: 0.40             # lateral distance to the stance sole
   min_step_width: 0.14             # soles are 0.11 m wide: less and they would touch

@@ -1,15 +1,15 @@
 # Whole-body controller of the simulated humanoid (humanoid_wbc, private ~ of the wbc node).
-# Walking and balance parameters live in humanoid_walking.yaml.
+# Walking and balance parameters live in humanoid_walking.yaml; "lab notes" below: docs/humanoid_wbc_lab_notes.md.
 control_period: 0.002          # s; one tick per /joint_states message (500 Hz)
 gravity_compensation: true     # feed-forward gravity torques (feet carry the weight by support share)
 # Share of the planned CoM acceleration in the soles' force of that feed-forward (the force leans
 # as the CoM sways). 1 removes the stance hip rolls' 0.8 deg sag (swing feet then land 0.2 cm
-# instead of 1.7 cm inward) but makes the lateral sway grow: 2 m walks fell at 0.8 m (README).
+# instead of 1.7 cm inward) but makes the lateral sway grow: 2 m walks fell at 0.8 m (lab notes).
 floor_force_acceleration: 0.0
 velocity_feedforward: true     # the IK's joint rates as the servos' velocity targets
 # The swing legs' inertial torques (point-mass links, planned accelerations filtered over 20 ms)
 # added to the feed-forward: swing feet then land 0 - 0.3 cm from their command along the step,
-# was up to 2.6 cm short (README). share 0: off.
+# was up to 2.6 cm short (lab notes). share 0: off.
 swing_inertia_feedforward: {share: 1.0, filter: 0.02}
 ankle_sway_damping: 0.0        # N m s/rad per stance ankle on the measured CoM sway rate (off: it tips the stance foot while stepping)
 # Servo gains by joint-name substring, first match wins. They respect the simulator's 1 kHz
@@ -81,7 +81,7 @@ com_feedback: {gain: 1.0, damping: 0.1, max: 0.05}
 # put the feet where the model has them only relative to each other), the correction blended in
 # over blend_time of the swing. Off: each foot's landing error is carried by the next steps. On,
 # it also carries the legs' own landing bias into the stance width (1.7 cm narrower per foot) and
-# 2 m walks fell (README); it needs that bias learned first.
+# 2 m walks fell (lab notes); it needs that bias learned first.
 swing_aim: {from_measured_stance: false, blend_time: 0.3}
 # While walking the pelvis goes pelvis_drop lower than standing (knees 0.9 instead of 0.7 rad),
 # blended over blend_time as the walk starts and ends: the trailing knee then stays bent on 0.4 m
@@ -92,10 +92,10 @@ walking_posture: {pelvis_drop: 0.033, blend_time: 0.6}
 # ended 3 - 14 cm off). Once the weight is back between the feet, the foot furthest from its last
 # planned pose steps to it (a foot's next correction aims past by what its last one missed), until
 # both are within the tolerances or max_steps are spent. Measured: 2 - 4 steps end 2 m, a 90 deg
-# turn and a 0.3 m side step within 0.3 - 1.9 cm and 1.4 deg (README). max_steps 0: off.
+# turn and a 0.3 m side step within 0.3 - 1.9 cm and 1.4 deg (lab notes). max_steps 0: off.
 stance_correction: {max_steps: 6, position_tolerance: 0.01, yaw_tolerance_deg: 1.5, max_aim_offset: 0.03, max_aim_offset_yaw_deg: 3.0}
 # A fall (pelvis this low above the soles, or tilted this far) fails every running command with
 # the reason, and footstep plans are refused until the robot is up again.
 fall: {pelvis_height: 0.6, tilt_deg: 45.0}
 leg_weight_shift_time: 1.0     # s: a leg command first moves the CoM over the other foot
-balance_enabled: false        # the stabilizer destabilizes standing on these servos (see README)
+balance_enabled: false        # the stabilizer destabilizes standing on these servos (see docs/humanoid_wbc_lab_notes.md)

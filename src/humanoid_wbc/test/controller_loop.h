@@ -79,6 +79,16 @@ class ControllerLoop : public ::testing::Test {
     controller = std::make_unique<WholeBodyController>(humanoidModel(), parameters);
     tick();
   }
+  // A taskspace command moving the left sole to `goal` (world) in `duration`.
+  static PartCommand leftSoleTo(const std::string& id, const Eigen::Isometry3d& goal, double duration) {
+    PartCommand command;
+    command.id = id;
+    command.part = BodyPart::LeftLeg;
+    command.mode = CommandMode::Taskspace;
+    command.waypoints = {FramePose{"world", goal}};
+    command.duration = duration;
+    return command;
+  }
   static PartCommand neckTurn(const std::string& id, double duration) {
     PartCommand neck;
     neck.id = id;

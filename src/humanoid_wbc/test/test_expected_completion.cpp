@@ -83,16 +83,9 @@ TEST_F(ExpectedCompletion, ALegCommandCountsTheWeightShiftFirst) {
   const RobotModel& model = controller->model();
   const Eigen::Isometry3d left = model.linkPose(model.linkIndex("left_sole_frame"));
   for (int i = 0; i < 500; ++i) tick();  // the start's weight shift between the feet ends
-  PartCommand lift;
-  lift.id = "lift";
-  lift.part = BodyPart::LeftLeg;
-  lift.mode = CommandMode::Taskspace;
-  lift.waypoints = {FramePose{"world", Eigen::Translation3d(0, 0, 0.05) * left}};
-  lift.duration = 1.0;
-  PartCommand lower = lift;
-  lower.id = "lower";
+  const PartCommand lift = leftSoleTo("lift", Eigen::Translation3d(0, 0, 0.05) * left, 1.0);
+  PartCommand lower = leftSoleTo("lower", left, 1.0);
   lower.queue = true;
-  lower.waypoints = {FramePose{"world", left}};
   const double submitted = state.time - kTick;  // the controller's clock at submission
   controller->submit(lift);
   controller->submit(lower);

@@ -136,12 +136,7 @@ TEST_F(ControllerLoop, ALegLiftsOnlyOnceTheWeightIsOverTheOtherFootAndHoldGivesI
   const int left_sole = model.linkIndex("left_sole_frame"), right_sole = model.linkIndex("right_sole_frame");
   const Eigen::Isometry3d left = model.linkPose(left_sole);
   const Eigen::Vector2d right = model.linkPose(right_sole).translation().head<2>();
-  PartCommand lift;
-  lift.id = "lift";
-  lift.part = BodyPart::LeftLeg;
-  lift.mode = CommandMode::Taskspace;
-  lift.waypoints = {FramePose{"world", Eigen::Translation3d(0, 0, 0.05) * left}};
-  lift.duration = 1.0;
+  const PartCommand lift = leftSoleTo("lift", Eigen::Translation3d(0, 0, 0.05) * left, 1.0);
   for (int i = 0; i < 500; ++i) tick();  // the start's weight shift between the feet ends
   ASSERT_FALSE(controller->walking());
   controller->submit(lift);
@@ -153,10 +148,7 @@ TEST_F(ControllerLoop, ALegLiftsOnlyOnceTheWeightIsOverTheOtherFootAndHoldGivesI
   EXPECT_NEAR(model.linkPose(left_sole).translation().z(), left.translation().z() + 0.05, 0.005);
   EXPECT_LT((controller->comReference().head<2>() - right).norm(), 0.02);
 
-  PartCommand lower = lift;
-  lower.id = "lower";
-  lower.waypoints = {FramePose{"world", left}};
-  controller->submit(lower);
+  controller->submit(leftSoleTo("lower", left, 1.0));
   ASSERT_EQ(runUntilDone("lower", 4.0).state, CommandState::Completed);
   PartCommand hold;
   hold.id = "give back";
