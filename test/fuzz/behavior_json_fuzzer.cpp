@@ -30,7 +30,8 @@ const std::filesystem::path& root() {
   static std::filesystem::path path = [] {
     auto dir = std::filesystem::temp_directory_path() / ("behavior_fuzz_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir / "sub");
-    std::ofstream(dir / "sub/Part.json") << R"({"type": "Sequence", "name": "Part", "children": [{"type": "Wait", "name": "W", "duration": 0.1}]})";
+    std::ofstream(dir / "sub/Part.json")
+        << R"({"type": "Sequence", "name": "Part", "children": [{"type": "Wait", "name": "W", "duration": 0.1}]})";
     std::ofstream(dir / "Loop.json") << R"({"type": "Sequence", "name": "Loop", "children": [{"file": "Loop.json"}]})";
     return dir;
   }();

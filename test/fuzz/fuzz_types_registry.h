@@ -15,7 +15,9 @@
 class NoRobotExecutor : public behavior_core::NodeExecutor {
  public:
   using NodeExecutor::NodeExecutor;
-  behavior_core::LeafResult start(behavior_core::ExecutionContext&) override { return behavior_core::LeafResult::Failed; }
+  behavior_core::LeafResult start(behavior_core::ExecutionContext&) override {
+    return behavior_core::LeafResult::Failed;
+  }
 };
 
 inline const behavior_core::StaticNodeTypeRegistry& fuzzTypesRegistry() {

@@ -17,25 +17,32 @@
 #include <behavior_core/sync/robot_tree_sync.h>
 #include <behavior_core/tree_validation.h>
 
-
 using namespace behavior_core;
 
 namespace {
-
 
 const char* kTree = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Wait", "name": "A", "duration": 0.5},
   {"type": "Fallback", "name": "F", "children": [{"type": "Wait", "name": "B", "duration": 1.0}, {"type": "Goto", "name": "G", "target": "A"}]},
   {"type": "Checkpoint", "name": "C"}]})";
 
-const char* kFields[] = {"name", "notes", "executeAfter", "duration", "target", "isExecuting", "automaticExecution",
-                         "nextExecutionIndex", "concurrencyEnabled", "bogus"};
+const char* kFields[] = {"name",
+                         "notes",
+                         "executeAfter",
+                         "duration",
+                         "target",
+                         "isExecuting",
+                         "automaticExecution",
+                         "nextExecutionIndex",
+                         "concurrencyEnabled",
+                         "bogus"};
 const char* kTypes[] = {"Sequence", "Fallback", "Goto", "Checkpoint", "Wait", "Unknown"};
 
 std::string fingerprint(const BehaviorTree& tree) {
   std::string text;
   for (const NodeState* node : tree.nodes())
-    text += std::to_string(node->id()) + fieldsToJson(node->definition()) + std::to_string(node->children().size()) + ";";
+    text +=
+        std::to_string(node->id()) + fieldsToJson(node->definition()) + std::to_string(node->children().size()) + ";";
   return text;
 }
 
@@ -50,13 +57,16 @@ behavior_msgs::ModificationRecord record(FuzzedDataProvider& input, std::uint64_
 void garbleSnapshot(FuzzedDataProvider& input, behavior_msgs::TreeSnapshot& snapshot) {
   auto size = [&] { return input.ConsumeIntegralInRange<std::size_t>(0, 12); };
   if (input.ConsumeBool()) snapshot.ids.resize(size());
-  for (auto& id : snapshot.ids) if (input.ConsumeBool()) id = input.ConsumeIntegralInRange<std::uint32_t>(0, 20);
+  for (auto& id : snapshot.ids)
+    if (input.ConsumeBool()) id = input.ConsumeIntegralInRange<std::uint32_t>(0, 20);
   if (input.ConsumeBool()) snapshot.child_counts.resize(size());
-  for (auto& count : snapshot.child_counts) if (input.ConsumeBool()) count = input.ConsumeIntegral<std::uint16_t>();
+  for (auto& count : snapshot.child_counts)
+    if (input.ConsumeBool()) count = input.ConsumeIntegral<std::uint16_t>();
   if (input.ConsumeBool()) snapshot.status_bits.resize(size());
   if (input.ConsumeBool()) snapshot.definition_revisions.resize(size());
   if (input.ConsumeBool()) snapshot.definition_ids.resize(size());
-  for (auto& id : snapshot.definition_ids) if (input.ConsumeBool()) id = input.ConsumeIntegralInRange<std::uint32_t>(0, 20);
+  for (auto& id : snapshot.definition_ids)
+    if (input.ConsumeBool()) id = input.ConsumeIntegralInRange<std::uint32_t>(0, 20);
   if (input.ConsumeBool()) snapshot.sequence = input.ConsumeIntegral<std::uint64_t>();
   if (input.ConsumeBool()) snapshot.instance_id = input.ConsumeIntegral<std::uint64_t>();
   if (input.ConsumeBool()) snapshot.root_field_records.resize(size());
@@ -121,7 +131,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       robot.applyEdits(edits, input.ConsumeFloatingPointInRange<double>(-10.0, 10.0), now);
       // The robot's tree stays valid whatever it is sent.
       if (!validateReferences(*tree.rootDefinition(), "fuzz", "").empty()) {
-        std::fprintf(stderr, "robot tree invalid: %s\n", formatProblems(validateReferences(*tree.rootDefinition(), "fuzz", "")).c_str());
+        std::fprintf(stderr, "robot tree invalid: %s\n",
+                     formatProblems(validateReferences(*tree.rootDefinition(), "fuzz", "")).c_str());
         std::abort();
       }
     }
@@ -131,9 +142,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!replica.synchronized() || fingerprint(replica.tree()) != fingerprint(tree)) {
     behavior_msgs::OperatorEdits pending;
     bool has = replica.takeEdits(pending);
-    std::fprintf(stderr, "replica did not recover (synchronized=%d, pending=%zu, edits=%d requests=%zu all=%d)\nrobot:   %s\nreplica: %s\n",
-                 replica.synchronized(), replica.pendingWrites(), has, pending.full_payload_requests.size(), pending.request_all,
-                 fingerprint(tree).c_str(), fingerprint(replica.tree()).c_str());
+    std::fprintf(stderr,
+                 "replica did not recover (synchronized=%d, pending=%zu, edits=%d requests=%zu all=%d)\nrobot:   "
+                 "%s\nreplica: %s\n",
+                 replica.synchronized(), replica.pendingWrites(), has, pending.full_payload_requests.size(),
+                 pending.request_all, fingerprint(tree).c_str(), fingerprint(replica.tree()).c_str());
     std::abort();
   }
   return 0;

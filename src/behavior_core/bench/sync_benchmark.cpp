@@ -45,9 +45,11 @@ int main(int argc, char** argv) {
 
   std::size_t snapshot_bytes = 0, edit_bytes = 0;
   ros::Subscriber count_snapshots = handle.subscribe<behavior_msgs::TreeSnapshot>(
-      executor + "/tree_state", 10, [&](const behavior_msgs::TreeSnapshot::ConstPtr& m) { snapshot_bytes += wireSize(*m); });
+      executor + "/tree_state", 10,
+      [&](const behavior_msgs::TreeSnapshot::ConstPtr& m) { snapshot_bytes += wireSize(*m); });
   ros::Subscriber count_edits = handle.subscribe<behavior_msgs::OperatorEdits>(
-      executor + "/operator_edits", 100, [&](const behavior_msgs::OperatorEdits::ConstPtr& m) { edit_bytes += wireSize(*m); });
+      executor + "/operator_edits", 100,
+      [&](const behavior_msgs::OperatorEdits::ConstPtr& m) { edit_bytes += wireSize(*m); });
 
   OperatorReplica writer(handle, executor, registry), reader(handle, executor, registry);
   if (!writer.waitForSync(30.0) || !reader.waitForSync(10.0)) {
@@ -77,7 +79,8 @@ int main(int argc, char** argv) {
     ros::WallTime deadline = sent + ros::WallDuration(1.0);
     while (!seen && ros::WallTime::now() < deadline) {
       ros::spinOnce();
-      const auto* field = static_cast<const BoundField<double>*>(reader.replica().tree().find(target)->definition().fields().find("duration"));
+      const auto* field = static_cast<const BoundField<double>*>(
+          reader.replica().tree().find(target)->definition().fields().find("duration"));
       seen = std::abs(field->value() - value) < 1e-9;
       if (!seen) ros::WallDuration(0.0002).sleep();
     }
@@ -85,8 +88,10 @@ int main(int argc, char** argv) {
     spinFor(std::max(0.0, 0.1 - (ros::WallTime::now() - sent).toSec()));
   }
   double edit_seconds = (ros::WallTime::now() - edit_start).toSec();
-  std::printf("BENCH sync_edit_bytes_per_s nodes=%zu value=%.0f\n", nodes, (snapshot_bytes + edit_bytes) / edit_seconds);
-  if (latencies_ms.size() < 100) std::fprintf(stderr, "%zu of 100 edits never reached the other replica\n", 100 - latencies_ms.size());
+  std::printf("BENCH sync_edit_bytes_per_s nodes=%zu value=%.0f\n", nodes,
+              (snapshot_bytes + edit_bytes) / edit_seconds);
+  if (latencies_ms.size() < 100)
+    std::fprintf(stderr, "%zu of 100 edits never reached the other replica\n", 100 - latencies_ms.size());
   if (!latencies_ms.empty()) {
     std::printf("BENCH sync_edit_latency_p50_ms nodes=%zu value=%.1f\n", nodes, percentile(latencies_ms, 0.5));
     std::printf("BENCH sync_edit_latency_p99_ms nodes=%zu value=%.1f\n", nodes, percentile(latencies_ms, 0.99));

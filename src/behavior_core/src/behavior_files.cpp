@@ -257,7 +257,8 @@ LoadResult BehaviorFiles::load(const fs::path& path) const {
 LoadResult BehaviorFiles::loadRelative(const std::string& relative_path) const {
   if (relative_path.empty() || fs::path(relative_path).is_absolute()) {
     LoadResult result;
-    result.problems.push_back({relative_path, 0, 0, "", "expected a path relative to the behaviors root '" + root_.string() + "'"});
+    result.problems.push_back(
+        {relative_path, 0, 0, "", "expected a path relative to the behaviors root '" + root_.string() + "'"});
     return result;
   }
   return load(root_ / relative_path);
@@ -280,7 +281,8 @@ std::string BehaviorFiles::serialize(const NodeDefinition& file_root) const {
 std::vector<std::string> BehaviorFiles::listBehaviors() const {
   std::vector<std::string> files;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(root_, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(root_, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
     if (it->is_regular_file() && it->path().extension() == ".json")
       files.push_back(it->path().lexically_relative(root_).generic_string());
   }

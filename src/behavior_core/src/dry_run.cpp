@@ -33,14 +33,11 @@ class SimulatedLeafExecutor : public NodeExecutor {
     const NodeDefinition& definition = state().definition();
     will_fail_ = plan_.takeFailure(definition.name);
     switch (definition.role()) {
-      case NodeRole::Action:
-        started_at_ = context.now();
-        return poll(context);
+      case NodeRole::Action: started_at_ = context.now(); return poll(context);
       case NodeRole::Flow:
         if (will_fail_) return LeafResult::Failed;
         return real_ ? real_->start(context) : LeafResult::Succeeded;
-      default:
-        return will_fail_ ? LeafResult::Failed : LeafResult::Succeeded;
+      default: return will_fail_ ? LeafResult::Failed : LeafResult::Succeeded;
     }
   }
 
@@ -89,7 +86,8 @@ class TracePrinter : public ExecutionObserver {
     nlohmann::json time = std::round(t * 1000.0) / 1000.0;
     std::string text = "{\"t\": " + time.dump() + ", \"event\": \"" + name + "\"";
     if (leaf != nullptr)
-      text += ", \"leaf\": " + std::to_string(leaf->leaf.index) + ", \"name\": " + nlohmann::json(leaf->definition().name).dump();
+      text += ", \"leaf\": " + std::to_string(leaf->leaf.index) +
+              ", \"name\": " + nlohmann::json(leaf->definition().name).dump();
     return text + extra + "}";
   }
   std::ostream& out_;

@@ -41,9 +41,14 @@ const char* toString(Unit unit) {
 double roundForFile(double value, Unit unit) {
   double step = 1e-6;
   switch (unit) {
-    case Unit::Meters: case Unit::Seconds: case Unit::MetersPerSecond: step = 1e-3; break;
-    case Unit::Degrees: case Unit::DegreesPerSecond: step = 1e-2; break;
-    case Unit::Newtons: case Unit::Ratio: case Unit::None: step = 1e-6; break;
+    case Unit::Meters:
+    case Unit::Seconds:
+    case Unit::MetersPerSecond: step = 1e-3; break;
+    case Unit::Degrees:
+    case Unit::DegreesPerSecond: step = 1e-2; break;
+    case Unit::Newtons:
+    case Unit::Ratio:
+    case Unit::None: step = 1e-6; break;
   }
   if (!std::isfinite(value)) return value;
   double rounded = std::round(value / step) * step;
@@ -67,10 +72,8 @@ std::string checkRange(double value, const FieldSpec& spec, bool integer = false
     ordered_json j = integer ? ordered_json(static_cast<std::int64_t>(v)) : ordered_json(v);
     return j.dump();
   };
-  if (spec.minimum && value < *spec.minimum)
-    return show(value) + " is below the minimum " + show(*spec.minimum);
-  if (spec.maximum && value > *spec.maximum)
-    return show(value) + " is above the maximum " + show(*spec.maximum);
+  if (spec.minimum && value < *spec.minimum) return show(value) + " is below the minimum " + show(*spec.minimum);
+  if (spec.maximum && value > *spec.maximum) return show(value) + " is above the maximum " + show(*spec.maximum);
   return {};
 }
 
@@ -125,11 +128,13 @@ std::string FieldCodec<std::string>::read(const ordered_json& in, const FieldSpe
   return {};
 }
 
-void FieldCodec<std::vector<double>>::write(const std::vector<double>& value, const FieldSpec& spec, ordered_json& out) {
+void FieldCodec<std::vector<double>>::write(const std::vector<double>& value, const FieldSpec& spec,
+                                            ordered_json& out) {
   out = ordered_json::array();
   for (double v : value) out.push_back(roundForFile(v, spec.unit));
 }
-std::string FieldCodec<std::vector<double>>::read(const ordered_json& in, const FieldSpec& spec, std::vector<double>& value) {
+std::string FieldCodec<std::vector<double>>::read(const ordered_json& in, const FieldSpec& spec,
+                                                  std::vector<double>& value) {
   if (!in.is_array()) return "expected a list of numbers, got " + describe(in);
   std::vector<double> parsed;
   for (std::size_t i = 0; i < in.size(); ++i) {

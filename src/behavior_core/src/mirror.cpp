@@ -53,9 +53,8 @@ std::string negateNumbers(ordered_json& value, const std::vector<std::size_t>& i
 }  // namespace
 
 std::string swapSides(const std::string& text) {
-  static const std::pair<std::string, std::string> kSwaps[] = {
-      {"left", "right"}, {"right", "left"}, {"Left", "Right"},
-      {"Right", "Left"}, {"LEFT", "RIGHT"}, {"RIGHT", "LEFT"}};
+  static const std::pair<std::string, std::string> kSwaps[] = {{"left", "right"}, {"right", "left"}, {"Left", "Right"},
+                                                               {"Right", "Left"}, {"LEFT", "RIGHT"}, {"RIGHT", "LEFT"}};
   std::string out;
   std::size_t at = 0;
   while (at < text.size()) {
@@ -77,14 +76,11 @@ std::string mirrorValue(const FieldSpec& spec, const MirrorTable& table, ordered
   std::string error;
   switch (effectiveRule(spec)) {
     case MirrorRule::Default:
-    case MirrorRule::Keep:
-      break;
+    case MirrorRule::Keep: break;
     case MirrorRule::SwapSides:
       if (result.is_string()) result = swapSides(result.get<std::string>());
       break;
-    case MirrorRule::Negate:
-      error = negateNumbers(result, {});
-      break;
+    case MirrorRule::Negate: error = negateNumbers(result, {}); break;
     case MirrorRule::Pose:
       if (result.is_array() && result.empty()) break;  // no pose set
       if (!result.is_array() || result.size() != 6) return "expected a pose [x, y, z, rollDeg, pitchDeg, yawDeg]";
@@ -97,8 +93,8 @@ std::string mirrorValue(const FieldSpec& spec, const MirrorTable& table, ordered
       if (!result.is_array()) return "expected a list of joint angles";
       if (result.empty()) break;  // no jointspace goal set
       if (result.size() != group->second.size())
-        return "has " + std::to_string(result.size()) + " joint angles; mirror group '" + spec.mirror_group +
-               "' has " + std::to_string(group->second.size());
+        return "has " + std::to_string(result.size()) + " joint angles; mirror group '" + spec.mirror_group + "' has " +
+               std::to_string(group->second.size());
       for (std::size_t i = 0; i < result.size(); ++i) {
         if (!result[i].is_number()) return "element " + std::to_string(i) + " is not a number";
         result[i] = result[i].get<double>() * group->second[i];

@@ -18,7 +18,8 @@ NodeDefinition::NodeDefinition() {
 }
 
 LeafDefinition::LeafDefinition() {
-  fields().declare("executeAfter", &executeAfter)
+  fields()
+      .declare("executeAfter", &executeAfter)
       .as(FieldKind::NodeReference)
       .optional()
       .describe("Leaf this one waits for: Previous, Beginning, or an earlier leaf's name.");

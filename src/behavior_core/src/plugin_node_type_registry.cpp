@@ -23,9 +23,7 @@ PluginNodeTypeRegistry::PluginNodeTypeRegistry() : impl_(std::make_unique<Impl>(
   }
 }
 
-PluginNodeTypeRegistry::~PluginNodeTypeRegistry() {
-  impl_->types.clear();
-}
+PluginNodeTypeRegistry::~PluginNodeTypeRegistry() { impl_->types.clear(); }
 
 const NodeType* PluginNodeTypeRegistry::find(const std::string& type_name) const {
   auto it = impl_->types.find(type_name);

@@ -54,7 +54,8 @@ std::size_t positionInParent(const NodeState& node) {
 }  // namespace
 
 std::string describeNode(const NodeState& node) {
-  return "node " + std::to_string(node.id()) + " (" + node.definition().typeName() + " '" + node.definition().name + "')";
+  return "node " + std::to_string(node.id()) + " (" + node.definition().typeName() + " '" + node.definition().name +
+         "')";
 }
 
 std::vector<Problem> TreeEditor::treeProblems() const {
@@ -106,12 +107,14 @@ EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& defin
   children.insert(children.begin() + at, added);
   NodeDefinition* parent_definition = &parent->definition();
   NodeState* parent_state = parent;
-  EditResult result = commit([parent_definition, at] { parent_definition->children().erase(parent_definition->children().begin() + at); },
-                             kInvalidNodeId);
+  EditResult result = commit(
+      [parent_definition, at] { parent_definition->children().erase(parent_definition->children().begin() + at); },
+      kInvalidNodeId);
   if (result.ok) {
     // The new state under this parent (a shared parent holds it in several places).
     parent_state = tree_.find(parent_id);
-    if (parent_state != nullptr && at < parent_state->children().size()) result.node_id = parent_state->children()[at]->id();
+    if (parent_state != nullptr && at < parent_state->children().size())
+      result.node_id = parent_state->children()[at]->id();
     result.message = "added " + (result.node_id ? describeNode(*tree_.find(result.node_id)) : std::string("node"));
   }
   return result;
@@ -120,14 +123,16 @@ EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& defin
 EditResult TreeEditor::remove(NodeId node_id) {
   NodeState* node = tree_.find(node_id);
   if (node == nullptr) return EditResult::refused("no node with id " + std::to_string(node_id));
-  if (node->parent() == nullptr) return EditResult::refused("the root cannot be removed; load another behavior instead");
+  if (node->parent() == nullptr)
+    return EditResult::refused("the root cannot be removed; load another behavior instead");
   NodeDefinition* parent_definition = &node->parent()->definition();
   std::size_t at = positionInParent(*node);
   NodeDefinition::Ptr removed = parent_definition->children()[at];
   std::string description = describeNode(*node);
   parent_definition->children().erase(parent_definition->children().begin() + at);
-  EditResult result = commit([=] { parent_definition->children().insert(parent_definition->children().begin() + at, removed); },
-                             kInvalidNodeId);
+  EditResult result =
+      commit([=] { parent_definition->children().insert(parent_definition->children().begin() + at, removed); },
+             kInvalidNodeId);
   if (result.ok) result.message = "removed " + description;
   return result;
 }
@@ -138,9 +143,11 @@ EditResult TreeEditor::move(NodeId node_id, NodeId new_parent_id, int index) {
   if (node == nullptr) return EditResult::refused("no node with id " + std::to_string(node_id));
   if (new_parent == nullptr) return EditResult::refused("no node with id " + std::to_string(new_parent_id));
   if (node->parent() == nullptr) return EditResult::refused("the root cannot be moved");
-  if (new_parent->isLeaf()) return EditResult::refused(describeNode(*new_parent) + " is a leaf and cannot have children");
+  if (new_parent->isLeaf())
+    return EditResult::refused(describeNode(*new_parent) + " is a leaf and cannot have children");
   if (reaches(node->definition(), &new_parent->definition()))
-    return EditResult::refused("moving " + describeNode(*node) + " under " + describeNode(*new_parent) + " would make a cycle");
+    return EditResult::refused("moving " + describeNode(*node) + " under " + describeNode(*new_parent) +
+                               " would make a cycle");
 
   NodeDefinition* old_parent = &node->parent()->definition();
   NodeDefinition* target = &new_parent->definition();
@@ -179,7 +186,8 @@ MirrorEditResult TreeEditor::mirror(NodeId node_id, const MirrorTable& table) {
   if (error.empty()) {
     auto problems = treeProblems();
     if (problems.size() > problems_before) {
-      error = "mirroring would leave a dangling reference: " + problems.back().node_path + ": " + problems.back().message;
+      error =
+          "mirroring would leave a dangling reference: " + problems.back().node_path + ": " + problems.back().message;
       restore(before);
     }
   }
@@ -200,7 +208,8 @@ MirrorEditResult TreeEditor::mirror(NodeId node_id, const MirrorTable& table) {
                  "mirrored " + std::to_string(result.changed_fields.size()) + " fields in " +
                      std::to_string(before.size()) + " nodes",
                  node_id};
-  for (const auto& file : result.kept_files) result.edit.message += "; kept " + file + " (another file: mirror it on its own)";
+  for (const auto& file : result.kept_files)
+    result.edit.message += "; kept " + file + " (another file: mirror it on its own)";
   return result;
 }
 

@@ -62,8 +62,9 @@ void TreeExecutor::refreshDerivedInfo() {
     if (found != previous.end()) info.last = found->second;
     if (leaves[i]->leaf.isExecuting) ++executing_count_;
 
-    ExecuteAfterTarget after = resolveExecuteAfter(leaves[i]->definition().executeAfter, i,
-                                                   [&leaves](int j) -> const std::string& { return leaves[j]->definition().name; });
+    ExecuteAfterTarget after =
+        resolveExecuteAfter(leaves[i]->definition().executeAfter, i,
+                            [&leaves](int j) -> const std::string& { return leaves[j]->definition().name; });
     info.execute_after = after.index;
     info.execute_after_problem = std::move(after.problem);
   }
@@ -117,7 +118,8 @@ void TreeExecutor::tick(double now) {
     }
   }
   for (int i = 0; i < n; ++i) {
-    if (!leaf_info_[i].execute_after_problem.empty()) leaves[i]->setCanExecute(false, leaf_info_[i].execute_after_problem);
+    if (!leaf_info_[i].execute_after_problem.empty())
+      leaves[i]->setCanExecute(false, leaf_info_[i].execute_after_problem);
   }
 
   if (controls.nextExecutionIndex < 0) controls.nextExecutionIndex = 0;

@@ -66,8 +66,9 @@ std::vector<Problem> validateReferences(const NodeDefinition& root, const std::s
       if (bound == nullptr) continue;
       const std::string& target = bound->value();
       if (field->name() == "executeAfter") {
-        const ExecuteAfterTarget resolved = resolveExecuteAfter(
-            target, static_cast<int>(leaf_names.size()), [&leaf_names](int j) -> const std::string& { return leaf_names[j]; });
+        const ExecuteAfterTarget resolved =
+            resolveExecuteAfter(target, static_cast<int>(leaf_names.size()),
+                                [&leaf_names](int j) -> const std::string& { return leaf_names[j]; });
         if (!resolved.named) continue;
         if (!resolved.problem.empty())
           report(located, resolved.problem);

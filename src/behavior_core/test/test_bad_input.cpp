@@ -50,9 +50,11 @@ TEST_F(BadInput, TruncatedJsonIsASyntaxError) {
 }
 
 TEST_F(BadInput, UnknownTypeListsTheKnownTypes) {
-  auto problems = problemsOf(R"({"type": "Sequence", "name": "Top", "children": [{"type": "Teleport", "name": "Beam"}]})");
+  auto problems =
+      problemsOf(R"({"type": "Sequence", "name": "Top", "children": [{"type": "Teleport", "name": "Beam"}]})");
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0], file() + ": Top/Beam: unknown node type 'Teleport' (known types: Fallback, Jump, Reach, Sequence)");
+  EXPECT_EQ(problems[0],
+            file() + ": Top/Beam: unknown node type 'Teleport' (known types: Fallback, Jump, Reach, Sequence)");
 }
 
 TEST_F(BadInput, MissingAndIllTypedFieldsAreEachNamed) {
@@ -79,8 +81,10 @@ TEST_F(BadInput, LeavesCannotHaveChildren) {
 
 TEST_F(BadInput, ExecuteAfterMustNameAnEarlierLeaf) {
   auto problems = problemsOf(std::string(R"({"type": "Sequence", "name": "Top", "children": [
-      {"type": "Reach", "name": "First", "executeAfter": "Later", )") + kReachFields + R"(},
-      {"type": "Reach", "name": "Later", )" + kReachFields + "}]}");
+      {"type": "Reach", "name": "First", "executeAfter": "Later", )") +
+                             kReachFields + R"(},
+      {"type": "Reach", "name": "Later", )" +
+                             kReachFields + "}]}");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], file() + ": Top/First: executeAfter 'Later' names no earlier leaf");
 }
@@ -114,8 +118,9 @@ TEST_F(BadInput, LoadOutsideTheRootIsRefused) {
 }
 
 TEST_F(BadInput, AFailedLoadLeavesTheLoadedTreeAndFilesUntouched) {
-  const std::string good = std::string(R"({"type": "Sequence", "name": "Good", "children": [{"type": "Reach", "name": "R", )") +
-                           kReachFields + "}]}";
+  const std::string good =
+      std::string(R"({"type": "Sequence", "name": "Good", "children": [{"type": "Reach", "name": "R", )") +
+      kReachFields + "}]}";
   root.write("Good.json", good);
   root.write("Broken.json", R"({"type": "Sequence", "name": "Broken", "children": [{"type": "Nope"}]})");
   BehaviorFiles files(root.path(), registry);
@@ -134,7 +139,8 @@ TEST_F(BadInput, AFailedLoadLeavesTheLoadedTreeAndFilesUntouched) {
 }
 
 TEST_F(BadInput, FileReferenceWithExtraKeysOrBadPath) {
-  auto problems = problemsOf(R"({"type": "Sequence", "name": "Top", "children": [{"file": "x.json", "name": "X"}, {"file": 3}, {"file": "/abs.json"}]})");
+  auto problems = problemsOf(
+      R"({"type": "Sequence", "name": "Top", "children": [{"file": "x.json", "name": "X"}, {"file": 3}, {"file": "/abs.json"}]})");
   ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0], file() + ": Top/X: a file reference holds only \"file\"");
   EXPECT_EQ(problems[1], file() + ": Top/#1: \"file\" must be a path relative to the behaviors root");

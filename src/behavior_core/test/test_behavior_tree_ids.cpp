@@ -111,7 +111,8 @@ TEST(BehaviorTreeIds, ARefusedEditKeepsEveryId) {
   BehaviorFiles files(root.path(), registry);
   LoadResult loaded = files.parse(R"({"type": "Sequence", "name": "Root", "children": [
       {"type": "Reach", "name": "A", "x": 0.1, "yawDeg": 0.0, "trajectoryDuration": 1.0, "side": "left"},
-      {"type": "Jump", "name": "Again", "target": "A"}]})", "inline");
+      {"type": "Jump", "name": "Again", "target": "A"}]})",
+                                  "inline");
   ASSERT_TRUE(loaded.ok());
   BehaviorTree tree(loaded.root);
   TreeEditor editor(tree, files);

@@ -12,8 +12,9 @@ TEST(FieldDeclaration, BaseFieldsComeFirstThenTypeFieldsInDeclarationOrder) {
   test_support::TestReach reach;
   std::vector<std::string> names;
   for (const auto& field : reach.fields().all()) names.push_back(field->name());
-  std::vector<std::string> expected{"name", "notes", "executeAfter", "x", "yawDeg", "trajectoryDuration",
-                                    "side", "holdPoseInWorld", "retries", "jointAnglesDeg"};
+  std::vector<std::string> expected{
+      "name",    "notes",         "executeAfter", "x", "yawDeg", "trajectoryDuration", "side", "holdPoseInWorld",
+      "retries", "jointAnglesDeg"};
   EXPECT_EQ(names, expected);
   EXPECT_EQ(reach.fields().find("yawDeg")->spec().unit, Unit::Degrees);
   EXPECT_EQ(reach.fields().find("side")->spec().kind, FieldKind::Choice);

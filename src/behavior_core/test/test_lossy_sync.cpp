@@ -19,7 +19,6 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Wait", "name": "Two", "duration": 1.0},
   {"type": "Checkpoint", "name": "Three"}]})";
 
-
 }  // namespace
 
 TEST(LossySync, ThirtyPercentLossBothWaysConvergesWithinTwoSeconds) {
@@ -48,7 +47,8 @@ TEST(LossySync, ThirtyPercentLossBothWaysConvergesWithinTwoSeconds) {
       behavior_msgs::AddNode service;
       service.request.parent_id = tree.root()->id();
       service.request.index = -1;
-      service.request.definition_json = R"({"type": "Wait", "name": "Added )" + std::to_string(round) + R"(", "duration": 0.1})";
+      service.request.definition_json =
+          R"({"type": "Wait", "name": "Added )" + std::to_string(round) + R"(", "duration": 0.1})";
       ASSERT_TRUE(add.call(service) && service.response.success) << service.response.message;
     }
   }

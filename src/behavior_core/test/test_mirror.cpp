@@ -195,6 +195,7 @@ TEST_F(Mirror, RecordListsReportTheBadElementWhenRead) {
   auto loaded = BehaviorFiles(root.path(), registry).parse(text, "inline");
   ASSERT_FALSE(loaded.ok());
   bool named = false;
-  for (const auto& problem : loaded.problems) named = named || problem.message.find("element 0 'yawDeg'") != std::string::npos;
+  for (const auto& problem : loaded.problems)
+    named = named || problem.message.find("element 0 'yawDeg'") != std::string::npos;
   EXPECT_TRUE(named);
 }

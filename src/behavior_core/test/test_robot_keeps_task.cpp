@@ -51,7 +51,8 @@ TEST(RobotKeepsTask, KillingOperatorsDuringExecutionChangesNothingOnTheRobot) {
   ASSERT_TRUE(spinUntil([&] { return !tree.controls().automaticExecution; }, 3.0));
   EXPECT_EQ(tree.controls().nextExecutionIndex, 4);
   for (const NodeState* leaf : tree.leaves()) EXPECT_FALSE(leaf->leaf.hasFailed) << leaf->definition().name;
-  double four = static_cast<const BoundField<double>*>(tree.findByName("Four")->definition().fields().find("duration"))->value();
+  double four =
+      static_cast<const BoundField<double>*>(tree.findByName("Four")->definition().fields().find("duration"))->value();
   EXPECT_TRUE(four == 0.5 || four == 0.25) << four;  // the killed edit either landed whole or not at all
 }
 
@@ -68,7 +69,8 @@ TEST(RobotKeepsTask, AnExecutorRestartIsSeenAndOperatorsResynchronize) {
 
   executor->stop(SIGKILL);
   executor = startExecutor("restart_executor", behaviors);
-  ASSERT_TRUE(spinUntil([&] { return replica.replica().robotInstance() != first_instance && replica.replica().synchronized(); }, 20.0));
+  ASSERT_TRUE(spinUntil(
+      [&] { return replica.replica().robotInstance() != first_instance && replica.replica().synchronized(); }, 20.0));
   // The restarted executor loaded the file again: the unsaved edit is gone on every side.
   const NodeState* two = replica.replica().tree().findByName("Two");
   ASSERT_NE(two, nullptr);

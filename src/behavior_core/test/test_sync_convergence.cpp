@@ -24,7 +24,6 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Goto", "name": "Back", "target": "First"},
   {"type": "Wait", "name": "Last", "duration": 0.2}]})";
 
-
 class SyncConvergence : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -79,7 +78,8 @@ TEST_F(SyncConvergence, SameInstantWritesOfOneFieldEndEqualEverywhere) {
   ASSERT_TRUE(observer.waitForSync(5.0));
   ASSERT_TRUE(spinUntil([&] { return converged({a.get(), b.get(), &observer}); }, 3.0));
   double value = static_cast<const BoundField<double>*>(
-                     observer.replica().tree().findByName("First")->definition().fields().find("duration"))->value();
+                     observer.replica().tree().findByName("First")->definition().fields().find("duration"))
+                     ->value();
   // The winner of the last round is one of its two writes, the same everywhere.
   EXPECT_TRUE(value == 15.0 || value == 114.0) << value;
 }
@@ -88,20 +88,24 @@ TEST_F(SyncConvergence, RootFieldRacesConverge) {
   for (int round = 0; round < 10; ++round) {
     ASSERT_EQ(a->setRootField(sync::RootField::NextExecutionIndex, std::to_string(round % 4)), "");
     ASSERT_EQ(b->setRootField(sync::RootField::NextExecutionIndex, std::to_string(3 - round % 4)), "");
-    ASSERT_TRUE(spinUntil([&] {
-      return converged({a.get(), b.get()}) &&
-             a->replica().tree().controls().nextExecutionIndex == b->replica().tree().controls().nextExecutionIndex;
-    }, 3.0)) << "round " << round;
+    ASSERT_TRUE(spinUntil(
+        [&] {
+          return converged({a.get(), b.get()}) &&
+                 a->replica().tree().controls().nextExecutionIndex == b->replica().tree().controls().nextExecutionIndex;
+        },
+        3.0))
+        << "round " << round;
   }
 }
 
 TEST_F(SyncConvergence, StructuralEditsFromBothOperatorsConverge) {
   std::string message;
   NodeId added = 0;
-  ASSERT_TRUE(a->add(id("Group"), 0, R"({"type": "Wait", "name": "Added", "duration": 0.1})", "", message, &added)) << message;
-  ASSERT_TRUE(b->move(id("Last"), id("Group"), 1, message)) << message;                 // move into another parent
+  ASSERT_TRUE(a->add(id("Group"), 0, R"({"type": "Wait", "name": "Added", "duration": 0.1})", "", message, &added))
+      << message;
+  ASSERT_TRUE(b->move(id("Last"), id("Group"), 1, message)) << message;  // move into another parent
   ASSERT_TRUE(spinUntil([&] { return converged({a.get(), b.get()}) && b->replica().tree().find(added); }, 3.0));
-  ASSERT_TRUE(a->move(id("Mark"), id("Group"), 0, message)) << message;                 // reorder
+  ASSERT_TRUE(a->move(id("Mark"), id("Group"), 0, message)) << message;  // reorder
   ASSERT_TRUE(b->remove(added, message)) << message;
   ASSERT_TRUE(spinUntil([&] { return converged({a.get(), b.get()}) && !a->replica().tree().find(added); }, 3.0));
   EXPECT_EQ(a->replica().tree().findByName("Group")->children()[0]->definition().name, "Mark");
@@ -153,14 +157,18 @@ TEST_F(SyncConvergence, BadServiceRequestsAreRefusedWithTheirReason) {
 
 TEST_F(SyncConvergence, BadFieldWritesAreRefusedWithTheirReason) {
   std::string before = fingerprint(a->replica().tree());
-  EXPECT_EQ(a->setField(id("First"), "isExecuting", "true"), "field 'isExecuting' is robot-owned status and cannot be written");
-  EXPECT_EQ(a->setField(id("First"), "duration", "\"soon\""), "field 'duration': expected a number, got string \"soon\"");
+  EXPECT_EQ(a->setField(id("First"), "isExecuting", "true"),
+            "field 'isExecuting' is robot-owned status and cannot be written");
+  EXPECT_EQ(a->setField(id("First"), "duration", "\"soon\""),
+            "field 'duration': expected a number, got string \"soon\"");
 
   // Raw messages the replica would never send: the robot checks them itself.
   ros::Publisher raw = handle.advertise<behavior_msgs::OperatorEdits>("/sync_executor/operator_edits", 10);
   std::vector<behavior_msgs::EditRefusal> refusals;
   ros::Subscriber listen = handle.subscribe<behavior_msgs::EditRefusal>(
-      "/sync_executor/edit_refusals", 20, [&](const behavior_msgs::EditRefusal::ConstPtr& r) { if (r->sender_id == 77) refusals.push_back(*r); });
+      "/sync_executor/edit_refusals", 20, [&](const behavior_msgs::EditRefusal::ConstPtr& r) {
+        if (r->sender_id == 77) refusals.push_back(*r);
+      });
   ASSERT_TRUE(spinUntil([&] { return raw.getNumSubscribers() > 0 && listen.getNumPublishers() > 0; }, 5.0));
   behavior_msgs::OperatorEdits edits;
   edits.sender_id = 77;

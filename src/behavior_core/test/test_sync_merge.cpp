@@ -28,7 +28,6 @@ const char* kTree = R"({"type": "Sequence", "name": "Root", "children": [
     {"type": "Jump", "name": "Again", "target": "A"}]},
   {"type": "Reach", "name": "C", "x": 0.3, "yawDeg": 0.0, "trajectoryDuration": 1.0, "side": "right"}]})";
 
-
 class SyncMerge : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -185,7 +184,9 @@ TEST_F(SyncMerge, TopologyChangesArriveAllAtOnceWithStableIds) {
   pump(3);
   NodeId b_id = idOf("B");
   TreeEditor editor(tree, *files);
-  EditResult added = editor.add(idOf("Root"), 1, R"({"type": "Reach", "name": "New", "x": 0.5, "yawDeg": 0.0, "trajectoryDuration": 1.0, "side": "left"})", "");
+  EditResult added = editor.add(
+      idOf("Root"), 1,
+      R"({"type": "Reach", "name": "New", "x": 0.5, "yawDeg": 0.0, "trajectoryDuration": 1.0, "side": "left"})", "");
   ASSERT_TRUE(added.ok) << added.message;
   ASSERT_TRUE(editor.move(idOf("C"), idOf("F"), 0).ok);
   robot->topologyChanged(now);
@@ -229,9 +230,15 @@ TEST_F(SyncMerge, BadWritesAreRefusedWithAReasonAndChangeNothing) {
   behavior_msgs::OperatorEdits edits;
   edits.sender_id = 100;
   edits.sequence = 1;
-  edits.writes = {write(999, "x", "1.0", 5), write(idOf("A"), "isExecuting", "true", 5), write(idOf("A"), "x", "\"far\"", 5),
-                  write(idOf("A"), "nope", "1", 5), write(idOf("A"), "x", "{not json", 6), write(0, "automaticExecution", "3", 5),
-                  write(0, "bogus", "true", 5), write(idOf("B"), "name", "\"Renamed\"", 5), write(idOf("Again"), "target", "\"Missing\"", 5),
+  edits.writes = {write(999, "x", "1.0", 5),
+                  write(idOf("A"), "isExecuting", "true", 5),
+                  write(idOf("A"), "x", "\"far\"", 5),
+                  write(idOf("A"), "nope", "1", 5),
+                  write(idOf("A"), "x", "{not json", 6),
+                  write(0, "automaticExecution", "3", 5),
+                  write(0, "bogus", "true", 5),
+                  write(idOf("B"), "name", "\"Renamed\"", 5),
+                  write(idOf("Again"), "target", "\"Missing\"", 5),
                   write(0, "nextExecutionIndex", "99", 5)};
   auto refused = robot->applyEdits(edits, 0.0, now);
   ASSERT_EQ(refused.size(), 9u);  // all but the rename of an unreferenced node
@@ -276,7 +283,8 @@ TEST_F(SyncMerge, BadWritesAreRefusedWithAReasonAndChangeNothing) {
 
 TEST_F(SyncMerge, TheReplicaRefusesWritesItCanCheckItself) {
   pump(3);
-  EXPECT_EQ(a.writeField(idOf("A"), "hasFailed", "true", now), "field 'hasFailed' is robot-owned status and cannot be written");
+  EXPECT_EQ(a.writeField(idOf("A"), "hasFailed", "true", now),
+            "field 'hasFailed' is robot-owned status and cannot be written");
   EXPECT_EQ(a.writeField(idOf("A"), "side", "\"up\"", now), "field 'side': 'up' is not one of: left, right");
   EXPECT_EQ(a.writeField(4242, "x", "1", now), "no node with id 4242");
   EXPECT_EQ(a.writeRootField(RootField::NextExecutionIndex, "-3", now), "next execution index -3 is out of range");

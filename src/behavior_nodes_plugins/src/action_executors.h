@@ -37,7 +37,8 @@ std::string sendAction(const HandActionDefinition& hand, RobotContext& robot, co
 std::string actionBlocker(const NeckActionDefinition& neck, const RobotContext& robot);
 std::string sendAction(const NeckActionDefinition& neck, RobotContext& robot, const std::string& id, CommandSent& sent);
 std::string actionBlocker(const SpineActionDefinition& spine, const RobotContext& robot);
-std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& id, CommandSent& sent);
+std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& id,
+                       CommandSent& sent);
 std::string actionBlocker(const PelvisActionDefinition& pelvis, const RobotContext& robot);
 std::string sendAction(const PelvisActionDefinition& pelvis, RobotContext& robot, const std::string& id,
                        CommandSent& sent);
@@ -47,7 +48,9 @@ std::string sendAction(const LegActionDefinition& leg, RobotContext& robot, cons
 inline behavior_core::CommandTopic actionTopic(const behavior_core::NodeDefinition&) {
   return behavior_core::CommandTopic::BodyPartCommand;
 }
-inline behavior_core::CommandTopic actionTopic(const WalkActionDefinition&) { return behavior_core::CommandTopic::Footsteps; }
+inline behavior_core::CommandTopic actionTopic(const WalkActionDefinition&) {
+  return behavior_core::CommandTopic::Footsteps;
+}
 
 template <class DefinitionT>
 class ActionExecutor final : public ControllerCommandExecutor {

@@ -28,7 +28,8 @@ std::string actionBlocker(const ArmActionDefinition& arm, const RobotContext& ro
   return jointGoal(arm, robot, degrees);
 }
 
-std::string sendAction(const ArmActionDefinition& arm, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const ArmActionDefinition& arm, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   const std::uint8_t part =
       arm.side == "right" ? behavior_msgs::BodyPartCommand::RIGHT_ARM : behavior_msgs::BodyPartCommand::LEFT_ARM;
@@ -47,7 +48,8 @@ std::string sendAction(const ArmActionDefinition& arm, RobotContext& robot, cons
     std::string error = jointGoal(arm, robot, degrees);
     if (!error.empty()) return error;
     command = jointCommand(part, degrees, arm.trajectoryDuration, arm.holdPoseInWorld);
-    sent.summary = "moving the " + arm.side + " arm to " + (arm.preset == kCustomPreset ? "its joint goal" : arm.preset);
+    sent.summary =
+        "moving the " + arm.side + " arm to " + (arm.preset == kCustomPreset ? "its joint goal" : arm.preset);
   }
   command.command_id = command_id;
   link.send(command);

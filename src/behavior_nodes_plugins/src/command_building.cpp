@@ -71,7 +71,8 @@ std::string presetForSide(const behavior_core::MirrorTable& table, const std::st
   degrees = signs == table.joint_signs.end() ? std::vector<double>{} : mirrorJointAngles(left_degrees, signs->second);
   if (degrees.empty())
     return "the robot's mirror table has no " + std::to_string(left_degrees.size()) + "-joint '" + group +
-           "' group (joint_groups/" + group + " in the executor's ~mirror_table_file), which turns left-side presets "
+           "' group (joint_groups/" + group +
+           " in the executor's ~mirror_table_file), which turns left-side presets "
            "into right-side ones";
   return {};
 }

@@ -100,8 +100,7 @@ LeafResult ControllerCommandExecutor::poll(ExecutionContext& context) {
         log(context, LogLevel::Error,
             "aborted by the controller: " + (status->reason.empty() ? std::string("no reason given") : status->reason));
         return LeafResult::Failed;
-      default:
-        break;
+      default: break;
     }
   }
   // The controller knows what it adds to a command (weight shifts, corrective steps); its expected

@@ -22,7 +22,8 @@ std::string actionBlocker(const HandActionDefinition& hand, const RobotContext& 
   return jointGoal(hand, robot, degrees);
 }
 
-std::string sendAction(const HandActionDefinition& hand, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const HandActionDefinition& hand, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   std::vector<double> degrees;
   std::string error = jointGoal(hand, robot, degrees);

@@ -10,9 +10,9 @@ namespace {
 // Negative shoulder pitch raises the arm forward, positive roll moves it outward, negative elbow bends it.
 const std::map<std::string, std::vector<double>>& armPresets() {
   static const std::map<std::string, std::vector<double>> presets = {
-      {"home", {0.0, 8.59, 0.0, -22.92, 0.0, 0.0, 0.0}},     // the standing pose: arm hanging, elbow soft
-      {"ready", {-30.0, 10.0, 0.0, -70.0, 0.0, 0.0, 0.0}},   // hand in front of the hip, ready to reach
-      {"tuck", {10.0, 5.0, 0.0, -110.0, 0.0, 0.0, 0.0}},     // forearm folded up, clear of walls and doors
+      {"home", {0.0, 8.59, 0.0, -22.92, 0.0, 0.0, 0.0}},    // the standing pose: arm hanging, elbow soft
+      {"ready", {-30.0, 10.0, 0.0, -70.0, 0.0, 0.0, 0.0}},  // hand in front of the hip, ready to reach
+      {"tuck", {10.0, 5.0, 0.0, -110.0, 0.0, 0.0, 0.0}},    // forearm folded up, clear of walls and doors
   };
   return presets;
 }

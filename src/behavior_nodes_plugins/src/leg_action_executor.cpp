@@ -11,7 +11,8 @@ std::string actionBlocker(const LegActionDefinition& leg, const RobotContext& ro
   return jointCountProblem(leg.jointAnglesDeg, 6, "leg");
 }
 
-std::string sendAction(const LegActionDefinition& leg, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const LegActionDefinition& leg, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   const std::uint8_t part =
       leg.side == "right" ? behavior_msgs::BodyPartCommand::RIGHT_LEG : behavior_msgs::BodyPartCommand::LEFT_LEG;

@@ -15,7 +15,8 @@ std::string actionBlocker(const NeckActionDefinition& neck, const RobotContext& 
   return jointCountProblem(neck.jointAnglesDeg, 2, "neck");
 }
 
-std::string sendAction(const NeckActionDefinition& neck, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const NeckActionDefinition& neck, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   behavior_msgs::BodyPartCommand command;
   if (neck.mode == kTaskspace) {

@@ -9,7 +9,8 @@ std::string actionBlocker(const PelvisActionDefinition& pelvis, const RobotConte
   return missingFrame(robot.link, pelvis.parentFrame);
 }
 
-std::string sendAction(const PelvisActionDefinition& pelvis, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const PelvisActionDefinition& pelvis, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   Eigen::Isometry3d parent;
   std::string error;

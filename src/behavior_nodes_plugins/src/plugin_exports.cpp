@@ -12,10 +12,10 @@
 #include "wait_executor.h"
 
 // behavior_nodes_plugins::WalkActionType and so on, each exported as a behavior_core::NodeType.
-#define BEHAVIOR_NODES_PLUGINS_EXPORT(JsonName, Definition, Executor)                                         \
-  namespace behavior_nodes_plugins {                                                                          \
-  using JsonName##Type = behavior_core::NodeTypeOf<Definition, Executor>;                                     \
-  }                                                                                                           \
+#define BEHAVIOR_NODES_PLUGINS_EXPORT(JsonName, Definition, Executor)     \
+  namespace behavior_nodes_plugins {                                      \
+  using JsonName##Type = behavior_core::NodeTypeOf<Definition, Executor>; \
+  }                                                                       \
   PLUGINLIB_EXPORT_CLASS(behavior_nodes_plugins::JsonName##Type, behavior_core::NodeType)
 
 BEHAVIOR_NODES_PLUGINS_TYPES(BEHAVIOR_NODES_PLUGINS_EXPORT)

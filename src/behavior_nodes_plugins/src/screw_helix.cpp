@@ -31,8 +31,7 @@ std::string planScrewHelix(const Eigen::Isometry3d& start_pose, const ScrewMotio
                            double max_step_angle, double max_step_distance) {
   out = TimedWaypoints{};
   if (motion.axis_direction.norm() < 1e-9) return "the screw axis has no direction";
-  if (motion.max_linear_speed <= 0.0 || motion.max_angular_speed <= 0.0)
-    return "the speed limits must be positive";
+  if (motion.max_linear_speed <= 0.0 || motion.max_angular_speed <= 0.0) return "the speed limits must be positive";
   const Eigen::Vector3d axis = motion.axis_direction.normalized();
   const Eigen::Vector3d offset = start_pose.translation() - motion.axis_point;
   const double radius = (offset - axis * axis.dot(offset)).norm();
@@ -40,7 +39,8 @@ std::string planScrewHelix(const Eigen::Isometry3d& start_pose, const ScrewMotio
   // A helix is traversed at constant speed under a uniform parameter: its length is that of the
   // unrolled right triangle of arc and slide.
   const double length = std::hypot(radius * turn, motion.translation);
-  if (turn < 1e-9 && std::abs(motion.translation) < 1e-9) return "the screw motion is empty (no rotation, no translation)";
+  if (turn < 1e-9 && std::abs(motion.translation) < 1e-9)
+    return "the screw motion is empty (no rotation, no translation)";
 
   const double duration = std::max(length / motion.max_linear_speed, turn / motion.max_angular_speed);
   const int count = std::max({1, static_cast<int>(std::ceil(turn / max_step_angle - 1e-9)),

@@ -18,16 +18,17 @@ std::string actionBlocker(const ScrewPrimitiveActionDefinition& screw, const Rob
   return firstReason({missingFrame(link, screw.objectFrame), missingFrame(link, sideFrame(screw.side, "palm_frame"))});
 }
 
-std::string sendAction(const ScrewPrimitiveActionDefinition& screw, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const ScrewPrimitiveActionDefinition& screw, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   Eigen::Isometry3d palm, object;
   std::string error;
   if (!link.lookupPose(sideFrame(screw.side, "palm_frame"), palm, error) ||
       !link.lookupPose(screw.objectFrame, object, error))
     return error;
-  const ScrewMotion motion =
-      screwAboutPoseX(object * poseFromList(screw.screwAxisPose), screw.translation,
-                      degreesToRadians(screw.rotationDeg), screw.maxLinearSpeed, degreesToRadians(screw.maxAngularSpeedDeg));
+  const ScrewMotion motion = screwAboutPoseX(object * poseFromList(screw.screwAxisPose), screw.translation,
+                                             degreesToRadians(screw.rotationDeg), screw.maxLinearSpeed,
+                                             degreesToRadians(screw.maxAngularSpeedDeg));
   TimedWaypoints trajectory;
   error = planScrewHelix(palm, motion, trajectory);
   if (!error.empty()) return error;
@@ -52,9 +53,9 @@ std::string sendAction(const ScrewPrimitiveActionDefinition& screw, RobotContext
   link.send(command);
 
   char summary[200];
-  std::snprintf(summary, sizeof(summary), "screwing the %s palm %.1f deg and %.3f m about an axis of '%s' (%zu waypoints)",
-                screw.side.c_str(), screw.rotationDeg, screw.translation, screw.objectFrame.c_str(),
-                trajectory.poses.size());
+  std::snprintf(summary, sizeof(summary),
+                "screwing the %s palm %.1f deg and %.3f m about an axis of '%s' (%zu waypoints)", screw.side.c_str(),
+                screw.rotationDeg, screw.translation, screw.objectFrame.c_str(), trajectory.poses.size());
   sent.summary = summary;
   sent.nominal_duration = trajectory.duration();
   return {};

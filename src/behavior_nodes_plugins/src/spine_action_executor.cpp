@@ -15,7 +15,8 @@ std::string actionBlocker(const SpineActionDefinition& spine, const RobotContext
   return jointCountProblem(spine.jointAnglesDeg, 3, "spine");
 }
 
-std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   behavior_msgs::BodyPartCommand command;
   if (spine.mode == kTaskspace) {

@@ -12,7 +12,7 @@ namespace behavior_nodes_plugins {
 namespace {
 
 // Closer than this the goal counts as reached: no walking phase, no squaring step.
-constexpr double kPositionTolerance = 0.01;          // m
+constexpr double kPositionTolerance = 0.01;           // m
 constexpr double kYawTolerance = 1.0 * M_PI / 180.0;  // rad
 
 FootSide other(FootSide side) { return side == FootSide::Left ? FootSide::Right : FootSide::Left; }
@@ -20,7 +20,8 @@ FootSide other(FootSide side) { return side == FootSide::Left ? FootSide::Right 
 Eigen::Vector2d positionOf(const GroundPose& pose) { return {pose.x, pose.y}; }
 
 bool near(const GroundPose& a, const GroundPose& b) {
-  return (positionOf(a) - positionOf(b)).norm() <= kPositionTolerance && std::abs(wrapAngle(a.yaw - b.yaw)) <= kYawTolerance;
+  return (positionOf(a) - positionOf(b)).norm() <= kPositionTolerance &&
+         std::abs(wrapAngle(a.yaw - b.yaw)) <= kYawTolerance;
 }
 
 // Keeps the feet where the plan has put them and strictly alternates them.
@@ -68,8 +69,7 @@ void turnInPlace(StepSequence& sequence, const Eigen::Vector2d& position, double
   // Leading with the foot on the turning side opens the stance instead of crossing the feet.
   sequence.setFirstFoot(delta > 0.0 ? FootSide::Left : FootSide::Right);
   const int turns = static_cast<int>(std::ceil(std::abs(delta) / max_yaw - 1e-9));
-  for (int k = 1; k <= turns; ++k)
-    sequence.placeStance({position.x(), position.y(), from + delta * k / turns});
+  for (int k = 1; k <= turns; ++k) sequence.placeStance({position.x(), position.y(), from + delta * k / turns});
 }
 
 // Walks straight from `from` to `to` keeping heading `yaw` (forward or backward); each landing

@@ -30,7 +30,8 @@ std::string actionBlocker(const WalkActionDefinition& walk, const RobotContext& 
                       missingFrame(link, kRightSole)});
 }
 
-std::string sendAction(const WalkActionDefinition& walk, RobotContext& robot, const std::string& command_id, CommandSent& sent) {
+std::string sendAction(const WalkActionDefinition& walk, RobotContext& robot, const std::string& command_id,
+                       CommandSent& sent) {
   RobotLink& link = robot.link;
   const std::optional<WalkingLimits> published = link.walkingLimits();
   if (!published) return missingLimits(link);
@@ -64,8 +65,8 @@ std::string sendAction(const WalkActionDefinition& walk, RobotContext& robot, co
     footstep.side = step.side == FootSide::Left ? behavior_msgs::Footstep::LEFT : behavior_msgs::Footstep::RIGHT;
     footstep.sole_pose.header.frame_id = behavior_core::kWorldFrame;
     footstep.sole_pose.pose = tf2::toMsg(step.sole_in_world);
-    footstep.swing_duration = walk.swingDuration;          // 0: the controller's default
-    footstep.transfer_duration = walk.transferDuration;    // 0: the controller's default
+    footstep.swing_duration = walk.swingDuration;        // 0: the controller's default
+    footstep.transfer_duration = walk.transferDuration;  // 0: the controller's default
     plan.footsteps.push_back(footstep);
   }
   link.send(plan);

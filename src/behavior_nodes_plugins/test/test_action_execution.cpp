@@ -74,11 +74,14 @@ TEST_F(ActionExecution, AMissingFrameMakesCanExecuteFalseWithItsName) {
 
 TEST_F(ActionExecution, SideSpecificFramesAreCheckedToo) {
   link.frames["door_lever"] = Eigen::Isometry3d::Identity();
-  TreeRunner runner(leaf(R"("type": "ScrewPrimitiveAction", "name": "Turn", "side": "right", "objectFrame": "door_lever",
-                        "screwAxisPose": [0, 0, 0, 0, 0, 0], "rotationDeg": -45)"), context);
+  TreeRunner runner(
+      leaf(R"("type": "ScrewPrimitiveAction", "name": "Turn", "side": "right", "objectFrame": "door_lever",
+                        "screwAxisPose": [0, 0, 0, 0, 0, 0], "rotationDeg": -45)"),
+      context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Turn").leaf.cannotExecuteReason, "frame 'right_palm_frame' is not in the tf tree");
-  TreeRunner walk(leaf(R"("type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "goal", "x": 1)"), context);
+  TreeRunner walk(leaf(R"("type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "goal", "x": 1)"),
+                  context);
   link.frames["world"] = Eigen::Isometry3d::Identity();
   walk.tick();
   EXPECT_EQ(walk.leaf("Walk").leaf.cannotExecuteReason, "frame 'left_sole_frame' is not in the tf tree");
@@ -87,10 +90,11 @@ TEST_F(ActionExecution, SideSpecificFramesAreCheckedToo) {
 TEST_F(ActionExecution, WithoutAListeningControllerNothingCanExecute) {
   link.listening = false;
   link.frames["world"] = Eigen::Isometry3d::Identity();
-  TreeRunner runner(control("Sequence", "Root", {
-      R"({"type": "HandAction", "name": "Close", "side": "left", "grip": "close"})",
-      R"({"type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "footsteps",
-          "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}]})"}), context);
+  TreeRunner runner(control("Sequence", "Root",
+                            {R"({"type": "HandAction", "name": "Close", "side": "left", "grip": "close"})",
+                             R"({"type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "footsteps",
+          "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}]})"}),
+                    context);
   runner.controls().automaticExecution = true;
   runner.tick();
   EXPECT_EQ(runner.leaf("Close").leaf.cannotExecuteReason,
@@ -140,8 +144,9 @@ TEST_F(ActionExecution, FailedStatusFailsTheActionAndLogsTheControllersReason) {
   runner.runUntilStopped(1.0);
   EXPECT_EQ(runner.order(), "start Reach | failure Reach | halted Reach");
   EXPECT_TRUE(runner.leaf("Reach").leaf.hasFailed);
-  EXPECT_TRUE(logged(runner.leaf("Reach"),
-                     "controller failed: goal beyond the arm's reach (position error 0.081 m, orientation error 12.0 deg)"));
+  EXPECT_TRUE(
+      logged(runner.leaf("Reach"),
+             "controller failed: goal beyond the arm's reach (position error 0.081 m, orientation error 12.0 deg)"));
 }
 
 TEST_F(ActionExecution, AbortedStatusFailsWithTheReason) {
@@ -156,7 +161,9 @@ TEST_F(ActionExecution, AbortedStatusFailsWithTheReason) {
 }
 
 TEST_F(ActionExecution, NoResultWithinTwiceTheNominalDurationPlusTwoSecondsFailsAndStops) {
-  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"), context);
+  TreeRunner runner(
+      leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"),
+      context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -176,10 +183,12 @@ TEST_F(ActionExecution, NoResultWithinTwiceTheNominalDurationPlusTwoSecondsFails
 
 TEST_F(ActionExecution, HaltingTheTreeStopsWhatTheActionCommanded) {
   link.frames["world"] = Eigen::Isometry3d::Identity();
-  TreeRunner runner(control("Sequence", "Root", {
-      R"({"type": "ArmAction", "name": "Tuck", "side": "left", "mode": "jointspace", "preset": "tuck"})",
-      R"({"type": "PelvisAction", "name": "Crouch", "executeAfter": "Beginning", "parentFrame": "world", "z": 0.7})"}),
-                    context);
+  TreeRunner runner(
+      control(
+          "Sequence", "Root",
+          {R"({"type": "ArmAction", "name": "Tuck", "side": "left", "mode": "jointspace", "preset": "tuck"})",
+           R"({"type": "PelvisAction", "name": "Crouch", "executeAfter": "Beginning", "parentFrame": "world", "z": 0.7})"}),
+      context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 2u);
@@ -206,7 +215,9 @@ TEST_F(ActionExecution, ARetryGetsAFreshCommandId) {
 }
 
 TEST_F(ActionExecution, RightSidePresetsComeFromTheLeftThroughTheMirrorTable) {
-  TreeRunner runner(leaf(R"("type": "ArmAction", "name": "Ready", "side": "right", "mode": "jointspace", "preset": "ready")"), context);
+  TreeRunner runner(
+      leaf(R"("type": "ArmAction", "name": "Ready", "side": "right", "mode": "jointspace", "preset": "ready")"),
+      context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Ready").leaf.cannotExecuteReason,
             "the robot's mirror table has no 7-joint 'arm' group (joint_groups/arm in the executor's "
@@ -218,14 +229,16 @@ TEST_F(ActionExecution, RightSidePresetsComeFromTheLeftThroughTheMirrorTable) {
   const auto left = *behavior_nodes_plugins::leftArmPreset("ready");
   const auto& sent = link.commands[0].joint_positions;
   ASSERT_EQ(sent.size(), 7u);
-  for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(sent[i], left[i] * robot.mirror_table.joint_signs["arm"][i] * M_PI / 180.0, 1e-12);
+  for (std::size_t i = 0; i < 7; ++i)
+    EXPECT_NEAR(sent[i], left[i] * robot.mirror_table.joint_signs["arm"][i] * M_PI / 180.0, 1e-12);
   EXPECT_EQ(link.commands[0].part, BodyPartCommand::RIGHT_ARM);
   EXPECT_EQ(link.commands[0].mode, BodyPartCommand::JOINTSPACE);
 }
 
 TEST_F(ActionExecution, AJointListOfTheWrongLengthCannotExecute) {
   TreeRunner runner(leaf(R"("type": "LegAction", "name": "Lift", "side": "left", "mode": "jointspace",
-                        "jointAnglesDeg": [0, 0, -60, 90])"), context);
+                        "jointAnglesDeg": [0, 0, -60, 90])"),
+                    context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Lift").leaf.cannotExecuteReason, "jointAnglesDeg has 4 values; the leg has 6 joints");
 }
@@ -233,7 +246,8 @@ TEST_F(ActionExecution, AJointListOfTheWrongLengthCannotExecute) {
 TEST_F(ActionExecution, ALegActionsNominalTimeCountsTheControllersWeightShift) {
   link.limits->leg_weight_shift_time = 1.5;
   TreeRunner runner(leaf(R"("type": "LegAction", "name": "Lift", "side": "left", "mode": "jointspace",
-                        "jointAnglesDeg": [0, 0, -60, 90, -30, 0], "trajectoryDuration": 2.0)"), context);
+                        "jointAnglesDeg": [0, 0, -60, 90, -30, 0], "trajectoryDuration": 2.0)"),
+                    context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -247,9 +261,11 @@ TEST_F(ActionExecution, TheScrewPrimitiveSendsTheHelixFromTheCurrentPalmPose) {
   link.frames["door_lever"] = lever;
   link.frames["right_palm_frame"] = palm;
   // The axis: the lever's own x axis, shifted 0.05 m back.
-  TreeRunner runner(leaf(R"("type": "ScrewPrimitiveAction", "name": "Turn", "side": "right", "objectFrame": "door_lever",
+  TreeRunner runner(
+      leaf(R"("type": "ScrewPrimitiveAction", "name": "Turn", "side": "right", "objectFrame": "door_lever",
                         "screwAxisPose": [-0.05, 0, 0, 0, 0, 0], "rotationDeg": -60, "maxAngularSpeedDeg": 30,
-                        "maxLinearSpeed": 0.5)"), context);
+                        "maxLinearSpeed": 0.5)"),
+      context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -273,7 +289,8 @@ TEST_F(ActionExecution, AGoalWalkPlansFromTheSolesAndSendsWorldFootsteps) {
   link.frames["door_frame"] = poseFromXyzRpyDeg(2.0, 0.0, 0.0, 0, 0, 180);  // facing the robot
   // Stand 0.8 m in front of the door, facing it: world (1.2, 0), heading 0.
   TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Approach", "parentFrame": "door_frame", "mode": "goal",
-                        "x": 0.8, "y": 0.0, "yawDeg": 180, "swingDuration": 0.5, "transferDuration": 0.25)"), context);
+                        "x": 0.8, "y": 0.0, "yawDeg": 180, "swingDuration": 0.5, "transferDuration": 0.25)"),
+                    context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.plans.size(), 1u);
@@ -293,9 +310,11 @@ TEST_F(ActionExecution, AGoalWalkPlansFromTheSolesAndSendsWorldFootsteps) {
 
 TEST_F(ActionExecution, AuthoredFootstepsAreResolvedInTheirParentFrame) {
   link.frames["left_sole_frame"] = poseFromXyzRpyDeg(0.5, 0.0, 0.02, 0, 0, 90);
-  TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Steps", "parentFrame": "left_sole_frame", "mode": "footsteps",
+  TreeRunner runner(
+      leaf(R"("type": "WalkAction", "name": "Steps", "parentFrame": "left_sole_frame", "mode": "footsteps",
                         "footsteps": [{"side": "right", "x": 0.3, "y": -0.2, "yawDeg": -10},
-                                      {"side": "left", "x": 0.3, "y": 0.0, "z": 0.1, "yawDeg": 0}])"), context);
+                                      {"side": "left", "x": 0.3, "y": 0.0, "z": 0.1, "yawDeg": 0}])"),
+      context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.plans.size(), 1u);
@@ -324,7 +343,8 @@ TEST_F(ActionExecution, OrientationPartsKeepTheirPositionAndTurnRelativeToThePar
   link.frames["pelvis"] = poseFromXyzRpyDeg(0.0, 0.0, 1.0, 0, 0, 30);
   link.frames["chest"] = poseFromXyzRpyDeg(0.02, 0.0, 1.3, 0, 0, 30);
   TreeRunner runner(leaf(R"("type": "SpineAction", "name": "Bow", "mode": "taskspace", "parentFrame": "pelvis",
-                        "pitchDeg": 20, "orientationToleranceDeg": 4)"), context);
+                        "pitchDeg": 20, "orientationToleranceDeg": 4)"),
+                    context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);
@@ -351,7 +371,8 @@ TEST_F(ActionExecution, AWalkWaitsForTheControllersPublishedLimits) {
   link.limits.reset();
   link.frames["world"] = Eigen::Isometry3d::Identity();
   TreeRunner runner(leaf(R"("type": "WalkAction", "name": "Walk", "parentFrame": "world", "mode": "footsteps",
-                        "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}])"), context);
+                        "footsteps": [{"side": "left", "x": 0.2, "y": 0.1, "yawDeg": 0}])"),
+                    context);
   runner.tick();
   EXPECT_EQ(runner.leaf("Walk").leaf.cannotExecuteReason,
             "the controller has not published its walking limits on /wbc/walking_limits");
@@ -361,8 +382,9 @@ TEST_F(ActionExecution, AWalkWaitsForTheControllersPublishedLimits) {
 }
 
 TEST_F(ActionExecution, TheControllersExpectedCompletionLengthensTheTimeout) {
-  TreeRunner runner(leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"),
-                    context);
+  TreeRunner runner(
+      leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"),
+      context);
   runner.controls().automaticExecution = true;
   runner.tick();
   ASSERT_EQ(link.commands.size(), 1u);

@@ -76,7 +76,8 @@ std::vector<std::string> declaredNames(const std::string& type) {
   std::vector<std::string> names;
   auto definition = registry().plugins().createDefinition(type);
   for (const auto& field : definition->fields().all())
-    if (field->name() != "name" && field->name() != "notes" && field->name() != "executeAfter") names.push_back(field->name());
+    if (field->name() != "name" && field->name() != "notes" && field->name() != "executeAfter")
+      names.push_back(field->name());
   return names;
 }
 
@@ -84,12 +85,24 @@ std::vector<std::string> declaredNames(const std::string& type) {
 
 TEST(ActionFields, EveryActionTypeLoadsAsAnActionWithTheDocumentedFields) {
   using Names = std::vector<std::string>;
-  const Names arm_like = {"side", "mode", "preset", "jointAnglesDeg", "parentFrame", "x", "y", "z", "rollDeg",
-                          "pitchDeg", "yawDeg", "trajectoryDuration", "positionTolerance", "orientationToleranceDeg",
+  const Names arm_like = {"side",
+                          "mode",
+                          "preset",
+                          "jointAnglesDeg",
+                          "parentFrame",
+                          "x",
+                          "y",
+                          "z",
+                          "rollDeg",
+                          "pitchDeg",
+                          "yawDeg",
+                          "trajectoryDuration",
+                          "positionTolerance",
+                          "orientationToleranceDeg",
                           "holdPoseInWorld"};
   EXPECT_EQ(declaredNames("ArmAction"), arm_like);
-  EXPECT_EQ(declaredNames("WalkAction"), (Names{"parentFrame", "mode", "x", "y", "yawDeg", "footsteps",
-                                                "swingDuration", "transferDuration"}));
+  EXPECT_EQ(declaredNames("WalkAction"),
+            (Names{"parentFrame", "mode", "x", "y", "yawDeg", "footsteps", "swingDuration", "transferDuration"}));
   EXPECT_EQ(declaredNames("ScrewPrimitiveAction"),
             (Names{"side", "objectFrame", "screwAxisPose", "translation", "rotationDeg", "maxLinearSpeed",
                    "maxAngularSpeedDeg", "positionTolerance", "orientationToleranceDeg", "holdPoseInWorld"}));
@@ -105,8 +118,8 @@ TEST(ActionFields, EveryActionTypeLoadsAsAnActionWithTheDocumentedFields) {
   Names leg = arm_like;
   leg.erase(leg.begin() + 2);  // no preset
   EXPECT_EQ(declaredNames("LegAction"), leg);
-  for (const char* type : {"WalkAction", "ArmAction", "ScrewPrimitiveAction", "HandAction", "NeckAction",
-                           "SpineAction", "PelvisAction", "LegAction"})
+  for (const char* type : {"WalkAction", "ArmAction", "ScrewPrimitiveAction", "HandAction", "NeckAction", "SpineAction",
+                           "PelvisAction", "LegAction"})
     EXPECT_EQ(registry().plugins().createDefinition(type)->role(), NodeRole::Action) << type;
 }
 
@@ -145,8 +158,10 @@ TEST(ActionFields, MirroringSwapsSidesAndReflectsPosesAsDeclared) {
   EXPECT_EQ(walk["x"], -0.6);
   EXPECT_EQ(walk["y"], -0.25);
   EXPECT_EQ(walk["yawDeg"], -15.0);
-  EXPECT_EQ(walk["footsteps"][0], ordered_json::parse(R"({"side": "right", "x": 0.1, "y": -0.1, "z": 0.0, "yawDeg": -5.0})"));
-  EXPECT_EQ(walk["footsteps"][1], ordered_json::parse(R"({"side": "left", "x": 0.2, "y": 0.1, "z": 0.02, "yawDeg": 5.0})"));
+  EXPECT_EQ(walk["footsteps"][0],
+            ordered_json::parse(R"({"side": "right", "x": 0.1, "y": -0.1, "z": 0.0, "yawDeg": -5.0})"));
+  EXPECT_EQ(walk["footsteps"][1],
+            ordered_json::parse(R"({"side": "left", "x": 0.2, "y": 0.1, "z": 0.02, "yawDeg": 5.0})"));
 
   const ordered_json arm = parsed.child(1);
   EXPECT_EQ(arm["side"], "right");

@@ -55,12 +55,15 @@ TEST(BehaviorTool, ValidateReportsEveryProblemWithItsLocation) {
   {"type": "Goto", "name": "G", "target": "Nowhere"},
   {"type": "Warp", "name": "X"}]})";
   std::ofstream(dir / "Syntax.json") << "{\n  \"type\": \"Wait\",,\n}";
-  ToolRun run = tool("--root " + dir.string() + " validate " + (dir / "Bad.json").string() + " " + (dir / "Syntax.json").string());
+  ToolRun run = tool("--root " + dir.string() + " validate " + (dir / "Bad.json").string() + " " +
+                     (dir / "Syntax.json").string());
   EXPECT_EQ(run.exit_code, 1);
   auto lines = run.lines();
   ASSERT_EQ(lines.size(), 3u) << run.output;
-  EXPECT_EQ(lines[0], (dir / "Bad.json").string() + ": Top/W: field 'duration': expected a number, got string \"long\"");
-  EXPECT_EQ(lines[1].rfind((dir / "Bad.json").string() + ": Top/X: unknown node type 'Warp' (known types: ", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[0],
+            (dir / "Bad.json").string() + ": Top/W: field 'duration': expected a number, got string \"long\"");
+  EXPECT_EQ(lines[1].rfind((dir / "Bad.json").string() + ": Top/X: unknown node type 'Warp' (known types: ", 0), 0u)
+      << lines[1];
   for (const char* type : {"ArmAction", "Checkpoint", "Fallback", "Goto", "Sequence", "Wait", "WalkAction"})
     EXPECT_NE(lines[1].find(type), std::string::npos) << type << " missing from " << lines[1];
   EXPECT_EQ(lines[2].rfind((dir / "Syntax.json").string() + ":2:", 0), 0u) << lines[2];
@@ -70,7 +73,8 @@ TEST(BehaviorTool, ValidateReportsEveryProblemWithItsLocation) {
 TEST(BehaviorTool, PrintsAnOutlineWithLeafIndices) {
   ToolRun run = tool("print " + kExample);
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("Sequence \"Lever opening\"  (examples/door/LeverOpening.json)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("Sequence \"Lever opening\"  (examples/door/LeverOpening.json)"), std::string::npos)
+      << run.output;
   EXPECT_NE(run.output.find("      [4] Wait \"Lever turned\"  after Previous\n"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("  [11] Wait \"Release panel\"  after Door open\n"), std::string::npos) << run.output;
 }

@@ -7,8 +7,9 @@ TEST(Concurrency, WithoutExecuteAfterLeavesRunOneAfterAnother) {
   TreeRunner runner(control("Sequence", "Root", {action("A", 1.0), action("B", 1.0), action("C", 1.0)}));
   runner.controls().automaticExecution = true;
   runner.runUntilStopped();
-  EXPECT_EQ(runner.trace(),
-            "0.00 start A | 1.00 success A | 1.00 start B | 2.00 success B | 2.00 start C | 3.00 success C | 3.00 done ");
+  EXPECT_EQ(
+      runner.trace(),
+      "0.00 start A | 1.00 success A | 1.00 start B | 2.00 success B | 2.00 start C | 3.00 success C | 3.00 done ");
 }
 
 TEST(Concurrency, BeginningOverlapsALeafWithTheOneBeforeIt) {
@@ -61,14 +62,16 @@ TEST(Concurrency, NextForExecutionIsTheNextConcurrentGroup) {
 }
 
 TEST(Concurrency, TheCatchWaitsForEveryLeafOfAConcurrentTry) {
-  TreeRunner runner(control("Sequence", "Root", {
-      control("Fallback", "F", {
-          action("Try fast", 1.0, "Previous", 1),
-          action("Try slow", 2.0, "Beginning"),
-          action("Catch", 0.5),
-      }),
-      action("After", 0.5),
-  }));
+  TreeRunner runner(control("Sequence", "Root",
+                            {
+                                control("Fallback", "F",
+                                        {
+                                            action("Try fast", 1.0, "Previous", 1),
+                                            action("Try slow", 2.0, "Beginning"),
+                                            action("Catch", 0.5),
+                                        }),
+                                action("After", 0.5),
+                            }));
   runner.controls().automaticExecution = true;
   runner.runUntilStopped();
   EXPECT_EQ(runner.trace(),

@@ -40,7 +40,8 @@ TEST(FailureHandling, ResetFailuresClearsEveryFlag) {
 }
 
 TEST(FailureHandling, LeavesRunningAlongsideAFailureFinishTheirMotion) {
-  TreeRunner runner(control("Sequence", "Root", {action("Walk", 2.0), action("Arm", 0.5, "Beginning", 1), action("Hand", 1.0)}));
+  TreeRunner runner(
+      control("Sequence", "Root", {action("Walk", 2.0), action("Arm", 0.5, "Beginning", 1), action("Hand", 1.0)}));
   runner.controls().automaticExecution = true;
   runner.runFor(3.0);
   EXPECT_EQ(runner.trace(),

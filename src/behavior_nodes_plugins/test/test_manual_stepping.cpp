@@ -45,10 +45,11 @@ TEST(ManualStepping, OutOfRangeIndicesAreClamped) {
 }
 
 TEST(ManualStepping, SteppingASucceededTryMovesPastTheCatch) {
-  TreeRunner runner(control("Sequence", "Root", {
-      control("Fallback", "F", {condition("Door open?", true), action("Push", 1.0)}),
-      action("Walk through", 1.0),
-  }));
+  TreeRunner runner(control("Sequence", "Root",
+                            {
+                                control("Fallback", "F", {condition("Door open?", true), action("Push", 1.0)}),
+                                action("Walk through", 1.0),
+                            }));
   runner.controls().manualStepRequested = true;
   runner.tick();
   EXPECT_EQ(runner.order(), "start Door open? | success Door open?");

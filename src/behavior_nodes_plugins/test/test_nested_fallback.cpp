@@ -6,17 +6,20 @@ using namespace behavior_nodes_plugins::test_support;
 namespace {
 
 std::string nested(bool outer_try, bool inner_try) {
-  return control("Sequence", "Root", {
-      control("Fallback", "Outer", {
-          condition("Outer try", outer_try),
-          control("Fallback", "Inner", {
-              condition("Inner try", inner_try),
-              action("Inner catch", 0.5),
-          }),
-          action("Outer catch", 0.5),
-      }),
-      action("After", 0.5),
-  });
+  return control("Sequence", "Root",
+                 {
+                     control("Fallback", "Outer",
+                             {
+                                 condition("Outer try", outer_try),
+                                 control("Fallback", "Inner",
+                                         {
+                                             condition("Inner try", inner_try),
+                                             action("Inner catch", 0.5),
+                                         }),
+                                 action("Outer catch", 0.5),
+                             }),
+                     action("After", 0.5),
+                 });
 }
 
 }  // namespace

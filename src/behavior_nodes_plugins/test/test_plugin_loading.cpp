@@ -16,13 +16,13 @@ TEST(PluginLoading, EveryTypeIsRegisteredWithItsRole) {
     const char* name;
     behavior_core::NodeRole role;
   };
-  for (auto [name, role] : {Expected{"Sequence", NodeRole::Control}, Expected{"Fallback", NodeRole::Control},
-                            Expected{"Goto", NodeRole::Flow}, Expected{"Checkpoint", NodeRole::Flow},
-                            Expected{"Wait", NodeRole::Action}, Expected{"WalkAction", NodeRole::Action},
-                            Expected{"ArmAction", NodeRole::Action}, Expected{"ScrewPrimitiveAction", NodeRole::Action},
-                            Expected{"HandAction", NodeRole::Action}, Expected{"NeckAction", NodeRole::Action},
-                            Expected{"SpineAction", NodeRole::Action}, Expected{"PelvisAction", NodeRole::Action},
-                            Expected{"LegAction", NodeRole::Action}}) {
+  for (auto [name, role] :
+       {Expected{"Sequence", NodeRole::Control}, Expected{"Fallback", NodeRole::Control},
+        Expected{"Goto", NodeRole::Flow}, Expected{"Checkpoint", NodeRole::Flow}, Expected{"Wait", NodeRole::Action},
+        Expected{"WalkAction", NodeRole::Action}, Expected{"ArmAction", NodeRole::Action},
+        Expected{"ScrewPrimitiveAction", NodeRole::Action}, Expected{"HandAction", NodeRole::Action},
+        Expected{"NeckAction", NodeRole::Action}, Expected{"SpineAction", NodeRole::Action},
+        Expected{"PelvisAction", NodeRole::Action}, Expected{"LegAction", NodeRole::Action}}) {
     auto definition = plugins.createDefinition(name);
     ASSERT_NE(definition, nullptr) << name;
     EXPECT_EQ(definition->role(), role) << name;

@@ -48,12 +48,14 @@ struct ControllerStandIn {
   ros::NodeHandle handle;
   std::vector<BodyPartCommand> commands;
   std::vector<behavior_msgs::WbcStop> stops;
-  ros::Subscriber command_subscriber = handle.subscribe<BodyPartCommand>(
-      "/wbc/body_part_command", 10,
-      boost::function<void(const BodyPartCommand::ConstPtr&)>([this](const BodyPartCommand::ConstPtr& m) { commands.push_back(*m); }));
+  ros::Subscriber command_subscriber =
+      handle.subscribe<BodyPartCommand>("/wbc/body_part_command", 10,
+                                        boost::function<void(const BodyPartCommand::ConstPtr&)>(
+                                            [this](const BodyPartCommand::ConstPtr& m) { commands.push_back(*m); }));
   ros::Subscriber stop_subscriber = handle.subscribe<behavior_msgs::WbcStop>(
       "/wbc/stop", 10,
-      boost::function<void(const behavior_msgs::WbcStop::ConstPtr&)>([this](const behavior_msgs::WbcStop::ConstPtr& m) { stops.push_back(*m); }));
+      boost::function<void(const behavior_msgs::WbcStop::ConstPtr&)>(
+          [this](const behavior_msgs::WbcStop::ConstPtr& m) { stops.push_back(*m); }));
   ros::Publisher status_publisher = handle.advertise<CommandStatus>("/wbc/command_status", 10);
 
   bool connectedTo(RobotLink& link) {
@@ -115,10 +117,12 @@ TEST_F(RosRobotLinkTest, AnArmActionIsSentOnTheTopicAndCompletedStatusSucceeds) 
 
   controller.report(command.command_id, CommandStatus::EXECUTING);
   controller.report(command.command_id, CommandStatus::COMPLETED);
-  EXPECT_TRUE(waitFor([&] {
-    runner.tick();
-    return !runner.leaf("Reach").leaf.isExecuting;
-  }, 10.0));
+  EXPECT_TRUE(waitFor(
+      [&] {
+        runner.tick();
+        return !runner.leaf("Reach").leaf.isExecuting;
+      },
+      10.0));
   EXPECT_EQ(runner.order(), "start Reach | success Reach | done ");
 }
 

@@ -6,15 +6,17 @@ using namespace behavior_nodes_plugins::test_support;
 namespace {
 
 std::string sampleTree(bool try_succeeds, int catch_failures = 0) {
-  return control("Sequence", "Root", {
-      action("Action A", 1.0),
-      control("Fallback", "Fallback", {
-          condition("Try condition", try_succeeds),
-          action("Catch action", 0.5, "Previous", catch_failures),
-          gotoNode("Goto action", "Action A"),
-      }),
-      action("Action B", 2.0),
-  });
+  return control("Sequence", "Root",
+                 {
+                     action("Action A", 1.0),
+                     control("Fallback", "Fallback",
+                             {
+                                 condition("Try condition", try_succeeds),
+                                 action("Catch action", 0.5, "Previous", catch_failures),
+                                 gotoNode("Goto action", "Action A"),
+                             }),
+                     action("Action B", 2.0),
+                 });
 }
 
 }  // namespace

@@ -106,7 +106,8 @@ TEST(ScrewHelix, TheMirrorRulesOfTheScrewFieldsReflectTheWholeMotion) {
   const std::vector<double> axis = {0.2, 0.3, 1.0, 15.0, -30.0, 60.0};
   const std::vector<double> axis_mirrored = {0.2, -0.3, 1.0, -15.0, -30.0, -60.0};
   const Eigen::Isometry3d palm = poseFromXyzRpyDeg(0.5, 0.1, 0.9, 5.0, 10.0, -20.0);
-  const Eigen::Isometry3d end = screwPoseAt(palm, screwAboutPoseX(poseFromList(axis), 0.05, degreesToRadians(70.0), 1, 1), 1.0);
+  const Eigen::Isometry3d end =
+      screwPoseAt(palm, screwAboutPoseX(poseFromList(axis), 0.05, degreesToRadians(70.0), 1, 1), 1.0);
   const Eigen::Isometry3d end_mirrored = screwPoseAt(
       mirrored(palm), screwAboutPoseX(poseFromList(axis_mirrored), 0.05, degreesToRadians(-70.0), 1, 1), 1.0);
   EXPECT_TRUE(end_mirrored.isApprox(mirrored(end), 1e-9));

@@ -18,7 +18,8 @@ WalkingLimits limits() { return dryRunWalkingLimits(); }
 GroundPose stance(double x, double y, double yaw_deg) { return {x, y, degreesToRadians(yaw_deg)}; }
 
 // Plans from a squared stance and checks every step against the limits; returns the plan.
-std::vector<PlannedStep> planAndCheck(const GroundPose& start, const GroundPose& goal, const WalkingLimits& l = limits()) {
+std::vector<PlannedStep> planAndCheck(const GroundPose& start, const GroundPose& goal,
+                                      const WalkingLimits& l = limits()) {
   const double width = l.nominal_step_width;
   GroundPose feet[2] = {soleInStance(start, FootSide::Left, width), soleInStance(start, FootSide::Right, width)};
   const auto steps = planTurnWalkTurn(feet[0], feet[1], goal, l);
@@ -98,7 +99,8 @@ TEST(TurnWalkTurnPlanner, EveryGoalOnAGridIsReachedWithinTheLimits) {
   tight.nominal_step_width = 0.24;
   for (double x : {-1.5, -0.3, 0.0, 0.7, 2.2})
     for (double y : {-1.0, 0.0, 0.45})
-      for (double yaw : {-170.0, -45.0, 0.0, 95.0, 180.0}) planAndCheck(stance(0.2, -0.1, 30), stance(x, y, yaw), tight);
+      for (double yaw : {-170.0, -45.0, 0.0, 95.0, 180.0})
+        planAndCheck(stance(0.2, -0.1, 30), stance(x, y, yaw), tight);
 }
 
 TEST(TurnWalkTurnPlanner, NoStepsWhenStandingSquaredAtTheGoalAndTwoWhenTheFeetAreOff) {

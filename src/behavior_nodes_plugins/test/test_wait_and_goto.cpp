@@ -13,12 +13,13 @@ TEST(WaitAndGoto, WaitSucceedsAfterItsDurationOnTheTickClock) {
 }
 
 TEST(WaitAndGoto, CheckpointsAndGotosFinishInTheSameTick) {
-  TreeRunner runner(control("Sequence", "Root", {
-      R"({"type": "Checkpoint", "name": "Start"})",
-      R"({"type": "Goto", "name": "Skip", "target": "End"})",
-      action("Skipped", 1.0),
-      R"({"type": "Checkpoint", "name": "End"})",
-  }));
+  TreeRunner runner(control("Sequence", "Root",
+                            {
+                                R"({"type": "Checkpoint", "name": "Start"})",
+                                R"({"type": "Goto", "name": "Skip", "target": "End"})",
+                                action("Skipped", 1.0),
+                                R"({"type": "Checkpoint", "name": "End"})",
+                            }));
   runner.controls().automaticExecution = true;
   runner.tick();
   EXPECT_EQ(runner.trace(),
@@ -27,10 +28,11 @@ TEST(WaitAndGoto, CheckpointsAndGotosFinishInTheSameTick) {
 }
 
 TEST(WaitAndGoto, ALoopOfInstantLeavesAdvancesOncePerTick) {
-  TreeRunner runner(control("Sequence", "Root", {
-      R"({"type": "Checkpoint", "name": "Top"})",
-      R"({"type": "Goto", "name": "Again", "target": "Top"})",
-  }));
+  TreeRunner runner(control("Sequence", "Root",
+                            {
+                                R"({"type": "Checkpoint", "name": "Top"})",
+                                R"({"type": "Goto", "name": "Again", "target": "Top"})",
+                            }));
   runner.controls().automaticExecution = true;
   runner.runFor(0.5);  // 30 ticks, and it returns
   EXPECT_EQ(runner.events.size(), 30u * 5u);
@@ -38,10 +40,11 @@ TEST(WaitAndGoto, ALoopOfInstantLeavesAdvancesOncePerTick) {
 }
 
 TEST(WaitAndGoto, AGotoWhoseTargetDisappearedFailsWithAReason) {
-  TreeRunner runner(control("Sequence", "Root", {
-      R"({"type": "Checkpoint", "name": "Top"})",
-      R"({"type": "Goto", "name": "Again", "target": "Top"})",
-  }));
+  TreeRunner runner(control("Sequence", "Root",
+                            {
+                                R"({"type": "Checkpoint", "name": "Top"})",
+                                R"({"type": "Goto", "name": "Again", "target": "Top"})",
+                            }));
   auto& jump = static_cast<behavior_nodes_plugins::GotoDefinition&>(runner.leaf("Again").definition());
   jump.target = "Nowhere";
   runner.controls().automaticExecution = true;

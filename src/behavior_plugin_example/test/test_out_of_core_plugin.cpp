@@ -48,7 +48,8 @@ TEST(OutOfCorePlugin, LoadsByNameRoundTripsAndExecutes) {
 TEST(OutOfCorePlugin, ItsFieldChecksComeFromTheDeclaration) {
   PluginNodeTypeRegistry registry;
   BehaviorFiles files(std::filesystem::temp_directory_path(), registry);
-  LoadResult loaded = files.parse(R"({"type": "behavior_plugin_example/CountTicks", "name": "C", "ticks": 0})", "inline");
+  LoadResult loaded =
+      files.parse(R"({"type": "behavior_plugin_example/CountTicks", "name": "C", "ticks": 0})", "inline");
   ASSERT_EQ(loaded.problems.size(), 1u);
   EXPECT_EQ(loaded.problems[0].format(), "inline: C: field 'ticks': 0 is below the minimum 1");
 }

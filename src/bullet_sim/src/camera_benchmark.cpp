@@ -11,11 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   using namespace bullet_sim;
-  if (argc < 5)
-  {
+  if (argc < 5) {
     std::fprintf(stderr, "usage: %s robot.yaml world.yaml width height [frames]\n", argv[0]);
     return 2;
   }
@@ -26,8 +24,7 @@ int main(int argc, char** argv)
   const int frames = argc > 5 ? std::atoi(argv[5]) : 50;
   PhysicsWorld world(randomized(loadWorldFile(argv[2]), 0), robot);
   Eigen::Isometry3d pose;
-  if (!world.framePose(camera.frame, pose))
-    return 1;
+  if (!world.framePose(camera.frame, pose)) return 1;
   Rasterizer rasterizer(camera.model());
   StereoDepthNoise noise(camera);
   SeededRandom random(1);
@@ -36,8 +33,7 @@ int main(int argc, char** argv)
   std::vector<float> cloud(4 * camera.width * camera.height);
   size_t detections = 0;
   const auto start = std::chrono::steady_clock::now();
-  for (int f = 0; f < frames; ++f)
-  {
+  for (int f = 0; f < frames; ++f) {
     items.clear();
     world.collectRenderItems(items);
     rasterizer.render(items, pose, image);
@@ -45,14 +41,14 @@ int main(int argc, char** argv)
     noise.apply(image.depth, image.width, image.height, random);
     const PinholeModel& m = rasterizer.model();
     for (int v = 0; v < m.height; ++v)
-      for (int u = 0; u < m.width; ++u)
-      {
+      for (int u = 0; u < m.width; ++u) {
         const Eigen::Vector3d p = m.backProject(u, v, image.depth[v * m.width + u]);
         float* out = &cloud[4 * (v * m.width + u)];
         out[0] = p.x(), out[1] = p.y(), out[2] = p.z();
       }
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
   std::printf("%.3f %zu %zu\n", ms, items.size(), detections / frames);
   return 0;
 }

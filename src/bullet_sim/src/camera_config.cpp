@@ -4,19 +4,14 @@
 
 #include <stdexcept>
 
-namespace bullet_sim
-{
-CameraConfig loadCameraConfig(const std::string& path)
-{
+namespace bullet_sim {
+CameraConfig loadCameraConfig(const std::string& path) {
   CameraConfig c;
-  try
-  {
+  try {
     const YAML::Node node = YAML::LoadFile(path)["head_camera"];
-    if (!node)
-      return c;
+    if (!node) return c;
     auto read = [&](const char* key, auto& value) {
-      if (node[key])
-        value = node[key].as<std::remove_reference_t<decltype(value)>>();
+      if (node[key]) value = node[key].as<std::remove_reference_t<decltype(value)>>();
     };
     read("frame", c.frame);
     read("width", c.width);
@@ -29,9 +24,7 @@ CameraConfig loadCameraConfig(const std::string& path)
     read("max_range", c.max_range);
     read("baseline", c.baseline);
     read("disparity_sigma_px", c.disparity_sigma_px);
-  }
-  catch (const YAML::Exception& e)
-  {
+  } catch (const YAML::Exception& e) {
     throw std::runtime_error("camera config in " + path + ": " + e.what());
   }
   return c;

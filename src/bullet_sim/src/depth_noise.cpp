@@ -3,20 +3,16 @@
 #include <cmath>
 #include <limits>
 
-namespace bullet_sim
-{
-namespace
-{
+namespace bullet_sim {
+namespace {
 // Per-pixel Gaussian noise at full resolution is ~1M draws per frame: Box-Muller through
 // mt19937 costs more than rendering. A xorshift64* stream seeded from the frame's SeededRandom
 // stays reproducible; the sum of four 16-bit uniforms (Irwin-Hall), rescaled to unit variance,
 // is close enough to a normal for sensor noise.
-class FastNormal
-{
-public:
+class FastNormal {
+ public:
   explicit FastNormal(uint64_t seed) : state_(seed | 1) {}
-  float operator()()
-  {
+  float operator()() {
     state_ ^= state_ >> 12;
     state_ ^= state_ << 25;
     state_ ^= state_ >> 27;
@@ -26,13 +22,12 @@ public:
     return (static_cast<float>(sum) - 131070.0f) * (1.7320508f / 65536.0f);
   }
 
-private:
+ private:
   uint64_t state_;
 };
 }  // namespace
 
-void StereoDepthNoise::apply(std::vector<float>& depth, int width, int height, SeededRandom& random) const
-{
+void StereoDepthNoise::apply(std::vector<float>& depth, int width, int height, SeededRandom& random) const {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<float> clean = depth;
   FastNormal normal((static_cast<uint64_t>(random.uniform() * 4294967296.0) << 32) ^
@@ -40,12 +35,10 @@ void StereoDepthNoise::apply(std::vector<float>& depth, int width, int height, S
   const float sigma_per_z2 = static_cast<float>(sigmaAt(1.0));
   const float min_range = static_cast<float>(config_.min_range), max_range = static_cast<float>(config_.max_range);
   for (int v = 0; v < height; ++v)
-    for (int u = 0; u < width; ++u)
-    {
+    for (int u = 0; u < width; ++u) {
       const int i = v * width + u;
       const float z = clean[i];
-      if (!(z >= min_range && z <= max_range))
-      {
+      if (!(z >= min_range && z <= max_range)) {
         depth[i] = nan;
         continue;
       }

@@ -11,10 +11,8 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace bullet_sim
-{
-namespace
-{
+namespace bullet_sim {
+namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kLatchPlay = 0.003;  // rad the latched panel rattles in its strike
 constexpr double kGap = 0.004;        // m between panel and posts
@@ -23,18 +21,13 @@ const Color kFrameColor{0.35f, 0.35f, 0.38f};
 const Color kWallColor{0.86f, 0.84f, 0.78f};
 const Color kLeverColor{0.78f, 0.78f, 0.8f};
 
-Eigen::Isometry3d at(double x, double y, double z)
-{
-  return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
-}
-Eigen::Isometry3d alongX(double x, double y, double z)
-{
+Eigen::Isometry3d at(double x, double y, double z) { return Eigen::Isometry3d(Eigen::Translation3d(x, y, z)); }
+Eigen::Isometry3d alongX(double x, double y, double z) {
   return at(x, y, z) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
 }
 }  // namespace
 
-DoorParameters DoorParameters::fromDescription(const ObjectDescription& o)
-{
+DoorParameters DoorParameters::fromDescription(const ObjectDescription& o) {
   DoorParameters p;
   p.width = o.number("width", p.width);
   p.height = o.number("height", p.height);
@@ -69,23 +62,17 @@ DoorParameters DoorParameters::fromDescription(const ObjectDescription& o)
   return p;
 }
 
-const char* DoorParameters::handleClass() const
-{
-  switch (handle)
-  {
-    case DoorHandle::Knob:
-      return "door_knob";
-    case DoorHandle::PushBar:
-      return "push_bar";
-    default:
-      return "door_lever";
+const char* DoorParameters::handleClass() const {
+  switch (handle) {
+    case DoorHandle::Knob: return "door_knob";
+    case DoorHandle::PushBar: return "push_bar";
+    default: return "door_lever";
   }
 }
 
 Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen::Isometry3d& pose, double dt,
            int panel_instance, int lever_instance, int frame_instance)
-  : world_(world), params_(p), pose_(pose)
-{
+    : world_(world), params_(p), pose_(pose) {
   const double side = p.hinge_right ? 1.0 : -1.0;  // +1: panel extends from the hinge toward +y
   const double hinge_axis_sign = (p.hinge_right != p.push) ? 1.0 : -1.0;
   const double lever_axis_sign = side;
@@ -117,9 +104,8 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
                        btQuaternion::getIdentity(), btVector3(0, 0, hinge_axis_sign), toBt(hinge), toBt(panel_com_),
                        true);
   const Eigen::Vector3d lever_inertia(2e-4, 1e-4, 6e-4);  // a 0.3 kg bar pair about its pivot
-  body_->setupRevolute(1, lever_mass, toBt(lever_inertia), 0, btQuaternion::getIdentity(),
-                       handle_axis, toBt(lever_pivot_in_panel - panel_com_), toBt(lever_com_),
-                       true);
+  body_->setupRevolute(1, lever_mass, toBt(lever_inertia), 0, btQuaternion::getIdentity(), handle_axis,
+                       toBt(lever_pivot_in_panel - panel_com_), toBt(lever_com_), true);
   body_->setHasSelfCollision(false);
   body_->setLinearDamping(0.0);
   body_->setAngularDamping(0.0);
@@ -128,13 +114,11 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
 
   // Frame: posts, header, door stop strips behind the panel, and the wall around it.
   const double post_height = p.height + 0.1;
-  for (double s : {-1.0, 1.0})
-  {
+  for (double s : {-1.0, 1.0}) {
     const double y = s * (p.width / 2 + p.post_width / 2);
     addPart(-1, Shape::box(p.frame_depth, p.post_width, post_height), at(0, y, post_height / 2), kFrameColor,
             frame_instance, true);
-    if (p.wall_width > 0)
-    {
+    if (p.wall_width > 0) {
       const double wy = s * (p.width / 2 + p.post_width + p.wall_width / 2);
       addPart(-1, Shape::box(p.frame_depth - 0.02, p.wall_width, p.height + 0.5), at(0, wy, (p.height + 0.5) / 2),
               kWallColor, 0, true);
@@ -143,8 +127,8 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
   addPart(-1, Shape::box(p.frame_depth, p.width + 2 * p.post_width, 0.1), at(0, 0, p.height + 0.05), kFrameColor,
           frame_instance, true);
   if (p.wall_width > 0)
-    addPart(-1, Shape::box(p.frame_depth - 0.02, p.width + 2 * p.post_width, 0.4), at(0, 0, p.height + 0.3),
-            kWallColor, 0, true);
+    addPart(-1, Shape::box(p.frame_depth - 0.02, p.width + 2 * p.post_width, 0.4), at(0, 0, p.height + 0.3), kWallColor,
+            0, true);
   const double stop_x = p.push ? panel_x - p.thickness / 2 - 0.0075 : panel_x + p.thickness / 2 + 0.0075;
   for (double s : {-1.0, 1.0})
     addPart(-1, Shape::box(0.015, 0.015, p.height), at(stop_x, s * (p.width / 2 - 0.0075), p.height / 2), kFrameColor,
@@ -161,23 +145,20 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
               kLeverColor, lever_instance, false);
 
   // Handle (link 1, frame at its pivot).
-  if (bar)
-  {
+  if (bar) {
     const double length = 0.7 * p.width;
     addPart(1, Shape::box(0.03, length, 0.04), at(-0.06, 0, -0.04), kLeverColor, lever_instance, true);
     for (double s : {-1.0, 1.0})
-      addPart(1, Shape::box(0.05, 0.02, 0.02), at(-0.025, s * (length / 2 - 0.02), -0.02), kLeverColor,
-              lever_instance, false);
-  }
-  else
-    for (double s : {-1.0, 1.0})
-    {
-      addPart(1, Shape::cylinder(0.011, 0.055), alongX(s * (p.thickness / 2 + 0.03), 0, 0), kLeverColor,
-              lever_instance, true);
+      addPart(1, Shape::box(0.05, 0.02, 0.02), at(-0.025, s * (length / 2 - 0.02), -0.02), kLeverColor, lever_instance,
+              false);
+  } else
+    for (double s : {-1.0, 1.0}) {
+      addPart(1, Shape::cylinder(0.011, 0.055), alongX(s * (p.thickness / 2 + 0.03), 0, 0), kLeverColor, lever_instance,
+              true);
       if (p.handle == DoorHandle::Lever)
         addPart(1, Shape::box(0.022, p.lever_length, 0.022),
-                at(s * (p.thickness / 2 + 0.055), -side * (p.lever_length / 2 - 0.011), 0), kLeverColor,
-                lever_instance, true);
+                at(s * (p.thickness / 2 + 0.055), -side * (p.lever_length / 2 - 0.011), 0), kLeverColor, lever_instance,
+                true);
       else
         addPart(1, Shape::sphere(0.03), at(s * (p.thickness / 2 + 0.07), 0, 0), kLeverColor, lever_instance, true);
     }
@@ -187,8 +168,7 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
   constraints_.push_back(new btMultiBodyJointLimitConstraint(body_, 1, 0.0, p.lever_max));
   // Coulomb hinge friction: a zero-velocity motor whose impulse is bounded by friction * dt.
   constraints_.push_back(new btMultiBodyJointMotor(body_, 0, 0.0, p.hinge_friction * dt));
-  for (auto* c : constraints_)
-    world_->addMultiBodyConstraint(c);
+  for (auto* c : constraints_) world_->addMultiBodyConstraint(c);
 
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
@@ -197,8 +177,7 @@ Door::Door(btMultiBodyDynamicsWorld* world, const DoorParameters& p, const Eigen
 }
 
 void Door::addPart(int link, const Shape& shape, const Eigen::Isometry3d& local_in_link, const Color& color,
-                   int instance, bool collide)
-{
+                   int instance, bool collide) {
   const Eigen::Vector3d com = link == 0 ? panel_com_ : link == 1 ? lever_com_ : Eigen::Vector3d::Zero();
   const Eigen::Isometry3d local = Eigen::Translation3d(-com) * local_in_link;
   VisualPart part;
@@ -207,25 +186,20 @@ void Door::addPart(int link, const Shape& shape, const Eigen::Isometry3d& local_
   part.color = color;
   part.instance = instance;
   visuals_.emplace_back(link, part);
-  if (!collide)
-    return;
+  if (!collide) return;
   btMultiBodyLinkCollider* collider = link < 0 ? body_->getBaseCollider() : body_->getLink(link).m_collider;
-  if (!collider)
-  {
+  if (!collider) {
     shapes_.push_back(std::make_unique<btCompoundShape>());
     collider = new btMultiBodyLinkCollider(body_, link);
     collider->setCollisionShape(shapes_.back().get());
     collider->setFriction(0.8);
-    if (link < 0)
-    {
+    if (link < 0) {
       body_->setBaseCollider(collider);
       // The frame never moves: static filter keeps it out of static-static pair tests.
       collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
       world_->addCollisionObject(collider, btBroadphaseProxy::StaticFilter,
                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-    }
-    else
-    {
+    } else {
       body_->getLink(link).m_collider = collider;
       world_->addCollisionObject(collider, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
     }
@@ -238,15 +212,12 @@ void Door::addPart(int link, const Shape& shape, const Eigen::Isometry3d& local_
   world_->updateSingleAabb(collider);
 }
 
-Door::~Door()
-{
-  for (auto* c : constraints_)
-  {
+Door::~Door() {
+  for (auto* c : constraints_) {
     world_->removeMultiBodyConstraint(c);
     delete c;
   }
-  for (auto* collider : colliders_)
-  {
+  for (auto* collider : colliders_) {
     world_->removeCollisionObject(collider);
     delete collider;
   }
@@ -254,13 +225,13 @@ Door::~Door()
   delete body_;
 }
 
-void Door::update()
-{
+void Door::update() {
   const double theta = body_->getJointPos(0);
   const double omega = body_->getJointVel(0);
   const double phi = body_->getJointPos(1);
   const double phi_dot = body_->getJointVel(1);
-  body_->addJointTorque(0, -(params_.closer_preload + params_.closer_stiffness * theta) - params_.closer_damping * omega);
+  body_->addJointTorque(0,
+                        -(params_.closer_preload + params_.closer_stiffness * theta) - params_.closer_damping * omega);
   body_->addJointTorque(1, -(params_.lever_preload + params_.lever_stiffness * phi) - params_.lever_damping * phi_dot);
   // The bolt stays out while the lever is turned; a closing panel pushes it in over the strike
   // bevel and it snaps into the strike once the panel is nearly shut.
@@ -272,22 +243,18 @@ double Door::hingeAngle() const { return body_->getJointPos(0); }
 double Door::hingeVelocity() const { return body_->getJointVel(0); }
 double Door::leverAngle() const { return body_->getJointPos(1); }
 
-Eigen::Isometry3d Door::comPose(int link) const
-{
-  if (link < 0)
-    return pose_;
+Eigen::Isometry3d Door::comPose(int link) const {
+  if (link < 0) return pose_;
   return poseFrom(body_->localFrameToWorld(link, btMatrix3x3::getIdentity()),
                   body_->localPosToWorld(link, btVector3(0, 0, 0)));
 }
 
-Eigen::Isometry3d Door::partPose(int part) const
-{
+Eigen::Isometry3d Door::partPose(int part) const {
   const Eigen::Vector3d com = part == 0 ? panel_com_ : lever_com_;
   return comPose(part) * Eigen::Translation3d(-com);
 }
 
-void Door::applyForce(int part, const Eigen::Vector3d& force, const Eigen::Vector3d& point)
-{
+void Door::applyForce(int part, const Eigen::Vector3d& force, const Eigen::Vector3d& point) {
   const Eigen::Vector3d torque = (point - comPose(part).translation()).cross(force);
   body_->addLinkForce(part, toBt(force));
   body_->addLinkTorque(part, toBt(torque));
@@ -295,8 +262,7 @@ void Door::applyForce(int part, const Eigen::Vector3d& force, const Eigen::Vecto
 
 void Door::applyTorque(int part, const Eigen::Vector3d& torque) { body_->addLinkTorque(part, toBt(torque)); }
 
-void Door::setAngles(double hinge, double lever)
-{
+void Door::setAngles(double hinge, double lever) {
   body_->setJointPos(0, hinge);
   body_->setJointVel(0, 0.0);
   body_->setJointPos(1, lever);
@@ -307,8 +273,7 @@ void Door::setAngles(double hinge, double lever)
   body_->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
 }
 
-void Door::collectRenderItems(std::vector<RenderItem>& out) const
-{
+void Door::collectRenderItems(std::vector<RenderItem>& out) const {
   const Eigen::Isometry3d poses[3] = {pose_, comPose(0), comPose(1)};
   for (const auto& [link, part] : visuals_)
     out.push_back({part.shape, poses[link + 1] * part.local, part.color, part.instance});

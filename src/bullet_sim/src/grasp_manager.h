@@ -17,22 +17,19 @@ class btMultiBodyDynamicsWorld;
 class btMultiBodyFixedConstraint;
 class btRigidBody;
 
-namespace bullet_sim
-{
+namespace bullet_sim {
 class RobotModel;
 
 // Something a hand may hold: a rigid body, or a link of another multibody (a door lever).
-struct GraspBody
-{
+struct GraspBody {
   std::string name;
   btRigidBody* rigid = nullptr;
   btMultiBody* multibody = nullptr;
   int link = -1;
 };
 
-class GraspManager
-{
-public:
+class GraspManager {
+ public:
   // Says whether a collision object may be held, and what it is.
   using Resolver = std::function<bool(const btCollisionObject*, GraspBody&)>;
 
@@ -48,9 +45,8 @@ public:
   // The hand holding `object` ("" if none); object names as the resolver gave them.
   std::string holder(const std::string& object) const;
 
-private:
-  struct Hand
-  {
+ private:
+  struct Hand {
     HandConfig config;
     std::set<int> links;
     std::vector<int> closing_joints;  // indices into the servo bank

@@ -4,27 +4,22 @@
 #include <cmath>
 #include <limits>
 
-namespace bullet_sim
-{
-namespace
-{
+namespace bullet_sim {
+namespace {
 constexpr int kSegments = 16;  // around the axis of spheres, cylinders and capsules
 constexpr int kArcSteps = 6;   // per quarter circle of sphere and capsule profiles
 
 // Revolves a (radius, z) profile, listed bottom to top, around z.
 void lathe(const std::vector<std::pair<double, double>>& profile, std::vector<Eigen::Vector3d>& positions,
-           std::vector<std::array<int, 3>>& triangles)
-{
+           std::vector<std::array<int, 3>>& triangles) {
   const int base = static_cast<int>(positions.size());
   for (const auto& [r, z] : profile)
-    for (int j = 0; j < kSegments; ++j)
-    {
+    for (int j = 0; j < kSegments; ++j) {
       const double a = 2.0 * M_PI * j / kSegments;
       positions.emplace_back(r * std::cos(a), r * std::sin(a), z);
     }
   for (size_t i = 0; i + 1 < profile.size(); ++i)
-    for (int j = 0; j < kSegments; ++j)
-    {
+    for (int j = 0; j < kSegments; ++j) {
       const int a = base + static_cast<int>(i) * kSegments + j;
       const int b = base + static_cast<int>(i) * kSegments + (j + 1) % kSegments;
       const int c = b + kSegments, d = a + kSegments;
@@ -33,29 +28,24 @@ void lathe(const std::vector<std::pair<double, double>>& profile, std::vector<Ei
     }
 }
 
-void arc(double radius, double z_center, double from, double to, std::vector<std::pair<double, double>>& profile)
-{
-  for (int k = 0; k <= kArcSteps; ++k)
-  {
+void arc(double radius, double z_center, double from, double to, std::vector<std::pair<double, double>>& profile) {
+  for (int k = 0; k <= kArcSteps; ++k) {
     const double phi = from + (to - from) * k / kArcSteps;
     profile.emplace_back(radius * std::cos(phi), z_center + radius * std::sin(phi));
   }
 }
 }  // namespace
 
-void tessellate(const Shape& shape, std::vector<Eigen::Vector3d>& positions, std::vector<std::array<int, 3>>& triangles)
-{
+void tessellate(const Shape& shape, std::vector<Eigen::Vector3d>& positions,
+                std::vector<std::array<int, 3>>& triangles) {
   positions.clear();
   triangles.clear();
   const Eigen::Vector3d& s = shape.size;
-  switch (shape.type)
-  {
-    case ShapeType::Box:
-    {
+  switch (shape.type) {
+    case ShapeType::Box: {
       const Eigen::Vector3d h = s * 0.5;
       for (int axis = 0; axis < 3; ++axis)
-        for (double sign : {-1.0, 1.0})
-        {
+        for (double sign : {-1.0, 1.0}) {
           // Face corners counter-clockwise seen from outside: u x v = outward normal.
           Eigen::Vector3d n = Eigen::Vector3d::Zero(), u = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
           n[axis] = sign * h[axis];
@@ -71,8 +61,7 @@ void tessellate(const Shape& shape, std::vector<Eigen::Vector3d>& positions, std
         }
       return;
     }
-    case ShapeType::Sphere:
-    {
+    case ShapeType::Sphere: {
       std::vector<std::pair<double, double>> profile;
       arc(s.x(), 0.0, -M_PI / 2, 0.0, profile);
       profile.pop_back();
@@ -83,8 +72,7 @@ void tessellate(const Shape& shape, std::vector<Eigen::Vector3d>& positions, std
     case ShapeType::Cylinder:
       lathe({{0.0, -s.z() / 2}, {s.x(), -s.z() / 2}, {s.x(), s.z() / 2}, {0.0, s.z() / 2}}, positions, triangles);
       return;
-    case ShapeType::Capsule:
-    {
+    case ShapeType::Capsule: {
       std::vector<std::pair<double, double>> profile;
       arc(s.x(), -s.z() / 2, -M_PI / 2, 0.0, profile);
       arc(s.x(), s.z() / 2, 0.0, M_PI / 2, profile);
@@ -97,8 +85,7 @@ void tessellate(const Shape& shape, std::vector<Eigen::Vector3d>& positions, std
 Rasterizer::Rasterizer(const PinholeModel& model, double near_clip) : model_(model), near_(near_clip) {}
 
 void Rasterizer::render(const std::vector<RenderItem>& items, const Eigen::Isometry3d& world_T_camera,
-                        RenderedImage& out)
-{
+                        RenderedImage& out) {
   const int n = model_.width * model_.height;
   out.width = model_.width;
   out.height = model_.height;
@@ -108,14 +95,11 @@ void Rasterizer::render(const std::vector<RenderItem>& items, const Eigen::Isome
   const Eigen::Isometry3d camera_T_world = world_T_camera.inverse();
   // Light from above and behind the camera's usual view: a soft key light plus ambient.
   const Eigen::Vector3d light = Eigen::Vector3d(-0.3, 0.2, 1.0).normalized();
-  for (const auto& item : items)
-  {
+  for (const auto& item : items) {
     tessellate(item.shape, positions_, triangles_);
     const Eigen::Isometry3d camera_T_item = camera_T_world * item.world;
-    for (auto& p : positions_)
-      p = camera_T_item * p;
-    for (const auto& t : triangles_)
-    {
+    for (auto& p : positions_) p = camera_T_item * p;
+    for (const auto& t : triangles_) {
       const Eigen::Vector3d& a = positions_[t[0]];
       const Eigen::Vector3d& b = positions_[t[1]];
       const Eigen::Vector3d& c = positions_[t[2]];
@@ -133,10 +117,8 @@ void Rasterizer::render(const std::vector<RenderItem>& items, const Eigen::Isome
 }
 
 void Rasterizer::drawTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                              const uint8_t rgb[3], uint16_t instance, RenderedImage& out)
-{
-  if (a.z() >= near_ && b.z() >= near_ && c.z() >= near_)
-  {
+                              const uint8_t rgb[3], uint16_t instance, RenderedImage& out) {
+  if (a.z() >= near_ && b.z() >= near_ && c.z() >= near_) {
     const Eigen::Vector3d v[3] = {a, b, c};
     rasterize(v, rgb, instance, out);
     return;
@@ -145,41 +127,33 @@ void Rasterizer::drawTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   const Eigen::Vector3d in[3] = {a, b, c};
   Eigen::Vector3d poly[4];
   int count = 0;
-  for (int i = 0; i < 3; ++i)
-  {
+  for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d& p = in[i];
     const Eigen::Vector3d& q = in[(i + 1) % 3];
     const bool p_in = p.z() >= near_, q_in = q.z() >= near_;
-    if (p_in)
-      poly[count++] = p;
-    if (p_in != q_in)
-      poly[count++] = p + (q - p) * ((near_ - p.z()) / (q.z() - p.z()));
+    if (p_in) poly[count++] = p;
+    if (p_in != q_in) poly[count++] = p + (q - p) * ((near_ - p.z()) / (q.z() - p.z()));
   }
-  for (int i = 1; i + 1 < count; ++i)
-  {
+  for (int i = 1; i + 1 < count; ++i) {
     const Eigen::Vector3d v[3] = {poly[0], poly[i], poly[i + 1]};
     rasterize(v, rgb, instance, out);
   }
 }
 
-void Rasterizer::rasterize(const Eigen::Vector3d* v, const uint8_t rgb[3], uint16_t instance, RenderedImage& out)
-{
+void Rasterizer::rasterize(const Eigen::Vector3d* v, const uint8_t rgb[3], uint16_t instance, RenderedImage& out) {
   double x[3], y[3], w[3];
-  for (int i = 0; i < 3; ++i)
-  {
+  for (int i = 0; i < 3; ++i) {
     w[i] = 1.0 / v[i].z();
     x[i] = model_.fx * v[i].x() * w[i] + model_.cx;
     y[i] = model_.fy * v[i].y() * w[i] + model_.cy;
   }
   const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
-  if (std::abs(area) < 1e-12)
-    return;
+  if (std::abs(area) < 1e-12) return;
   const int x0 = std::max(0, static_cast<int>(std::floor(std::min({x[0], x[1], x[2]}))));
   const int x1 = std::min(model_.width - 1, static_cast<int>(std::ceil(std::max({x[0], x[1], x[2]}))));
   const int y0 = std::max(0, static_cast<int>(std::floor(std::min({y[0], y[1], y[2]}))));
   const int y1 = std::min(model_.height - 1, static_cast<int>(std::ceil(std::max({y[0], y[1], y[2]}))));
-  if (x0 > x1 || y0 > y1)
-    return;
+  if (x0 > x1 || y0 > y1) return;
   const double inv_area = 1.0 / area;
   // Edge function e_i(px, py) is twice the signed area opposite vertex i; linear in px.
   auto edge = [&](int i, double px, double py) {
@@ -187,22 +161,16 @@ void Rasterizer::rasterize(const Eigen::Vector3d* v, const uint8_t rgb[3], uint1
     return ((x[k] - x[j]) * (py - y[j]) - (y[k] - y[j]) * (px - x[j])) * inv_area;
   };
   double dx[3];
-  for (int i = 0; i < 3; ++i)
-    dx[i] = -(y[(i + 2) % 3] - y[(i + 1) % 3]) * inv_area;
-  for (int py = y0; py <= y1; ++py)
-  {
+  for (int i = 0; i < 3; ++i) dx[i] = -(y[(i + 2) % 3] - y[(i + 1) % 3]) * inv_area;
+  for (int py = y0; py <= y1; ++py) {
     double l[3];
-    for (int i = 0; i < 3; ++i)
-      l[i] = edge(i, x0, py);  // pixel centers at integer coordinates
+    for (int i = 0; i < 3; ++i) l[i] = edge(i, x0, py);  // pixel centers at integer coordinates
     int idx = py * model_.width + x0;
-    for (int px = x0; px <= x1; ++px, ++idx)
-    {
-      if (l[0] >= 0 && l[1] >= 0 && l[2] >= 0)
-      {
+    for (int px = x0; px <= x1; ++px, ++idx) {
+      if (l[0] >= 0 && l[1] >= 0 && l[2] >= 0) {
         // 1/z is affine in screen space: interpolate it, then invert.
         const float z = static_cast<float>(1.0 / (l[0] * w[0] + l[1] * w[1] + l[2] * w[2]));
-        if (z < out.depth[idx])
-        {
+        if (z < out.depth[idx]) {
           out.depth[idx] = z;
           out.instance[idx] = instance;
           out.rgb[3 * idx] = rgb[0];
@@ -210,8 +178,7 @@ void Rasterizer::rasterize(const Eigen::Vector3d* v, const uint8_t rgb[3], uint1
           out.rgb[3 * idx + 2] = rgb[2];
         }
       }
-      for (int i = 0; i < 3; ++i)
-        l[i] += dx[i];
+      for (int i = 0; i < 3; ++i) l[i] += dx[i];
     }
   }
 }

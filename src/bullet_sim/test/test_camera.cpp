@@ -10,11 +10,9 @@
 
 using namespace bullet_sim;
 
-namespace
-{
+namespace {
 // An optical frame at `position` looking along world +x, tilted down by `pitch` (rad).
-Eigen::Isometry3d lookingForward(const Eigen::Vector3d& position, double pitch = 0.0)
-{
+Eigen::Isometry3d lookingForward(const Eigen::Vector3d& position, double pitch = 0.0) {
   Eigen::Matrix3d optical_in_body;  // columns: optical x (right), y (down), z (forward) in a x-forward body
   optical_in_body << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -23,41 +21,36 @@ Eigen::Isometry3d lookingForward(const Eigen::Vector3d& position, double pitch =
   return pose;
 }
 
-double percentile(std::vector<double> v, double p)
-{
+double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[static_cast<size_t>(p * (v.size() - 1))];
 }
 
-bool project(const PinholeModel& m, const Eigen::Isometry3d& camera, const Eigen::Vector3d& world, double& u, double& v)
-{
+bool project(const PinholeModel& m, const Eigen::Isometry3d& camera, const Eigen::Vector3d& world, double& u,
+             double& v) {
   const Eigen::Vector3d p = camera.inverse() * world;
   u = m.fx * p.x() / p.z() + m.cx;
   v = m.fy * p.y() / p.z() + m.cy;
   return p.z() > 0;
 }
 
-int instanceOf(const PhysicsWorld& sim, const std::string& object, const std::string& part = "")
-{
+int instanceOf(const PhysicsWorld& sim, const std::string& object, const std::string& part = "") {
   for (const auto& info : sim.instances())
-    if (info.object == object && info.part == part)
-      return info.id;
+    if (info.object == object && info.part == part) return info.id;
   return -1;
 }
 
 const DetectorConfig kExactDetector{12, 0.85, 0.0, 0.0, 0.0};
 }  // namespace
 
-TEST(Camera, TessellatedShapesFaceOutward)
-{
+TEST(Camera, TessellatedShapesFaceOutward) {
   std::vector<Eigen::Vector3d> positions;
   std::vector<std::array<int, 3>> triangles;
-  for (const Shape& shape : {Shape::box(1, 2, 3), Shape::sphere(0.5), Shape::cylinder(0.3, 1.0), Shape::capsule(0.2, 0.5)})
-  {
+  for (const Shape& shape :
+       {Shape::box(1, 2, 3), Shape::sphere(0.5), Shape::cylinder(0.3, 1.0), Shape::capsule(0.2, 0.5)}) {
     tessellate(shape, positions, triangles);
     ASSERT_FALSE(triangles.empty());
-    for (const auto& t : triangles)
-    {
+    for (const auto& t : triangles) {
       const Eigen::Vector3d n = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
       const Eigen::Vector3d centroid = (positions[t[0]] + positions[t[1]] + positions[t[2]]) / 3.0;
       EXPECT_GE(n.dot(centroid), -1e-12);
@@ -65,11 +58,11 @@ TEST(Camera, TessellatedShapesFaceOutward)
   }
 }
 
-TEST(Camera, PointCloudOfABoxAtOneMeterMatchesItsGeometryWithinOneCentimeter)
-{
+TEST(Camera, PointCloudOfABoxAtOneMeterMatchesItsGeometryWithinOneCentimeter) {
   WorldDescription world;
-  world.objects.push_back(parseObjectYaml("{name: crate, type: box, mass: 0, size: {x: 0.4, y: 0.4, z: 0.4}, "
-                                          "pose: {x: 1.2, y: 0.0, z: 0.6}}"));
+  world.objects.push_back(
+      parseObjectYaml("{name: crate, type: box, mass: 0, size: {x: 0.4, y: 0.4, z: 0.4}, "
+                      "pose: {x: 1.2, y: 0.0, z: 0.6}}"));
   PhysicsWorld sim(world, RobotConfig{});
   // Full resolution: at 320x180 one pixel spans 9 mm at 1 m, as large as the tolerance itself.
   CameraConfig config;
@@ -88,17 +81,15 @@ TEST(Camera, PointCloudOfABoxAtOneMeterMatchesItsGeometryWithinOneCentimeter)
   std::vector<double> xs, ys, zs;
   const PinholeModel& m = rasterizer.model();
   for (int v = 0; v < m.height; ++v)
-    for (int u = 0; u < m.width; ++u)
-    {
+    for (int u = 0; u < m.width; ++u) {
       const int i = v * m.width + u;
-      if (image.instance[i] != crate || !std::isfinite(image.depth[i]))
-        continue;
+      if (image.instance[i] != crate || !std::isfinite(image.depth[i])) continue;
       const Eigen::Vector3d p = camera * m.backProject(u, v, image.depth[i]);
       xs.push_back(p.x());
       ys.push_back(p.y());
       zs.push_back(p.z());
     }
-  ASSERT_GT(xs.size(), 20000u);  // 0.4 m at 1 m with f = 448 px: ~180 x 180 px
+  ASSERT_GT(xs.size(), 20000u);                  // 0.4 m at 1 m with f = 448 px: ~180 x 180 px
   EXPECT_NEAR(percentile(xs, 0.5), 1.0, 0.01);   // front face plane
   EXPECT_NEAR(percentile(xs, 0.9), 1.0, 0.015);  // noise ~7 mm at 1 m
   EXPECT_NEAR(percentile(ys, 0.0), -0.2, 0.01);
@@ -111,8 +102,7 @@ TEST(Camera, PointCloudOfABoxAtOneMeterMatchesItsGeometryWithinOneCentimeter)
               image.instance[(m.height / 2) * m.width + m.width / 2] == crate);
 }
 
-TEST(Camera, DepthNoiseGrowsWithRangeSquared)
-{
+TEST(Camera, DepthNoiseGrowsWithRangeSquared) {
   CameraConfig config;
   StereoDepthNoise noise(config);
   EXPECT_NEAR(noise.sigmaAt(2.0) / noise.sigmaAt(1.0), 4.0, 1e-9);
@@ -123,15 +113,13 @@ TEST(Camera, DepthNoiseGrowsWithRangeSquared)
   SeededRandom random(9);
   noise.apply(depth, 100, 100, random);
   double sum = 0, sq = 0;
-  for (float z : depth)
-    sum += z, sq += z * z;
+  for (float z : depth) sum += z, sq += z * z;
   const double mean = sum / depth.size(), sd = std::sqrt(sq / depth.size() - mean * mean);
   EXPECT_NEAR(mean, 3.0, 0.002);
   EXPECT_NEAR(sd, noise.sigmaAt(3.0), 0.15 * noise.sigmaAt(3.0));
 }
 
-TEST(Camera, LeverInViewIsDetectedWhereItIsAndAnOccludedOneIsNot)
-{
+TEST(Camera, LeverInViewIsDetectedWhereItIsAndAnOccludedOneIsNot) {
   PhysicsWorld sim(test::world("door_right_pull"), RobotConfig{});
   CameraConfig config;
   Rasterizer rasterizer(config.model());
@@ -145,12 +133,9 @@ TEST(Camera, LeverInViewIsDetectedWhereItIsAndAnOccludedOneIsNot)
   const auto detections = detect(image, sim.instances(), kExactDetector, random);
   const Detection2D* lever = nullptr;
   const Detection2D* panel = nullptr;
-  for (const auto& d : detections)
-  {
-    if (d.class_name == "door_lever")
-      lever = &d;
-    if (d.class_name == "door_panel")
-      panel = &d;
+  for (const auto& d : detections) {
+    if (d.class_name == "door_lever") lever = &d;
+    if (d.class_name == "door_panel") panel = &d;
   }
   ASSERT_NE(lever, nullptr);
   ASSERT_NE(panel, nullptr);
@@ -174,8 +159,7 @@ TEST(Camera, LeverInViewIsDetectedWhereItIsAndAnOccludedOneIsNot)
   sim.collectRenderItems(items);
   rasterizer.render(items, camera, image);
   bool lever_seen = false, panel_seen = false;
-  for (const auto& d : detect(image, sim.instances(), kExactDetector, random))
-  {
+  for (const auto& d : detect(image, sim.instances(), kExactDetector, random)) {
     lever_seen |= d.class_name == "door_lever";
     panel_seen |= d.class_name == "door_panel";
   }
@@ -183,8 +167,7 @@ TEST(Camera, LeverInViewIsDetectedWhereItIsAndAnOccludedOneIsNot)
   EXPECT_TRUE(panel_seen);
 }
 
-TEST(Camera, DetectorNoiseIsSeededAndProducesMissesAndFalsePositives)
-{
+TEST(Camera, DetectorNoiseIsSeededAndProducesMissesAndFalsePositives) {
   PhysicsWorld sim(test::world("table_balls"), RobotConfig{});
   CameraConfig config;
   Rasterizer rasterizer(config.model());
@@ -199,21 +182,18 @@ TEST(Camera, DetectorNoiseIsSeededAndProducesMissesAndFalsePositives)
   auto run = [&](uint32_t seed) {
     SeededRandom random(seed);
     std::vector<std::vector<Detection2D>> frames;
-    for (int i = 0; i < 50; ++i)
-      frames.push_back(detect(image, sim.instances(), noisy, random));
+    for (int i = 0; i < 50; ++i) frames.push_back(detect(image, sim.instances(), noisy, random));
     return frames;
   };
   const auto a = run(5), b = run(5);
   size_t total = 0, min_count = 1000, max_count = 0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
+  for (size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].size(), b[i].size());
-    for (size_t j = 0; j < a[i].size(); ++j)
-      EXPECT_EQ(a[i][j].confidence, b[i][j].confidence);
+    for (size_t j = 0; j < a[i].size(); ++j) EXPECT_EQ(a[i][j].confidence, b[i][j].confidence);
     total += a[i].size();
     min_count = std::min(min_count, a[i].size());
     max_count = std::max(max_count, a[i].size());
   }
-  EXPECT_GT(total, 50u * 5);     // balls, table and bins are in view
+  EXPECT_GT(total, 50u * 5);        // balls, table and bins are in view
   EXPECT_LT(min_count, max_count);  // misses and false positives vary the count
 }

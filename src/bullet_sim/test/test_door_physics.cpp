@@ -11,41 +11,34 @@ using test::state;
 using test::stepFor;
 using test::stepUntil;
 
-namespace
-{
+namespace {
 // A force on the panel near its latch edge, 1 m up; +1 pulls a pull door / pushes a push door open.
-void forceOnPanel(PhysicsWorld& sim, bool hinge_right, bool push, double newtons, double seconds)
-{
+void forceOnPanel(PhysicsWorld& sim, bool hinge_right, bool push, double newtons, double seconds) {
   const double latch_y = hinge_right ? 0.3 : -0.3;
   const double open_x = push ? 1.0 : -1.0;
   std::string error;
-  ASSERT_TRUE(sim.applyWrench("door/panel", {open_x * newtons, 0, 0}, {0, 0, 0}, {0.0, latch_y, 1.0}, false, seconds,
-                              &error))
+  ASSERT_TRUE(
+      sim.applyWrench("door/panel", {open_x * newtons, 0, 0}, {0, 0, 0}, {0.0, latch_y, 1.0}, false, seconds, &error))
       << error;
 }
 
 // Turns the lever down with a torque about its axis (the panel normal, signed by hinge side).
-void turnLever(PhysicsWorld& sim, bool hinge_right, double newton_meters, double seconds)
-{
+void turnLever(PhysicsWorld& sim, bool hinge_right, double newton_meters, double seconds) {
   std::string error;
   ASSERT_TRUE(sim.applyWrench("door/lever", {0, 0, 0}, {hinge_right ? newton_meters : -newton_meters, 0, 0}, {}, true,
                               seconds, &error))
       << error;
 }
 
-struct DoorCase
-{
+struct DoorCase {
   const char* world;
   bool hinge_right, push;
 };
 }  // namespace
 
-class DoorWorlds : public ::testing::TestWithParam<DoorCase>
-{
-};
+class DoorWorlds : public ::testing::TestWithParam<DoorCase> {};
 
-TEST_P(DoorWorlds, LatchedUntilLeverPassesReleaseThenOpensAndCloserShutsIt)
-{
+TEST_P(DoorWorlds, LatchedUntilLeverPassesReleaseThenOpensAndCloserShutsIt) {
   const DoorCase c = GetParam();
   PhysicsWorld sim(test::world(c.world), RobotConfig{});
   stepFor(sim, 0.2);
@@ -82,8 +75,7 @@ TEST_P(DoorWorlds, LatchedUntilLeverPassesReleaseThenOpensAndCloserShutsIt)
   EXPECT_LT(joint(state(sim, "door"), "lever"), 0.05);
 }
 
-TEST_P(DoorWorlds, DoorStopHoldsAgainstTheWrongDirection)
-{
+TEST_P(DoorWorlds, DoorStopHoldsAgainstTheWrongDirection) {
   const DoorCase c = GetParam();
   PhysicsWorld sim(test::world(c.world), RobotConfig{});
   turnLever(sim, c.hinge_right, 3.0, 2.0);
@@ -99,8 +91,7 @@ INSTANTIATE_TEST_SUITE_P(AllDoors, DoorWorlds,
                                            DoorCase{"door_left_pull", false, false},
                                            DoorCase{"door_left_push", false, true}));
 
-TEST(Door, NoCloserDoorStaysWhereLeft)
-{
+TEST(Door, NoCloserDoorStaysWhereLeft) {
   PhysicsWorld sim(test::world("break_room_left_pull"), RobotConfig{});
   std::string error;
   ASSERT_TRUE(sim.setDoorAngles("door", 0.7, 0.0, &error)) << error;
@@ -109,8 +100,7 @@ TEST(Door, NoCloserDoorStaysWhereLeft)
   EXPECT_FALSE(state(sim, "door").latched);
 }
 
-TEST(Door, CloserShutsAnOpenDoor)
-{
+TEST(Door, CloserShutsAnOpenDoor) {
   PhysicsWorld sim(test::world("door_right_pull"), RobotConfig{});
   std::string error;
   ASSERT_TRUE(sim.setDoorAngles("door", 1.0, 0.0, &error)) << error;
@@ -121,8 +111,7 @@ TEST(Door, CloserShutsAnOpenDoor)
   EXPECT_TRUE(stepUntil(sim, 10.0, [&] { return state(sim, "door").latched; }));
 }
 
-TEST(Door, StiffLeverNeedsMoreTorque)
-{
+TEST(Door, StiffLeverNeedsMoreTorque) {
   // break_room: lever preload 0.8 + 1.5 * q; 1 N m stops short of the 40 deg release.
   PhysicsWorld sim(test::world("break_room_left_pull"), RobotConfig{});
   turnLever(sim, false, 1.0, 1.5);
@@ -131,10 +120,8 @@ TEST(Door, StiffLeverNeedsMoreTorque)
   EXPECT_TRUE(state(sim, "door").latched);
 }
 
-namespace
-{
-WorldDescription withHandle(const char* world_name, const char* handle, double release_deg)
-{
+namespace {
+WorldDescription withHandle(const char* world_name, const char* handle, double release_deg) {
   WorldDescription world = test::world(world_name);
   world.objects[0].texts["handle"] = handle;
   world.objects[0].numbers["lever.release_deg"] = release_deg;
@@ -142,11 +129,11 @@ WorldDescription withHandle(const char* world_name, const char* handle, double r
 }
 }  // namespace
 
-TEST(Door, KnobDoorOpensOnlyWhenTheKnobIsTurned)
-{
+TEST(Door, KnobDoorOpensOnlyWhenTheKnobIsTurned) {
   PhysicsWorld sim(withHandle("door_right_pull", "knob", 35.0), RobotConfig{});
   const auto classes = sim.instances();
-  EXPECT_TRUE(std::any_of(classes.begin(), classes.end(), [](const InstanceInfo& i) { return i.class_name == "door_knob"; }));
+  EXPECT_TRUE(
+      std::any_of(classes.begin(), classes.end(), [](const InstanceInfo& i) { return i.class_name == "door_knob"; }));
   forceOnPanel(sim, true, false, 60.0, 1.0);
   stepFor(sim, 1.0);
   EXPECT_LT(joint(state(sim, "door"), "hinge"), 0.006);
@@ -156,8 +143,7 @@ TEST(Door, KnobDoorOpensOnlyWhenTheKnobIsTurned)
   EXPECT_TRUE(stepUntil(sim, 1.2, [&] { return joint(state(sim, "door"), "hinge") > 0.3; }));
 }
 
-TEST(Door, PushBarReleasesWhenPressedAndIsOnlyForPushDoors)
-{
+TEST(Door, PushBarReleasesWhenPressedAndIsOnlyForPushDoors) {
   PhysicsWorld sim(withHandle("door_left_push", "push_bar", 8.0), RobotConfig{});
   std::string error;
   // Pushing the panel (not the bar) does nothing: latched.

@@ -9,13 +9,10 @@ using test::state;
 using test::stepFor;
 using test::stepUntil;
 
-namespace
-{
-class GraspTest : public ::testing::Test
-{
-protected:
-  void SetUp() override
-  {
+namespace {
+class GraspTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
     config_ = loadRobotConfig(test::configPath("robots/humanoid.yaml"));
     sim_ = std::make_unique<PhysicsWorld>(WorldDescription{}, config_);
     PelvisSupport support;
@@ -28,21 +25,18 @@ protected:
     // Turned 0.5 rad about the palm normal, so a grasp that snapped orientations would show.
     cube_pose_ = palm * Eigen::Translation3d(0.0, -0.0185, 0.0) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY());
     std::string error;
-    ASSERT_TRUE(sim_->addObject(parseObjectYaml("{name: cube, type: box, mass: 0.1, size: {x: 0.04, y: 0.04, z: 0.04}}"),
-                                &error));
+    ASSERT_TRUE(sim_->addObject(
+        parseObjectYaml("{name: cube, type: box, mass: 0.1, size: {x: 0.04, y: 0.04, z: 0.04}}"), &error));
     ASSERT_TRUE(sim_->setObjectPose("cube", cube_pose_, &error)) << error;
   }
 
   // Holds every joint at home except the overrides.
-  void command(const std::map<std::string, double>& overrides)
-  {
+  void command(const std::map<std::string, double>& overrides) {
     std::vector<double> position, kp, kd;
-    for (const auto& name : sim_->jointNames())
-    {
+    for (const auto& name : sim_->jointNames()) {
       JointTarget t = config_.holdTarget(name);
       auto it = overrides.find(name);
-      if (it != overrides.end())
-        t.position = it->second;
+      if (it != overrides.end()) t.position = it->second;
       position.push_back(t.position);
       kp.push_back(t.kp);
       kd.push_back(t.kd);
@@ -50,21 +44,21 @@ protected:
     ASSERT_TRUE(sim_->servos().command(sim_->jointNames(), position, {}, {}, kp, kd, nullptr));
   }
 
-  std::map<std::string, double> closedLeftHand(double shoulder_pitch = 0.0)
-  {
-    return {{"left_index_flex", 1.2}, {"left_middle_flex", 1.2}, {"left_ring_flex", 1.2},
-            {"left_pinky_flex", 1.2}, {"left_shoulder_pitch", shoulder_pitch}};
+  std::map<std::string, double> closedLeftHand(double shoulder_pitch = 0.0) {
+    return {{"left_index_flex", 1.2},
+            {"left_middle_flex", 1.2},
+            {"left_ring_flex", 1.2},
+            {"left_pinky_flex", 1.2},
+            {"left_shoulder_pitch", shoulder_pitch}};
   }
 
-  Eigen::Matrix3d cubeInPalm()
-  {
+  Eigen::Matrix3d cubeInPalm() {
     Eigen::Isometry3d palm;
     sim_->framePose("left_palm_frame", palm);
     return palm.linear().transpose() * state(*sim_, "cube").pose.linear();
   }
 
-  double cubeToPalm()
-  {
+  double cubeToPalm() {
     Eigen::Isometry3d palm;
     sim_->framePose("left_palm_frame", palm);
     return (state(*sim_, "cube").pose.translation() - palm.translation()).norm();
@@ -76,15 +70,13 @@ protected:
 };
 }  // namespace
 
-TEST_F(GraspTest, OpenHandDoesNotHoldAndTheCubeFalls)
-{
+TEST_F(GraspTest, OpenHandDoesNotHoldAndTheCubeFalls) {
   stepFor(*sim_, 1.0);
   EXPECT_EQ(state(*sim_, "cube").held_by, "");
   EXPECT_LT(state(*sim_, "cube").pose.translation().z(), 0.05);
 }
 
-TEST_F(GraspTest, ClosingHandHoldsTheCubeCarriesItAndOpeningReleasesIt)
-{
+TEST_F(GraspTest, ClosingHandHoldsTheCubeCarriesItAndOpeningReleasesIt) {
   command(closedLeftHand());
   stepFor(*sim_, 0.3);
   ASSERT_EQ(state(*sim_, "cube").held_by, "left");
@@ -107,8 +99,7 @@ TEST_F(GraspTest, ClosingHandHoldsTheCubeCarriesItAndOpeningReleasesIt)
   EXPECT_TRUE(stepUntil(*sim_, 2.0, [&] { return state(*sim_, "cube").pose.translation().z() < 0.05; }));
 }
 
-TEST_F(GraspTest, PullingHarderThanTheGripTearsTheObjectOut)
-{
+TEST_F(GraspTest, PullingHarderThanTheGripTearsTheObjectOut) {
   command(closedLeftHand());
   stepFor(*sim_, 0.3);
   ASSERT_EQ(state(*sim_, "cube").held_by, "left");
@@ -121,8 +112,7 @@ TEST_F(GraspTest, PullingHarderThanTheGripTearsTheObjectOut)
   EXPECT_TRUE(stepUntil(*sim_, 0.2, [&] { return state(*sim_, "cube").held_by.empty(); }));
 }
 
-namespace
-{
+namespace {
 // A floating hand: a palm box and one finger, enough to grasp and move a door lever.
 const char* const kHandUrdf = R"(<robot name="hand">
   <link name="palm">
@@ -140,8 +130,7 @@ const char* const kHandUrdf = R"(<robot name="hand">
 </robot>)";
 }  // namespace
 
-TEST(Grasp, HeldLeverTurnsAndAHeldDoorDragsTheHand)
-{
+TEST(Grasp, HeldLeverTurnsAndAHeldDoorDragsTheHand) {
   RobotConfig hand;
   hand.urdf_xml = kHandUrdf;
   hand.base_link = "palm";

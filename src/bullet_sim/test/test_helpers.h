@@ -7,46 +7,38 @@
 #include <functional>
 #include <string>
 
-namespace bullet_sim::test
-{
-inline std::string configPath(const std::string& relative) { return std::string(BULLET_SIM_CONFIG_DIR) + "/" + relative; }
+namespace bullet_sim::test {
+inline std::string configPath(const std::string& relative) {
+  return std::string(BULLET_SIM_CONFIG_DIR) + "/" + relative;
+}
 
-inline WorldDescription world(const std::string& name, uint32_t seed = 0)
-{
+inline WorldDescription world(const std::string& name, uint32_t seed = 0) {
   return randomized(loadWorldFile(configPath("worlds/" + name + ".yaml")), seed);
 }
 
 // Steps until `done` holds or `seconds` of simulated time pass; returns whether it held.
-inline bool stepUntil(PhysicsWorld& sim, double seconds, const std::function<bool()>& done)
-{
+inline bool stepUntil(PhysicsWorld& sim, double seconds, const std::function<bool()>& done) {
   const double end = sim.time() + seconds;
-  while (sim.time() < end)
-  {
+  while (sim.time() < end) {
     sim.step();
-    if (done())
-      return true;
+    if (done()) return true;
   }
   return false;
 }
 
-inline void stepFor(PhysicsWorld& sim, double seconds)
-{
+inline void stepFor(PhysicsWorld& sim, double seconds) {
   stepUntil(sim, seconds, [] { return false; });
 }
 
-inline ObjectState state(const PhysicsWorld& sim, const std::string& name)
-{
+inline ObjectState state(const PhysicsWorld& sim, const std::string& name) {
   ObjectState s;
-  if (!sim.objectState(name, s))
-    throw std::runtime_error("no object " + name);
+  if (!sim.objectState(name, s)) throw std::runtime_error("no object " + name);
   return s;
 }
 
-inline double joint(const ObjectState& s, const std::string& name)
-{
+inline double joint(const ObjectState& s, const std::string& name) {
   for (const auto& [n, v] : s.joints)
-    if (n == name)
-      return v;
+    if (n == name) return v;
   throw std::runtime_error("no joint " + name);
 }
 }  // namespace bullet_sim::test

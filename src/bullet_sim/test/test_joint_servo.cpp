@@ -4,16 +4,14 @@
 
 using namespace bullet_sim;
 
-TEST(JointServo, TorqueIsPdPlusFeedForwardClamped)
-{
+TEST(JointServo, TorqueIsPdPlusFeedForwardClamped) {
   JointTarget t{1.0, 0.5, 2.0, 10.0, 3.0};
   EXPECT_DOUBLE_EQ(servoTorque(t, 0.5, 0.0, 100.0), 10.0 * 0.5 + 3.0 * 0.5 + 2.0);
   EXPECT_DOUBLE_EQ(servoTorque(t, -10.0, 0.0, 20.0), 20.0);
   EXPECT_DOUBLE_EQ(servoTorque(t, 20.0, 0.0, 20.0), -20.0);
 }
 
-TEST(JointServo, BankCommandsNamedJointsOnly)
-{
+TEST(JointServo, BankCommandsNamedJointsOnly) {
   JointServoBank bank({"a", "b", "c"}, {5.0, 5.0, 5.0});
   std::string error;
   ASSERT_TRUE(bank.command({"c", "a"}, {1.0, 2.0}, {}, {}, {10.0, 1.0}, {}, &error)) << error;
@@ -25,8 +23,7 @@ TEST(JointServo, BankCommandsNamedJointsOnly)
   EXPECT_DOUBLE_EQ(tau[2], 5.0);  // c: kp 10 * 1, clamped to 5
 }
 
-TEST(JointServo, BankRejectsBadCommandsWithoutChangingState)
-{
+TEST(JointServo, BankRejectsBadCommandsWithoutChangingState) {
   JointServoBank bank({"a", "b"}, {5.0, 5.0});
   std::string error;
   ASSERT_TRUE(bank.command({"a"}, {}, {}, {1.0}, {}, {}, &error));
@@ -36,8 +33,7 @@ TEST(JointServo, BankRejectsBadCommandsWithoutChangingState)
   EXPECT_DOUBLE_EQ(bank.target(0).effort, 1.0);
 }
 
-TEST(JointServo, CopyTargetsMatchesByName)
-{
+TEST(JointServo, CopyTargetsMatchesByName) {
   JointServoBank a({"x", "y"}, {5.0, 5.0}), b({"y", "z"}, {5.0, 5.0});
   ASSERT_TRUE(a.command({"y"}, {0.5}, {}, {}, {2.0}, {}, nullptr));
   b.copyTargets(a);

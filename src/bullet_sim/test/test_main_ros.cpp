@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_sim_node");
   ros::NodeHandle nh;

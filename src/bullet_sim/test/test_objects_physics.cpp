@@ -8,17 +8,18 @@ using test::state;
 using test::stepFor;
 using test::stepUntil;
 
-TEST(Objects, BallsDroppedOnTheTableComeToRestOnIt)
-{
+TEST(Objects, BallsDroppedOnTheTableComeToRestOnIt) {
   PhysicsWorld sim(test::world("table_balls"), RobotConfig{});
   const double top = 0.75, radius = 0.033;
-  for (int i = 1; i <= 6; ++i)
-  {
+  for (int i = 1; i <= 6; ++i) {
     const std::string name = "ball_" + std::to_string(i);
-    EXPECT_TRUE(stepUntil(sim, 6.0, [&] {
-      const ObjectState s = state(sim, name);
-      return s.linear_velocity.norm() < 0.005 && std::abs(s.pose.translation().z() - (top + radius)) < 0.003;
-    })) << name << " z=" << state(sim, name).pose.translation().z();
+    EXPECT_TRUE(stepUntil(sim, 6.0,
+                          [&] {
+                            const ObjectState s = state(sim, name);
+                            return s.linear_velocity.norm() < 0.005 &&
+                                   std::abs(s.pose.translation().z() - (top + radius)) < 0.003;
+                          }))
+        << name << " z=" << state(sim, name).pose.translation().z();
   }
   // And stays: a second later it is in the same place.
   const Eigen::Vector3d before = state(sim, "ball_1").pose.translation();
@@ -26,8 +27,7 @@ TEST(Objects, BallsDroppedOnTheTableComeToRestOnIt)
   EXPECT_LT((state(sim, "ball_1").pose.translation() - before).norm(), 0.01);
 }
 
-TEST(Objects, ImpulseMovesABallAndStaticTablesRefuseForces)
-{
+TEST(Objects, ImpulseMovesABallAndStaticTablesRefuseForces) {
   PhysicsWorld sim(test::world("table_balls"), RobotConfig{});
   stepFor(sim, 2.0);
   const Eigen::Vector3d before = state(sim, "ball_2").pose.translation();
@@ -39,8 +39,7 @@ TEST(Objects, ImpulseMovesABallAndStaticTablesRefuseForces)
   EXPECT_FALSE(sim.applyWrench("nothing", {10, 0, 0}, {}, {}, true, 1.0, &error));
 }
 
-TEST(Objects, WrenchPushesForItsDurationOnly)
-{
+TEST(Objects, WrenchPushesForItsDurationOnly) {
   WorldDescription world;
   world.objects.push_back(parseObjectYaml("{name: crate, type: box, mass: 2.0, pose: {z: 0.15}, friction: 0.0}"));
   PhysicsWorld sim(world, RobotConfig{});
@@ -54,8 +53,7 @@ TEST(Objects, WrenchPushesForItsDurationOnly)
   EXPECT_NEAR(state(sim, "crate").linear_velocity.x(), v_end, 0.05);  // no force after the duration
 }
 
-TEST(Objects, SetPoseAddAndRemove)
-{
+TEST(Objects, SetPoseAddAndRemove) {
   PhysicsWorld sim(test::world("table_balls"), RobotConfig{});
   std::string error;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -64,7 +62,8 @@ TEST(Objects, SetPoseAddAndRemove)
   stepFor(sim, 0.5);
   EXPECT_LT((state(sim, "ball_3").pose.translation() - pose.translation()).norm(), 0.01);
 
-  ASSERT_TRUE(sim.addObject(parseObjectYaml("{name: blocker, type: person, pose: {x: 2.0, y: -1.0}}"), &error)) << error;
+  ASSERT_TRUE(sim.addObject(parseObjectYaml("{name: blocker, type: person, pose: {x: 2.0, y: -1.0}}"), &error))
+      << error;
   EXPECT_FALSE(sim.addObject(parseObjectYaml("{name: blocker, type: ball}"), &error));
   ASSERT_TRUE(sim.addObject(parseObjectYaml("{name: ball_7, type: ball, pose: {x: 2.0, y: -1.0, z: 2.5}}"), &error));
   // The person is solid: a ball dropped on its head rests on top (1.75 m).
@@ -77,21 +76,18 @@ TEST(Objects, SetPoseAddAndRemove)
   EXPECT_FALSE(sim.objectState("blocker", unused));
 }
 
-TEST(Objects, SameSeedSameWorldSameMotion)
-{
+TEST(Objects, SameSeedSameWorldSameMotion) {
   auto run = [](uint32_t seed) {
     PhysicsWorld sim(test::world("table_balls", seed), RobotConfig{});
     stepFor(sim, 1.0);
     std::vector<Eigen::Vector3d> positions;
-    for (const auto& s : sim.objectStates())
-      positions.push_back(s.pose.translation());
+    for (const auto& s : sim.objectStates()) positions.push_back(s.pose.translation());
     return positions;
   };
   const auto a = run(11), b = run(11), c = run(12);
   ASSERT_EQ(a.size(), b.size());
   double differ = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
+  for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i], b[i]) << i;  // bitwise: Bullet is deterministic for the same inputs
     differ += (a[i] - c[i]).norm();
   }

@@ -7,15 +7,12 @@
 using namespace bullet_sim;
 using test::stepFor;
 
-namespace
-{
+namespace {
 RobotConfig robot() { return loadRobotConfig(test::configPath("robots/humanoid.yaml")); }
 
-void holdHome(PhysicsWorld& sim, const RobotConfig& config)
-{
+void holdHome(PhysicsWorld& sim, const RobotConfig& config) {
   std::vector<double> position, kp, kd;
-  for (const auto& name : sim.jointNames())
-  {
+  for (const auto& name : sim.jointNames()) {
     const JointTarget t = config.holdTarget(name);
     position.push_back(t.position);
     kp.push_back(t.kp);
@@ -25,22 +22,19 @@ void holdHome(PhysicsWorld& sim, const RobotConfig& config)
   ASSERT_TRUE(sim.servos().command(sim.jointNames(), position, {}, {}, kp, kd, &error)) << error;
 }
 
-double soleHeight(const PhysicsWorld& sim, const std::string& frame)
-{
+double soleHeight(const PhysicsWorld& sim, const std::string& frame) {
   Eigen::Isometry3d pose;
   EXPECT_TRUE(sim.framePose(frame, pose));
   return pose.translation().z();
 }
 }  // namespace
 
-TEST(RobotModel, HumanoidHasTheIssuesJointsAndMass)
-{
+TEST(RobotModel, HumanoidHasTheIssuesJointsAndMass) {
   const RobotConfig config = robot();
   PhysicsWorld sim(WorldDescription{}, config);
   ASSERT_TRUE(sim.hasRobot());
   EXPECT_EQ(sim.jointNames().size(), 29u + 2u + 12u);  // body, neck, two 6-DOF hands
-  for (const char* frame : {"head_camera_left_optical_frame", "head_camera_right_optical_frame", "left_palm_frame"})
-  {
+  for (const char* frame : {"head_camera_left_optical_frame", "head_camera_right_optical_frame", "left_palm_frame"}) {
     Eigen::Isometry3d pose;
     EXPECT_TRUE(sim.framePose(frame, pose)) << frame;
   }
@@ -53,8 +47,7 @@ TEST(RobotModel, HumanoidHasTheIssuesJointsAndMass)
   EXPECT_LT(head.translation().z(), 1.75);
 }
 
-TEST(RobotModel, StartsWithSolesOnTheFloorAtTheWorldStartPose)
-{
+TEST(RobotModel, StartsWithSolesOnTheFloorAtTheWorldStartPose) {
   WorldDescription world;
   world.robot_start.translation() = Eigen::Vector3d(1.0, -2.0, 0.0);
   PhysicsWorld sim(world, robot());
@@ -64,8 +57,7 @@ TEST(RobotModel, StartsWithSolesOnTheFloorAtTheWorldStartPose)
   EXPECT_NEAR(sim.basePose().translation().y(), -2.0, 1e-6);
 }
 
-TEST(RobotModel, StandsUnderJointHold)
-{
+TEST(RobotModel, StandsUnderJointHold) {
   const RobotConfig config = robot();
   PhysicsWorld sim(WorldDescription{}, config);
   holdHome(sim, config);
@@ -79,8 +71,7 @@ TEST(RobotModel, StandsUnderJointHold)
     EXPECT_NEAR(q[i], config.holdTarget(sim.jointNames()[i]).position, 0.05) << sim.jointNames()[i];
 }
 
-TEST(RobotModel, LimpRobotFallsAndPelvisSupportHoldsItUpAndReportsItsWrench)
-{
+TEST(RobotModel, LimpRobotFallsAndPelvisSupportHoldsItUpAndReportsItsWrench) {
   const RobotConfig config = robot();
   {
     PhysicsWorld sim(WorldDescription{}, config);
@@ -99,8 +90,7 @@ TEST(RobotModel, LimpRobotFallsAndPelvisSupportHoldsItUpAndReportsItsWrench)
   EXPECT_GT(sim.pelvisSupportWrench().first.z(), 300.0);  // carries most of the limp robot's weight
 }
 
-TEST(RobotModel, WrenchOnTheRobotPushesIt)
-{
+TEST(RobotModel, WrenchOnTheRobotPushesIt) {
   const RobotConfig config = robot();
   PhysicsWorld sim(WorldDescription{}, config);
   PelvisSupport support;

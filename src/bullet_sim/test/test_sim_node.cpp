@@ -20,15 +20,12 @@
 #include <functional>
 #include <mutex>
 
-namespace
-{
+namespace {
 // The latest message on a topic, safe to read from the test thread.
 template <typename Msg>
-class Latest
-{
-public:
-  explicit Latest(const std::string& topic)
-  {
+class Latest {
+ public:
+  explicit Latest(const std::string& topic) {
     ros::NodeHandle nh;
     sub_ = nh.subscribe<Msg>(topic, 5, [this](const boost::shared_ptr<const Msg>& m) {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -36,75 +33,62 @@ public:
     });
   }
   bool connected() const { return sub_.getNumPublishers() > 0; }
-  boost::shared_ptr<const Msg> get() const
-  {
+  boost::shared_ptr<const Msg> get() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return msg_;
   }
 
-private:
+ private:
   mutable std::mutex mutex_;
   boost::shared_ptr<const Msg> msg_;
   ros::Subscriber sub_;
 };
 
 // Waits (wall time) until `done` holds.
-bool waitFor(const std::function<bool()>& done, double wall_seconds = 20.0)
-{
+bool waitFor(const std::function<bool()>& done, double wall_seconds = 20.0) {
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_seconds);
-  while (ros::WallTime::now() < end && ros::ok())
-  {
-    if (done())
-      return true;
+  while (ros::WallTime::now() < end && ros::ok()) {
+    if (done()) return true;
     ros::WallDuration(0.01).sleep();
   }
   return false;
 }
 
 // Waits for `seconds` of simulated time.
-bool waitSim(double seconds)
-{
+bool waitSim(double seconds) {
   const ros::Time end = ros::Time::now() + ros::Duration(seconds);
   return waitFor([&] { return ros::Time::now() >= end; }, 60.0);
 }
 
-Latest<behavior_msgs::SimObjectStateArray>& truth()
-{
+Latest<behavior_msgs::SimObjectStateArray>& truth() {
   static Latest<behavior_msgs::SimObjectStateArray> latest("/sim/ground_truth/objects");
   return latest;
 }
 
 // Ground truth of one object, once it is published after `after` (sim time).
-bool objectState(const std::string& name, behavior_msgs::SimObjectState& out, const ros::Time& after = ros::Time(0))
-{
+bool objectState(const std::string& name, behavior_msgs::SimObjectState& out, const ros::Time& after = ros::Time(0)) {
   const auto msg = truth().get();
-  if (!msg || msg->header.stamp < after)
-    return false;
+  if (!msg || msg->header.stamp < after) return false;
   for (const auto& o : msg->objects)
-    if (o.name == name)
-    {
+    if (o.name == name) {
       out = o;
       return true;
     }
   return false;
 }
 
-double hinge()
-{
+double hinge() {
   behavior_msgs::SimObjectState s;
   return objectState("door", s) ? s.joint_position.at(0) : -1.0;
 }
 
 template <typename Srv>
-bool call(const std::string& name, Srv& srv)
-{
-  if (!ros::service::waitForService(name, ros::Duration(20.0)))
-    return false;
+bool call(const std::string& name, Srv& srv) {
+  if (!ros::service::waitForService(name, ros::Duration(20.0))) return false;
   return ros::service::call(name, srv);
 }
 
-bool wrench(const std::string& body, double fx, double tx, bool at_com, double duration)
-{
+bool wrench(const std::string& body, double fx, double tx, bool at_com, double duration) {
   behavior_msgs::SimApplyWrench srv;
   srv.request.body = body;
   srv.request.wrench.force.x = fx;
@@ -118,8 +102,7 @@ bool wrench(const std::string& body, double fx, double tx, bool at_com, double d
 }
 }  // namespace
 
-TEST(SimNode, PublishesClockAndJointStates)
-{
+TEST(SimNode, PublishesClockAndJointStates) {
   Latest<sensor_msgs::JointState> joints("/joint_states");
   Latest<rosgraph_msgs::Clock> clock("/clock");
   ASSERT_TRUE(waitFor([&] { return joints.get() && clock.get() && clock.get()->clock.toSec() > 0.2; }));
@@ -131,8 +114,7 @@ TEST(SimNode, PublishesClockAndJointStates)
   ASSERT_TRUE(waitFor([&] { return clock.get()->clock.toSec() > t0 + 0.5; }));
 }
 
-TEST(SimNode, RobotStandsUnderJointHoldAndTfReachesTheCamera)
-{
+TEST(SimNode, RobotStandsUnderJointHoldAndTfReachesTheCamera) {
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
   std::string error;
@@ -151,8 +133,7 @@ TEST(SimNode, RobotStandsUnderJointHoldAndTfReachesTheCamera)
   EXPECT_EQ(support.get()->wrench.force.z, 0.0);  // ~pelvis_support none: no help
 }
 
-TEST(SimNode, LatchedDoorOpensOnlyPastTheReleaseAngleAndTheCloserShutsIt)
-{
+TEST(SimNode, LatchedDoorOpensOnlyPastTheReleaseAngleAndTheCloserShutsIt) {
   ASSERT_TRUE(waitFor([] { return hinge() >= -0.5; }));
   ASSERT_TRUE(wrench("door/panel", -60.0, 0.0, false, 1.0));
   ASSERT_TRUE(waitSim(1.0));
@@ -162,14 +143,15 @@ TEST(SimNode, LatchedDoorOpensOnlyPastTheReleaseAngleAndTheCloserShutsIt)
   ASSERT_TRUE(waitSim(0.3));
   ASSERT_TRUE(wrench("door/panel", -60.0, 0.0, false, 1.2));
   EXPECT_TRUE(waitFor([] { return hinge() > 0.4; }));
-  EXPECT_TRUE(waitFor([] {
-    behavior_msgs::SimObjectState s;
-    return objectState("door", s) && s.latched && s.joint_position.at(0) < 0.02;
-  }, 40.0));
+  EXPECT_TRUE(waitFor(
+      [] {
+        behavior_msgs::SimObjectState s;
+        return objectState("door", s) && s.latched && s.joint_position.at(0) < 0.02;
+      },
+      40.0));
 }
 
-TEST(SimNode, ObjectServicesAddMoveDisturbAndRemove)
-{
+TEST(SimNode, ObjectServicesAddMoveDisturbAndRemove) {
   behavior_msgs::SimAddObject add;
   add.request.description = "{name: test_ball, type: ball, color: blue, pose: {x: -0.5, y: 1.0, z: 0.3}}";
   ASSERT_TRUE(call("/sim/add_object", add));
@@ -209,8 +191,7 @@ TEST(SimNode, ObjectServicesAddMoveDisturbAndRemove)
   EXPECT_FALSE(remove.response.message.empty());
 }
 
-TEST(SimNode, HeadCameraPublishesCloudInfoAndDetections)
-{
+TEST(SimNode, HeadCameraPublishesCloudInfoAndDetections) {
   Latest<sensor_msgs::PointCloud2> cloud("/head_camera/points");
   Latest<sensor_msgs::CameraInfo> info("/head_camera/color/camera_info");
   Latest<behavior_msgs::DetectionArray> detections("/head_camera/detections");
@@ -223,8 +204,7 @@ TEST(SimNode, HeadCameraPublishesCloudInfoAndDetections)
   // The robot faces the door from 1.3 m: panel and lever are in view.
   bool panel = false, lever = false;
   ASSERT_TRUE(waitFor([&] {
-    for (const auto& d : detections.get()->detections)
-    {
+    for (const auto& d : detections.get()->detections) {
       panel |= d.class_name == "door_panel";
       lever |= d.class_name == "door_lever";
     }
@@ -232,12 +212,10 @@ TEST(SimNode, HeadCameraPublishesCloudInfoAndDetections)
   }));
   const auto d = detections.get();
   EXPECT_LE(d->header.stamp, ros::Time::now());
-  for (const auto& det : d->detections)
-    EXPECT_EQ(det.mask.data.size(), det.box.width * det.box.height);
+  for (const auto& det : d->detections) EXPECT_EQ(det.mask.data.size(), det.box.width * det.box.height);
 }
 
-TEST(SimNode, FullResolutionFrameOnDemand)
-{
+TEST(SimNode, FullResolutionFrameOnDemand) {
   Latest<sensor_msgs::PointCloud2> cloud("/head_camera/full_res/points");
   ASSERT_TRUE(waitFor([&] { return cloud.connected(); }));  // the frame is one-shot: connect first
   std_srvs::Trigger trigger;
@@ -248,8 +226,7 @@ TEST(SimNode, FullResolutionFrameOnDemand)
   EXPECT_EQ(cloud.get()->height, 720u);
 }
 
-TEST(SimNode, ResetRebuildsTheWorldAndClockStaysMonotonic)
-{
+TEST(SimNode, ResetRebuildsTheWorldAndClockStaysMonotonic) {
   behavior_msgs::SimAddObject add;
   add.request.description = "{name: extra, type: box, pose: {x: 0.5, y: 2.0, z: 0.2}}";
   ASSERT_TRUE(call("/sim/add_object", add));

@@ -9,34 +9,28 @@
 
 #include <mutex>
 
-namespace
-{
+namespace {
 std::mutex mutex;
 behavior_msgs::SimObjectStateArray::ConstPtr truth;
 geometry_msgs::WrenchStamped::ConstPtr support;
 
-void onTruth(const behavior_msgs::SimObjectStateArray::ConstPtr& m)
-{
+void onTruth(const behavior_msgs::SimObjectStateArray::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mutex);
   truth = m;
 }
 
-void onSupport(const geometry_msgs::WrenchStamped::ConstPtr& m)
-{
+void onSupport(const geometry_msgs::WrenchStamped::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mutex);
   support = m;
 }
 
 template <typename Check>
-bool waitFor(Check check, double wall_seconds = 20.0)
-{
+bool waitFor(Check check, double wall_seconds = 20.0) {
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_seconds);
-  while (ros::WallTime::now() < end && ros::ok())
-  {
+  while (ros::WallTime::now() < end && ros::ok()) {
     {
       std::lock_guard<std::mutex> lock(mutex);
-      if (check())
-        return true;
+      if (check()) return true;
     }
     ros::WallDuration(0.01).sleep();
   }
@@ -44,8 +38,7 @@ bool waitFor(Check check, double wall_seconds = 20.0)
 }
 }  // namespace
 
-TEST(SimSeedSupport, TheSeedDrawsTheWorldTheLibraryDraws)
-{
+TEST(SimSeedSupport, TheSeedDrawsTheWorldTheLibraryDraws) {
   std::string world_file;
   ASSERT_TRUE(ros::param::get("~world_file", world_file));
   const bullet_sim::WorldDescription expected = bullet_sim::randomized(bullet_sim::loadWorldFile(world_file), 7);
@@ -65,18 +58,15 @@ TEST(SimSeedSupport, TheSeedDrawsTheWorldTheLibraryDraws)
   EXPECT_TRUE(found);
 }
 
-TEST(SimSeedSupport, SoftSupportHoldsTheLimpRobotAndPublishesItsWrench)
-{
+TEST(SimSeedSupport, SoftSupportHoldsTheLimpRobotAndPublishesItsWrench) {
   ASSERT_TRUE(waitFor([] { return support && support->header.stamp.toSec() > 2.0; }));
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_GT(support->wrench.force.z, 300.0);  // most of a limp 70 kg robot's weight
   for (const auto& o : truth->objects)
-    if (o.name == "robot")
-      EXPECT_GT(o.pose.position.z, 0.85);
+    if (o.name == "robot") EXPECT_GT(o.pose.position.z, 0.85);
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_sim_seed_support");
   ros::NodeHandle nh;

@@ -21,8 +21,9 @@ std::string checkControllerParameters(const ControllerParameters& parameters) {
     return "walking parameter planned_step_length must be a positive number";
   if (planned > parameters.walking.max_step_length) {
     char reason[160];
-    std::snprintf(reason, sizeof(reason), "walking parameter planned_step_length (%.3f m) exceeds max_step_length (%.3f m)",
-                  planned, parameters.walking.max_step_length);
+    std::snprintf(reason, sizeof(reason),
+                  "walking parameter planned_step_length (%.3f m) exceeds max_step_length (%.3f m)", planned,
+                  parameters.walking.max_step_length);
     return reason;
   }
   if (!(parameters.leg_weight_shift_time >= 0.0) || !std::isfinite(parameters.leg_weight_shift_time))

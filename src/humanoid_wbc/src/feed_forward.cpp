@@ -41,8 +41,8 @@ Eigen::VectorXd FeedForward::torques(const RobotModel& desired, const RobotModel
   return effort;
 }
 
-void FeedForward::addSwayDamping(const RobotModel& desired, const RobotModel& measured,
-                                 const FeedForwardInput& input, Eigen::VectorXd* effort) const {
+void FeedForward::addSwayDamping(const RobotModel& desired, const RobotModel& measured, const FeedForwardInput& input,
+                                 Eigen::VectorXd* effort) const {
   // The body sways on its ankles as an inverted pendulum. Damping it with the ankle servos' kd
   // would act on the light foot (unstable at the servo rate), so the damping torque comes from
   // the measured CoM instead: its rotation rate about each stance sole, relative to the plan.

@@ -8,8 +8,7 @@ std::string validateCommand(const PartCommand& command) {
   const BodyPartInfo& info = bodyPartInfo(command.part);
   const std::string what = "command '" + command.id + "' for " + info.name + ": ";
   if (command.id.empty()) return "command for " + info.name + " has no command_id";
-  if (!std::isfinite(command.duration) || command.duration < 0)
-    return what + "duration must be finite and >= 0";
+  if (!std::isfinite(command.duration) || command.duration < 0) return what + "duration must be finite and >= 0";
   switch (command.mode) {
     case CommandMode::Jointspace:
       if (info.joints.empty()) return what + "the part has no joints to command in jointspace";
@@ -40,21 +39,17 @@ std::string validateCommand(const PartCommand& command) {
       }
       return "";
     }
-    case CommandMode::Hold:
-      return "";
+    case CommandMode::Hold: return "";
   }
   return what + "unknown mode";
 }
 
 double nominalDuration(const PartCommand& command) {
   switch (command.mode) {
-    case CommandMode::Hold:
-      return 0.0;
-    case CommandMode::Trajectory:
-      return command.waypoint_times.empty() ? -1.0 : command.waypoint_times.back();
+    case CommandMode::Hold: return 0.0;
+    case CommandMode::Trajectory: return command.waypoint_times.empty() ? -1.0 : command.waypoint_times.back();
     case CommandMode::Jointspace:
-    case CommandMode::Taskspace:
-      break;
+    case CommandMode::Taskspace: break;
   }
   return command.duration > 0 ? command.duration : -1.0;
 }

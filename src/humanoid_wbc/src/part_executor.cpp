@@ -80,9 +80,9 @@ void PartExecutor::startCommand(const PartCommand& command, double now, const Ro
   position_weight_ = command.position_weight > 0 ? command.position_weight : weights.position;
   orientation_weight_ = command.orientation_weight > 0 ? command.orientation_weight : weights.orientation;
   position_tolerance_ = command.position_tolerance > 0 ? command.position_tolerance : parameters_.position_tolerance;
-  orientation_tolerance_ =
-      (command.orientation_tolerance_deg > 0 ? command.orientation_tolerance_deg : parameters_.orientation_tolerance_deg) *
-      kDeg;
+  orientation_tolerance_ = (command.orientation_tolerance_deg > 0 ? command.orientation_tolerance_deg
+                                                                  : parameters_.orientation_tolerance_deg) *
+                           kDeg;
   const Eigen::Isometry3d model_to_world = world_to_model.inverse();
 
   if (command.mode == CommandMode::Hold) {
@@ -98,8 +98,8 @@ void PartExecutor::startCommand(const PartCommand& command, double now, const Ro
   if (command.mode == CommandMode::Jointspace) {
     const bool hand = part_ == BodyPart::LeftHand || part_ == BodyPart::RightHand;
     orientation_tolerance_ = (command.orientation_tolerance_deg > 0 ? command.orientation_tolerance_deg
-                              : hand                               ? parameters_.hand_joint_tolerance_deg
-                                                                   : parameters_.joint_tolerance_deg) *
+                              : hand                                ? parameters_.hand_joint_tolerance_deg
+                                                                    : parameters_.joint_tolerance_deg) *
                              kDeg;
     holdJoints(desired.q());
     double largest_move = 0.0;
@@ -108,8 +108,9 @@ void PartExecutor::startCommand(const PartCommand& command, double now, const Ro
       joint_goal_(i) = std::clamp(command.joint_positions[i], desired.lowerLimits()(j), desired.upperLimits()(j));
       largest_move = std::max(largest_move, std::abs(joint_goal_(i) - joint_start_(i)));
     }
-    const double duration = command.duration > 0 ? command.duration
-                                                 : std::max(parameters_.min_duration, largest_move / parameters_.default_speed);
+    const double duration = command.duration > 0
+                                ? command.duration
+                                : std::max(parameters_.min_duration, largest_move / parameters_.default_speed);
     end_time_ = now + duration;
   } else {
     if (control_link_ < 0) {
@@ -200,15 +201,12 @@ void PartExecutor::contribute(double now, const Eigen::Isometry3d& world_to_mode
         task.position_weight.setConstant(position_weight_);
         task.orientation_weight.setConstant(orientation_weight_);
         break;
-      case FrameGoal::Orientation:
-        task.orientation_weight.setConstant(orientation_weight_);
-        break;
+      case FrameGoal::Orientation: task.orientation_weight.setConstant(orientation_weight_); break;
       case FrameGoal::HeightAndOrientation:
         task.position_weight.z() = position_weight_;
         task.orientation_weight.setConstant(orientation_weight_);
         break;
-      case FrameGoal::None:
-        return;
+      case FrameGoal::None: return;
     }
     tasks->push_back(task);
     task_owner->push_back(static_cast<int>(part_));
@@ -310,8 +308,6 @@ void PartExecutor::abort(double now, const std::string& id, const std::string& r
   }
 }
 
-bool PartExecutor::keepsFrame() const {
-  return hold_in_world_ || part_ == BodyPart::Pelvis || isLeg(part_);
-}
+bool PartExecutor::keepsFrame() const { return hold_in_world_ || part_ == BodyPart::Pelvis || isLeg(part_); }
 
 }  // namespace humanoid_wbc

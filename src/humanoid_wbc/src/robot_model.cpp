@@ -160,8 +160,7 @@ void RobotModel::comJacobian(Eigen::MatrixXd* jacobian) const {
   jacobian->block<3, 3>(0, 3) = -skew(com_ - base_pose_.translation());
   for (int j = 0; j < jointCount(); ++j) {
     const int l = joint_link_[j];
-    jacobian->col(6 + j) =
-        (subtree_mass_[l] / total_mass_) * joint_axis_[j].cross(subtree_com_[l] - joint_origin_[j]);
+    jacobian->col(6 + j) = (subtree_mass_[l] / total_mass_) * joint_axis_[j].cross(subtree_com_[l] - joint_origin_[j]);
   }
 }
 

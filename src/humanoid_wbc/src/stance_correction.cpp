@@ -48,8 +48,8 @@ std::optional<PlannedFootstep> StanceCorrection::next(const std::array<Eigen::Is
     if (!targets_[s] || s == skip_side) continue;
     const SoleError error = soleError(*targets_[s], measured[s]);
     if (withinTolerance(error)) continue;
-    const double badness = std::max(error.position / parameters_.position_tolerance,
-                                    error.yaw_deg / parameters_.yaw_tolerance_deg);
+    const double badness =
+        std::max(error.position / parameters_.position_tolerance, error.yaw_deg / parameters_.yaw_tolerance_deg);
     if (badness > worst) {
       worst = badness;
       side = s;

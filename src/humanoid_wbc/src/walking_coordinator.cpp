@@ -95,8 +95,7 @@ void WalkingCoordinator::report(double now, const std::array<Eigen::Isometry3d, 
     const bool correcting = stance_correction_.active() && stance_correction_.commandId() == event.command_id;
     if (event.kind == FootstepEvent::Kind::StepStarted && event.step_index == 0 && !correcting) {
       update.state = CommandState::Executing;
-      update.expected_completion =
-          expectedCompletion(now, event.command_id, parameters_.stance_correction.max_steps);
+      update.expected_completion = expectedCompletion(now, event.command_id, parameters_.stance_correction.max_steps);
     } else if (event.kind == FootstepEvent::Kind::PlanCompleted) {
       if (correctStance(event.command_id, measured_soles, measured_com)) {
         // Still executing: this corrective step, then at most the ones left.

@@ -28,9 +28,9 @@ int main(int argc, char** argv) {
   }
   ControllerParameters parameters;
   parameters.gains = {{"", 100.0, 1.0}};
-  parameters.home_pose = {{"left_hip_pitch", -0.35}, {"left_knee", 0.7}, {"left_ankle_pitch", -0.35},
-                          {"right_hip_pitch", -0.35}, {"right_knee", 0.7}, {"right_ankle_pitch", -0.35},
-                          {"left_elbow", -0.4}, {"right_elbow", -0.4}};
+  parameters.home_pose = {{"left_hip_pitch", -0.35},  {"left_knee", 0.7},   {"left_ankle_pitch", -0.35},
+                          {"right_hip_pitch", -0.35}, {"right_knee", 0.7},  {"right_ankle_pitch", -0.35},
+                          {"left_elbow", -0.4},       {"right_elbow", -0.4}};
   parameters.swing_inertia_feedforward = 1.0;  // as configured: its accelerations are taken every tick
   MeasuredState state;
   state.q = Eigen::VectorXd::Zero(model->jointCount());

@@ -77,8 +77,8 @@ void WholeBodyController::initialize(const MeasuredState& measured) {
   measured_com_ = measured_->com();
   com_reference_ = measured_com_;
   com_reference_.head<2>() = 0.5 * (soles[0].translation() + soles[1].translation()).head<2>();
-  for (BodyPart part : {BodyPart::LeftArm, BodyPart::RightArm, BodyPart::LeftHand, BodyPart::RightHand,
-                        BodyPart::Spine, BodyPart::Neck})
+  for (BodyPart part : {BodyPart::LeftArm, BodyPart::RightArm, BodyPart::LeftHand, BodyPart::RightHand, BodyPart::Spine,
+                        BodyPart::Neck})
     executor(part).holdJoints(home_q_);
   walking_->standOn(soles, measured_com_);
   initialized_ = true;
@@ -227,8 +227,7 @@ void WholeBodyController::applyComFeedback() {
       ((measured_com_ - measured_support / contacts) - (com_reference_ - planned_support / contacts)).head<2>();
   const Eigen::Vector2d lean_rate = (measured_com_velocity_ - com_velocity_reference_).head<2>();
   Eigen::Vector2d correction = -parameters_.com_feedback_gain * lean - parameters_.com_feedback_damping * lean_rate;
-  if (correction.norm() > parameters_.max_com_feedback)
-    correction *= parameters_.max_com_feedback / correction.norm();
+  if (correction.norm() > parameters_.max_com_feedback) correction *= parameters_.max_com_feedback / correction.norm();
   com_reference_.head<2>() += correction;
 }
 

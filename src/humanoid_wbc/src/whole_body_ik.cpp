@@ -6,8 +6,7 @@ namespace humanoid_wbc {
 
 WholeBodyIk::WholeBodyIk(RobotModel* model, const IkSettings& settings) : model_(model), settings_(settings) {}
 
-IkTaskError WholeBodyIk::taskError(const RobotModel& model, const IkTask& task,
-                                   Eigen::Matrix<double, 6, 1>* residual) {
+IkTaskError WholeBodyIk::taskError(const RobotModel& model, const IkTask& task, Eigen::Matrix<double, 6, 1>* residual) {
   residual->setZero();
   IkTaskError error;
   if (task.link < 0) {

@@ -70,8 +70,8 @@ class ControllerLoop : public ::testing::Test {
     const RobotModel& model = controller->model();
     PlannedFootstep step;
     step.side = side;
-    step.sole_pose = flattenedPose(
-        model.linkPose(model.linkIndex(side == FootSide::Left ? "left_sole_frame" : "right_sole_frame")));
+    step.sole_pose =
+        flattenedPose(model.linkPose(model.linkIndex(side == FootSide::Left ? "left_sole_frame" : "right_sole_frame")));
     step.sole_pose.translation().x() += forward;
     return step;
   }

@@ -149,7 +149,8 @@ TEST_F(ExpectedCompletion, AFootstepPlanCountsTheWorstCaseOfItsCorrectiveSteps) 
   ASSERT_EQ(runUntilDone("walk", 20.0).state, CommandState::Completed);
   const auto [start, executing] = first("walk", CommandState::Executing);
   const WalkingParameters& w = parameters.walking;
-  const double correction = w.final_transfer_duration + std::max(w.default_transfer_duration, w.initial_transfer_duration) +
+  const double correction = w.final_transfer_duration +
+                            std::max(w.default_transfer_duration, w.initial_transfer_duration) +
                             w.default_swing_duration + w.final_transfer_duration;
   EXPECT_NEAR(executing.expected_completion - start, plain + 3 * correction, 2 * kTick);
   // The perfect robot lands on the plan: no corrective step was needed, it finished early.

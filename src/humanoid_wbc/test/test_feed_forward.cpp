@@ -59,7 +59,7 @@ TEST_F(FeedForwardTest, TheAnklesDampTheSwayOnlyWhenTheComStraysFromThePlan) {
   const int ankle = model->jointIndex("left_ankle_pitch");
   EXPECT_GT(std::abs(effort(ankle)), 0.1);
   EXPECT_DOUBLE_EQ(effort(model->jointIndex("left_knee")), 0.0);  // only the ankles
-  input.in_contact[0] = false;  // a foot in the air damps nothing
+  input.in_contact[0] = false;                                    // a foot in the air damps nothing
   EXPECT_DOUBLE_EQ(feed_forward.torques(*model, *model, input)(ankle), 0.0);
 }
 

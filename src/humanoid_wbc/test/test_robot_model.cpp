@@ -86,8 +86,8 @@ TEST_F(RobotModelJacobians, FeetCarryingTheWeightLoadTheKnees) {
   base = Eigen::Isometry3d::Identity();
   model->update(base, test::homePose(*model));
   const double half = 0.5 * model->mass() * 9.81;
-  const Eigen::VectorXd tau = model->gravityTorques({{model->linkIndex("left_sole_frame"), {0, 0, half}},
-                                                     {model->linkIndex("right_sole_frame"), {0, 0, half}}});
+  const Eigen::VectorXd tau = model->gravityTorques(
+      {{model->linkIndex("left_sole_frame"), {0, 0, half}}, {model->linkIndex("right_sole_frame"), {0, 0, half}}});
   // Bent knees under the body's weight need tens of N m; the arms only carry themselves.
   EXPECT_GT(std::abs(tau(model->jointIndex("left_knee"))), 10.0);
   EXPECT_LT(std::abs(tau(model->jointIndex("left_elbow"))), 5.0);

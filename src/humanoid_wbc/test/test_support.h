@@ -26,10 +26,11 @@ inline std::unique_ptr<RobotModel> humanoidModel() {
 // The home pose of humanoid.yaml: slightly bent knees, arms a little out.
 inline Eigen::VectorXd homePose(const RobotModel& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.jointCount());
-  const std::pair<const char*, double> pose[] = {
-      {"left_hip_pitch", -0.25}, {"left_knee", 0.5},  {"left_ankle_pitch", -0.25}, {"right_hip_pitch", -0.25},
-      {"right_knee", 0.5},       {"right_ankle_pitch", -0.25}, {"left_shoulder_roll", 0.15},
-      {"right_shoulder_roll", -0.15}, {"left_elbow", -0.4},   {"right_elbow", -0.4}};
+  const std::pair<const char*, double> pose[] = {{"left_hip_pitch", -0.25},    {"left_knee", 0.5},
+                                                 {"left_ankle_pitch", -0.25},  {"right_hip_pitch", -0.25},
+                                                 {"right_knee", 0.5},          {"right_ankle_pitch", -0.25},
+                                                 {"left_shoulder_roll", 0.15}, {"right_shoulder_roll", -0.15},
+                                                 {"left_elbow", -0.4},         {"right_elbow", -0.4}};
   for (const auto& [name, value] : pose) q(model.jointIndex(name)) = value;
   return q;
 }

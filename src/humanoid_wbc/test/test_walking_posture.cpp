@@ -12,7 +12,7 @@ TEST(WalkingPosture, BlendsTheDropInWhilePlansRunAndOutAfter) {
   WalkingPosture posture(kDt, 0.03, 0.6);
   EXPECT_DOUBLE_EQ(posture.pelvisDrop(), 0.0);
   for (int i = 0; i < 150; ++i) posture.update(true);  // half the blend time
-  EXPECT_NEAR(posture.pelvisDrop(), 0.015, 1e-4);     // minimum jerk: half way
+  EXPECT_NEAR(posture.pelvisDrop(), 0.015, 1e-4);      // minimum jerk: half way
   for (int i = 0; i < 1000; ++i) posture.update(true);
   EXPECT_DOUBLE_EQ(posture.blend(), 1.0);
   EXPECT_DOUBLE_EQ(posture.pelvisDrop(), 0.03);

@@ -36,10 +36,13 @@ TEST(WbcLegs, PublishesItsWalkingLimitsLatched) {
         limits = *msg;
         received = true;
       });
-  ASSERT_TRUE(WbcTestClient::waitFor([&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return received;
-  }, 10.0)) << "nothing on /wbc/walking_limits";
+  ASSERT_TRUE(WbcTestClient::waitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return received;
+      },
+      10.0))
+      << "nothing on /wbc/walking_limits";
   std::lock_guard<std::mutex> lock(mutex);
   const std::pair<const char*, double> expected[] = {
       {"/wbc/walking/max_step_length", limits.max_step_length},
@@ -85,9 +88,8 @@ TEST(WbcLegs, LiftsTheLeftFootFiveCentimetersOnTheRightLegAndPutsItBack) {
   ASSERT_EQ(client().waitDone("give back", 10.0).status, CommandStatus::COMPLETED);
   // Both feet carry the robot again: the pelvis comes back between them.
   const Eigen::Vector3d middle = 0.5 * (left_before.translation() + right.translation());
-  ASSERT_TRUE(WbcTestClient::waitFor([&] {
-    return (client().framePose("pelvis").translation() - middle).head<2>().norm() < 0.04;
-  }, 10.0));
+  ASSERT_TRUE(WbcTestClient::waitFor(
+      [&] { return (client().framePose("pelvis").translation() - middle).head<2>().norm() < 0.04; }, 10.0));
   EXPECT_LT((client().framePose("left_sole_frame").translation() - left_before.translation()).norm(), 0.01);
   EXPECT_GT(client().lowestPelvisHeight(), standing_pelvis - 0.03);  // it never sagged
 }

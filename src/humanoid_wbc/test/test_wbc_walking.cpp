@@ -126,9 +126,9 @@ TEST(WbcWalking, WalksOneMeterStraightWhileAnArmSwingsAndTheNeckTurns) {
   const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
   const FootstepPlan straight = plan("straight", start, start.middle + 1.0 * heading, start.yaw, 5, Footstep::LEFT);
   client().send(straight);
-  ASSERT_TRUE(WbcTestClient::waitFor([] {
-    return client().hasStatus("straight") && client().status("straight").status == CommandStatus::EXECUTING;
-  }, 30.0));
+  ASSERT_TRUE(WbcTestClient::waitFor(
+      [] { return client().hasStatus("straight") && client().status("straight").status == CommandStatus::EXECUTING; },
+      30.0));
   // The controller says when it expects to be done: after the start, at least the plan's steps
   // at the default timing (its corrective steps come on top).
   const CommandStatus executing = client().status("straight");
@@ -141,8 +141,10 @@ TEST(WbcWalking, WalksOneMeterStraightWhileAnArmSwingsAndTheNeckTurns) {
   // Body-part motions while walking: the right arm swings forward and, queued, back to its home
   // posture (held forward, it would reach the door at the end of the walk), and the head turns.
   // All must finish, and the swing's reaction must not turn the robot off its heading.
-  client().send(WbcTestClient::jointspace("swing", BodyPartCommand::RIGHT_ARM, {-0.8, -0.3, 0.0, -1.2, 0.0, 0.0, 0.0}, 1.5));
-  BodyPartCommand back = WbcTestClient::jointspace("swing back", BodyPartCommand::RIGHT_ARM, {0.0, -0.15, 0.0, -0.4, 0.0, 0.0, 0.0}, 1.5);
+  client().send(
+      WbcTestClient::jointspace("swing", BodyPartCommand::RIGHT_ARM, {-0.8, -0.3, 0.0, -1.2, 0.0, 0.0, 0.0}, 1.5));
+  BodyPartCommand back =
+      WbcTestClient::jointspace("swing back", BodyPartCommand::RIGHT_ARM, {0.0, -0.15, 0.0, -0.4, 0.0, 0.0, 0.0}, 1.5);
   back.queue_mode = BodyPartCommand::QUEUE;
   client().send(back);
   client().send(WbcTestClient::jointspace("look", BodyPartCommand::NECK, {0.4, 0.3}, 2.0));
@@ -191,9 +193,8 @@ TEST(WbcWalking, WalksFortyCentimeterStridesWithSlowerSteps) {
 // 0.29 m strides.
 TEST(WbcWalking, WalksThroughADoorway) {
   behavior_msgs::SimObjectState left_post, right_post;
-  ASSERT_TRUE(WbcTestClient::waitFor([&] {
-    return client().truth("left_post", &left_post) && client().truth("right_post", &right_post);
-  }, 10.0));
+  ASSERT_TRUE(WbcTestClient::waitFor(
+      [&] { return client().truth("left_post", &left_post) && client().truth("right_post", &right_post); }, 10.0));
   const Stance start = currentStance();
   const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
   const Eigen::Vector2d doorway(0.5 * (left_post.pose.position.x + right_post.pose.position.x),

@@ -48,10 +48,12 @@ class WbcTestClient {
 
   // The controller runs and the subscribers see each other.
   bool waitForController(double timeout_s) {
-    return waitFor([this] {
-      return commands_seen_ > 50 && part_pub_.getNumSubscribers() > 0 && steps_pub_.getNumSubscribers() > 0 &&
-             stop_pub_.getNumSubscribers() > 0 && tf_.canTransform("world", "left_palm_frame", ros::Time(0));
-    }, timeout_s);
+    return waitFor(
+        [this] {
+          return commands_seen_ > 50 && part_pub_.getNumSubscribers() > 0 && steps_pub_.getNumSubscribers() > 0 &&
+                 stop_pub_.getNumSubscribers() > 0 && tf_.canTransform("world", "left_palm_frame", ros::Time(0));
+        },
+        timeout_s);
   }
 
   void send(const behavior_msgs::BodyPartCommand& command) { part_pub_.publish(command); }
@@ -129,7 +131,8 @@ class WbcTestClient {
     std::lock_guard<std::mutex> lock(mutex_);
     truth_ = *msg;
     for (const auto& object : msg->objects)
-      if (object.name == "robot" && commands_seen_ > 50) lowest_pelvis_ = std::min(lowest_pelvis_, object.pose.position.z);
+      if (object.name == "robot" && commands_seen_ > 50)
+        lowest_pelvis_ = std::min(lowest_pelvis_, object.pose.position.z);
   }
   void onCommand(const behavior_msgs::JointCommand::ConstPtr&) { ++commands_seen_; }
 

@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
     auto spin_start = std::chrono::steady_clock::now();
     ros::spinOnce();
     if (snapshot_in_spin)
-      spin_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - spin_start).count());
+      spin_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - spin_start).count());
   });
   spinner.start(5);
 
@@ -80,7 +81,8 @@ int main(int argc, char** argv) {
     scene_ms.push_back(panel.lastSceneSeconds() * 1e3);
     auto paint_start = std::chrono::steady_clock::now();  // inside the spin: counted there too
     panel.view()->viewport()->repaint();
-    paint_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - paint_start).count());
+    paint_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - paint_start).count());
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() > seconds) application.quit();
   });
   QTimer::singleShot(static_cast<int>((seconds + 20.0) * 1000), &application, [&] { application.quit(); });
@@ -94,8 +96,9 @@ int main(int argc, char** argv) {
   const std::size_t markers = panel.scene() ? panel.scene()->markers().shown().size() : 0;
   std::printf("BENCH panel_update_ms nodes=%d updates=%zu p95=%.3f max=%.3f value=%.3f\n", nodes, update_ms.size(),
               percentile(update_ms, 0.95), percentile(update_ms, 1.0), mean(update_ms));
-  std::printf("BENCH panel_scene_ms nodes=%d markers=%zu what=markers+gizmo(part of panel_update_ms) p95=%.3f value=%.3f\n", nodes,
-              markers, percentile(scene_ms, 0.95), mean(scene_ms));
+  std::printf(
+      "BENCH panel_scene_ms nodes=%d markers=%zu what=markers+gizmo(part of panel_update_ms) p95=%.3f value=%.3f\n",
+      nodes, markers, percentile(scene_ms, 0.95), mean(scene_ms));
   std::printf("BENCH panel_paint_ms nodes=%d p95=%.3f value=%.3f\n", nodes, percentile(paint_ms, 0.95), mean(paint_ms));
   std::printf("BENCH panel_ui_thread_ms nodes=%d what=merge+refresh+paint p95=%.3f value=%.3f\n", nodes,
               percentile(spin_ms, 0.95), mean(spin_ms));

@@ -35,11 +35,13 @@ std::string text(const NodeDefinition& definition, const char* name) {
 }
 
 // x and y at least; the other pose fields a type leaves out count as 0.
-std::optional<PoseGoal> readPose(const NodeDefinition& definition, const std::string& frame, std::array<bool, 6>& declared) {
+std::optional<PoseGoal> readPose(const NodeDefinition& definition, const std::string& frame,
+                                 std::array<bool, 6>& declared) {
   PoseGoal pose;
   pose.frame = frame;
   double* targets[] = {&pose.x, &pose.y, &pose.z, &pose.roll_deg, &pose.pitch_deg, &pose.yaw_deg};
-  for (std::size_t i = 0; i < kPoseFieldNames.size(); ++i) declared[i] = number(definition, kPoseFieldNames[i], *targets[i]);
+  for (std::size_t i = 0; i < kPoseFieldNames.size(); ++i)
+    declared[i] = number(definition, kPoseFieldNames[i], *targets[i]);
   if (!declared[0] || !declared[1]) {
     declared = {};
     return std::nullopt;
@@ -107,7 +109,8 @@ std::optional<NodeGeometry> readGeometry(const NodeState& node, const std::strin
   if (frame.empty()) frame = default_frame;
   // Types with modes say when their pose fields are unused.
   const std::string mode = text(definition, "mode");
-  if (has_parent && mode != "jointspace" && mode != "footsteps") geometry.pose = readPose(definition, frame, geometry.pose_fields);
+  if (has_parent && mode != "jointspace" && mode != "footsteps")
+    geometry.pose = readPose(definition, frame, geometry.pose_fields);
   if (has_parent && fields.find("shape") != nullptr) {
     geometry.shape = readShape(definition);
     if (geometry.shape && !geometry.pose) geometry.pose = PoseGoal{frame};  // at the frame's origin, not editable
@@ -121,9 +124,12 @@ std::optional<NodeGeometry> readGeometry(const NodeState& node, const std::strin
   if (geometry.empty()) return std::nullopt;  // a shape always comes with a pose
   geometry.side = text(definition, "side");
   geometry.label = node.isLeaf() ? std::to_string(node.leaf.index) + " " + definition.name : definition.name;
-  if (node.leaf.hasFailed) geometry.status = GeometryStatus::Failed;
-  else if (node.leaf.isExecuting) geometry.status = GeometryStatus::Executing;
-  else if (node.leaf.isNextForExecution) geometry.status = GeometryStatus::Next;
+  if (node.leaf.hasFailed)
+    geometry.status = GeometryStatus::Failed;
+  else if (node.leaf.isExecuting)
+    geometry.status = GeometryStatus::Executing;
+  else if (node.leaf.isNextForExecution)
+    geometry.status = GeometryStatus::Next;
   return geometry;
 }
 
@@ -146,7 +152,8 @@ std::vector<NodeGeometry> readSceneGeometry(const behavior_core::BehaviorTree& t
     const int index = node->leaf.index;
     if (index < 0 || index >= static_cast<int>(leaves.size())) continue;
     const behavior_core::ExecuteAfterTarget after = behavior_core::resolveExecuteAfter(
-        node->definition().executeAfter, index, [&leaves](int j) -> const std::string& { return leaves[j]->definition().name; });
+        node->definition().executeAfter, index,
+        [&leaves](int j) -> const std::string& { return leaves[j]->definition().name; });
     if (!after.problem.empty()) continue;  // the leaf cannot execute; there is nothing to draw
     const NodeState* target = after.index >= 0 ? leaves[after.index] : nullptr;
     if (target && target != node && position.count(target->id())) {

@@ -130,7 +130,8 @@ void BehaviorPanelWidget::copySelected() {
   // A file root is copied as a reference: pasting it shares the one definition.
   clipboard_file_ = definition.filePath();
   clipboard_json_ = clipboard_file_.empty() ? subtreeJson(definition) : "";
-  QApplication::clipboard()->setText(QString::fromStdString(clipboard_file_.empty() ? clipboard_json_ : clipboard_file_));
+  QApplication::clipboard()->setText(
+      QString::fromStdString(clipboard_file_.empty() ? clipboard_json_ : clipboard_file_));
   report("copied '" + definition.name + "'", false);
 }
 

@@ -117,7 +117,8 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   });
   view_->setContextMenuPolicy(Qt::CustomContextMenu);
   connect(view_, &QTreeView::customContextMenuRequested, this, &BehaviorPanelWidget::showContextMenu);
-  connect(view_, &QTreeView::doubleClicked, this, [this](const QModelIndex& index) { makeNext(model_->nodeIdAt(index)); });
+  connect(view_, &QTreeView::doubleClicked, this,
+          [this](const QModelIndex& index) { makeNext(model_->nodeIdAt(index)); });
   connect(view_, &QTreeView::collapsed, this, [this](const QModelIndex& index) {
     if (!refreshing_) collapsed_.insert(model_->nodeIdAt(index));
   });
@@ -140,14 +141,16 @@ void BehaviorPanelWidget::connectTo(const std::string& executor) {
   ros::NodeHandle handle;
   replica_ = std::make_unique<behavior_core::OperatorReplica>(handle, executor, *registry_);
   // The gizmo's writes are the inspector's writes: same path, same report.
-  scene_ = std::make_unique<ScenePublisher>(handle, *scene_options_, [this](NodeId id, const std::string& field, const std::string& value) {
-    writeField(id, QString::fromStdString(field), QString::fromStdString(value));
-  });
+  scene_ = std::make_unique<ScenePublisher>(
+      handle, *scene_options_, [this](NodeId id, const std::string& field, const std::string& value) {
+        writeField(id, QString::fromStdString(field), QString::fromStdString(value));
+      });
   replica_->setSnapshotCallback([this] { onSnapshot(); });
-  refusals_ = std::make_unique<RefusalListener>(handle, executor, replica_->id(), [this](const behavior_msgs::EditRefusal& refusal) {
-    std::string what = refusal.node_id == 0 ? "root field '" + refusal.field + "'" : "'" + refusal.field + "'";
-    report("refused " + what + ": " + refusal.reason, true);
-  });
+  refusals_ = std::make_unique<RefusalListener>(
+      handle, executor, replica_->id(), [this](const behavior_msgs::EditRefusal& refusal) {
+        std::string what = refusal.node_id == 0 ? "root field '" + refusal.field + "'" : "'" + refusal.field + "'";
+        report("refused " + what + ": " + refusal.reason, true);
+      });
   summary_->setText(QString::fromStdString("waiting for " + executor + "/tree_state"));
 }
 
@@ -157,8 +160,10 @@ void BehaviorPanelWidget::report(const std::string& text, bool refused) {
   last_refused_ = refused;
   message_->setText(QString::fromStdString(text));
   message_->setStyleSheet(refused ? "QLabel { color: #b00000; font-weight: bold; }" : "QLabel { color: #205020; }");
-  if (refused) ROS_WARN_STREAM("[behavior panel] " << text);
-  else ROS_INFO_STREAM("[behavior panel] " << text);
+  if (refused)
+    ROS_WARN_STREAM("[behavior panel] " << text);
+  else
+    ROS_INFO_STREAM("[behavior panel] " << text);
 }
 
 bool BehaviorPanelWidget::reachable() {
@@ -171,8 +176,10 @@ bool BehaviorPanelWidget::reachable() {
   if (steadySeconds() - last_snapshot_s_ > 1.0) {
     const double silent = steadySeconds() - last_snapshot_s_;
     report("the executor " + executor_ + " is not reachable (" +
-               (silent > 1e8 ? std::string("no snapshot yet") : "no snapshot for " + std::to_string(static_cast<int>(silent)) + " s") +
-               ")", true);
+               (silent > 1e8 ? std::string("no snapshot yet")
+                             : "no snapshot for " + std::to_string(static_cast<int>(silent)) + " s") +
+               ")",
+           true);
     return false;
   }
   return true;
@@ -194,8 +201,10 @@ void BehaviorPanelWidget::onSnapshot() {
   if (model_->refresh(tree, start, dirty)) {
     view_->expandAll();
     for (NodeId id : collapsed_) view_->collapse(model_->indexOfNode(id));
-    if (tree.find(selected_)) view_->setCurrentIndex(model_->indexOfNode(selected_));
-    else selected_ = 0;
+    if (tree.find(selected_))
+      view_->setCurrentIndex(model_->indexOfNode(selected_));
+    else
+      selected_ = 0;
   }
   refreshing_ = false;
 
@@ -214,9 +223,9 @@ void BehaviorPanelWidget::onSnapshot() {
   }
   std::string summary = (replica.behaviorFile().empty() ? std::string("(no file)") : replica.behaviorFile()) +
                         "  |  next " + std::to_string(controls.nextExecutionIndex) + "/" +
-                        std::to_string(tree.leaves().size()) + "  |  auto " + (controls.automaticExecution ? "on" : "off") +
-                        "  |  " + std::to_string(executing) + " executing" +
-                        (failed ? ", " + std::to_string(failed) + " failed" : "");
+                        std::to_string(tree.leaves().size()) + "  |  auto " +
+                        (controls.automaticExecution ? "on" : "off") + "  |  " + std::to_string(executing) +
+                        " executing" + (failed ? ", " + std::to_string(failed) + " failed" : "");
   QString text = QString::fromStdString(summary);
   if (summary_->text() != text) summary_->setText(text);
 
@@ -241,7 +250,8 @@ void BehaviorPanelWidget::writeRoot(int field, const std::string& value_json, co
   std::string error = replica_->setRootField(static_cast<RootField>(field), value_json);
   if (!error.empty()) return report("refused " + what + ": " + error, true);
   // setRootField sent it at once: the last sequence is its first send.
-  refusals_->sent(0, behavior_core::sync::rootFieldName(static_cast<RootField>(field)), replica_->replica().lastSentSequence());
+  refusals_->sent(0, behavior_core::sync::rootFieldName(static_cast<RootField>(field)),
+                  replica_->replica().lastSentSequence());
   awaiting_ack_ = true;
   pending_what_ = what;
   report("sent " + what + ", waiting for the robot", false);
@@ -265,7 +275,9 @@ void BehaviorPanelWidget::setAutomaticExecution(bool on) {
 void BehaviorPanelWidget::step() { writeRoot(static_cast<int>(RootField::ManualStepRequested), "true", "single step"); }
 // The root fields have no abort: stopping means no further leaf starts; executing motions finish.
 void BehaviorPanelWidget::stopAll() { writeRoot(static_cast<int>(RootField::AutomaticExecution), "false", "stop"); }
-void BehaviorPanelWidget::resetFailures() { writeRoot(static_cast<int>(RootField::ResetFailures), "true", "reset failures"); }
+void BehaviorPanelWidget::resetFailures() {
+  writeRoot(static_cast<int>(RootField::ResetFailures), "true", "reset failures");
+}
 void BehaviorPanelWidget::setConcurrency(bool on) {
   writeRoot(static_cast<int>(RootField::ConcurrencyEnabled), on ? "true" : "false",
             std::string("concurrency ") + (on ? "on" : "off"));

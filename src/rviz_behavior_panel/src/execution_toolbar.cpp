@@ -9,7 +9,8 @@
 namespace rviz_behavior_panel {
 
 namespace {
-QPushButton* button(QWidget* parent, const char* name, const QString& text, const QString& tip, bool checkable = false) {
+QPushButton* button(QWidget* parent, const char* name, const QString& text, const QString& tip,
+                    bool checkable = false) {
   auto* created = new QPushButton(text, parent);
   created->setObjectName(name);
   created->setToolTip(tip);
@@ -37,7 +38,8 @@ ExecutionToolbar::ExecutionToolbar(QWidget* parent) : QWidget(parent) {
   load_->setPopupMode(QToolButton::InstantPopup);
   load_menu_ = new QMenu(load_);
   load_->setMenu(load_menu_);
-  for (QWidget* widget : std::initializer_list<QWidget*>{automatic_, step, stop, next, reset, concurrency_, save_, load_})
+  for (QWidget* widget :
+       std::initializer_list<QWidget*>{automatic_, step, stop, next, reset, concurrency_, save_, load_})
     layout->addWidget(widget);
   layout->addStretch();
 

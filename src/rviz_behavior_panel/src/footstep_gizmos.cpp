@@ -70,15 +70,19 @@ void FootstepGizmos::show(const std::optional<NodeGeometry>& selected) {
     marker.scale = 0.2;
     marker.pose = toPoseMessage(steps_[i]);
     addPlanarControls(marker);
-    server_.insert(marker, [this, i](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) { onFeedback(i, feedback); });
+    server_.insert(marker, [this, i](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {
+      onFeedback(i, feedback);
+    });
   }
   server_.applyChanges();
 }
 
-void FootstepGizmos::onFeedback(std::size_t index, const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {
+void FootstepGizmos::onFeedback(std::size_t index,
+                                const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {
   if (node_ == 0 || index >= steps_.size()) return;
   if (!feedback->header.frame_id.empty() && feedback->header.frame_id != frame_) return;  // see PoseGizmo
-  if (feedback->event_type == InteractiveMarkerFeedback::MOUSE_DOWN || feedback->event_type == InteractiveMarkerFeedback::POSE_UPDATE) {
+  if (feedback->event_type == InteractiveMarkerFeedback::MOUSE_DOWN ||
+      feedback->event_type == InteractiveMarkerFeedback::POSE_UPDATE) {
     dragging_ = true;
     return;
   }

@@ -40,9 +40,10 @@ geometry_msgs::Pose toPoseMessage(const PoseGoal& goal) {
   return pose;
 }
 
-std::vector<std::pair<std::string, double>> changedPoseFields(const PoseGoal& goal, const geometry_msgs::Pose& dragged) {
-  using behavior_core::Unit;
+std::vector<std::pair<std::string, double>> changedPoseFields(const PoseGoal& goal,
+                                                              const geometry_msgs::Pose& dragged) {
   using behavior_core::roundForFile;
+  using behavior_core::Unit;
   std::vector<std::pair<std::string, double>> changed;
   const double position[] = {dragged.position.x, dragged.position.y, dragged.position.z};
   const double current[] = {goal.x, goal.y, goal.z};
@@ -77,8 +78,8 @@ geometry_msgs::Pose toPoseMessage(const FootstepGoal& step) {
 
 std::optional<std::string> movedFootstepsJson(const std::vector<FootstepGoal>& steps, std::size_t index,
                                               const geometry_msgs::Pose& dragged) {
-  using behavior_core::Unit;
   using behavior_core::roundForFile;
+  using behavior_core::Unit;
   if (index >= steps.size()) return std::nullopt;
   std::vector<FootstepGoal> moved = steps;
   FootstepGoal& step = moved[index];

@@ -106,8 +106,8 @@ void NodeInspector::showNode(const NodeState* node, const BehaviorTree& tree) {
     rebuild(*node);
   }
 
-  std::string header = definition.typeName() + "  (id " + std::to_string(node->id()) + ", " +
-                       behavior_core::toString(definition.role());
+  std::string header =
+      definition.typeName() + "  (id " + std::to_string(node->id()) + ", " + behavior_core::toString(definition.role());
   if (node->isLeaf()) header += ", leaf " + std::to_string(node->leaf.index);
   header += ")";
   if (!definition.filePath().empty()) header += "\nfile: " + definition.filePath();
@@ -136,7 +136,8 @@ void NodeInspector::showNode(const NodeState* node, const BehaviorTree& tree) {
   }
 
   std::string log_text;
-  for (const auto& entry : node->log.entries()) log_text += std::string(levelName(entry.level)) + ": " + entry.text + "\n";
+  for (const auto& entry : node->log.entries())
+    log_text += std::string(levelName(entry.level)) + ": " + entry.text + "\n";
   if (log_text != log_text_) {
     log_text_ = log_text;
     log_->setPlainText(QString::fromStdString(log_text));

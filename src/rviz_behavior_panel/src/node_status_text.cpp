@@ -25,7 +25,8 @@ std::string statusText(const NodeState& node, double progress) {
     }
     case StatusKind::Next: return "next";
     case StatusKind::CannotExecute:
-      return node.leaf.cannotExecuteReason.empty() ? "cannot execute" : "cannot execute: " + node.leaf.cannotExecuteReason;
+      return node.leaf.cannotExecuteReason.empty() ? "cannot execute"
+                                                   : "cannot execute: " + node.leaf.cannotExecuteReason;
     case StatusKind::Active: return "active";
     case StatusKind::None: break;
   }

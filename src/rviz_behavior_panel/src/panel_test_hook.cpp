@@ -77,17 +77,28 @@ void PanelTestHook::onCommand(const std_msgs::String::ConstPtr& command) {
     if (node == nullptr || !panel_.selectNode(node->id())) error = "no row for node '" + in.value("node", "") + "'";
   } else if (op == "click") {
     auto* button = panel_.findChild<QAbstractButton*>(QString::fromStdString(in.value("button", "")));
-    if (button) button->click(); else error = "no button '" + in.value("button", "") + "'";
+    if (button)
+      button->click();
+    else
+      error = "no button '" + in.value("button", "") + "'";
   } else if (op == "add") {
     auto* action = panel_.findChild<QAction*>(QString::fromStdString("add:" + in.value("type", "")));
-    if (action) action->trigger(); else error = "no add action for type '" + in.value("type", "") + "'";
+    if (action)
+      action->trigger();
+    else
+      error = "no add action for type '" + in.value("type", "") + "'";
   } else if (op == "edit") {
     FieldEditor* editor = panel_.inspector()->editor(in.value("field", ""));
-    if (editor) editor->enter(in.value("value", "")); else error = "the inspector shows no field '" + in.value("field", "") + "'";
+    if (editor)
+      editor->enter(in.value("value", ""));
+    else
+      error = "the inspector shows no field '" + in.value("field", "") + "'";
   } else if (op == "double_click") {
     auto* node = replica ? replica->replica().findNode(in.value("node", "")) : nullptr;
-    if (node) emit panel_.view()->doubleClicked(panel_.model().indexOfNode(node->id()));
-    else error = "no node '" + in.value("node", "") + "'";
+    if (node)
+      emit panel_.view()->doubleClicked(panel_.model().indexOfNode(node->id()));
+    else
+      error = "no node '" + in.value("node", "") + "'";
   } else if (op == "drop") {
     // What the view does when a row is dragged onto another: the model's own drop path.
     auto* moved = replica ? replica->replica().findNode(in.value("node", "")) : nullptr;

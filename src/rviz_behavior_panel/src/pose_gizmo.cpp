@@ -66,8 +66,8 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
     return;
   }
   const PoseGoal& goal = *selected->pose;
-  const bool same_node =
-      node_ == selected->id && goal.frame == goal_.frame && label_ == selected->label && editable_ == selected->pose_fields;
+  const bool same_node = node_ == selected->id && goal.frame == goal_.frame && label_ == selected->label &&
+                         editable_ == selected->pose_fields;
   if (same_node) {
     if (dragging_ || goal == goal_) return;
     goal_ = goal;
@@ -89,21 +89,20 @@ void PoseGizmo::show(const std::optional<NodeGeometry>& selected) {
   marker.scale = 0.25;
   marker.pose = toPoseMessage(goal);
   addAxisControls(marker, editable_);
-  server_.insert(marker, [this](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) { onFeedback(feedback); });
+  server_.insert(
+      marker, [this](const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) { onFeedback(feedback); });
   server_.applyChanges();
 }
 
 void PoseGizmo::onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {
   if (node_ == 0 || feedback->marker_name != kMarkerName) return;
   if (!feedback->header.frame_id.empty() && feedback->header.frame_id != goal_.frame) {
-    ROS_WARN_STREAM_THROTTLE(2.0, "[behavior panel] gizmo feedback in frame '" << feedback->header.frame_id << "', expected '"
-                                                                               << goal_.frame << "'; ignored");
+    ROS_WARN_STREAM_THROTTLE(2.0, "[behavior panel] gizmo feedback in frame '"
+                                      << feedback->header.frame_id << "', expected '" << goal_.frame << "'; ignored");
     return;
   }
   switch (feedback->event_type) {
-    case InteractiveMarkerFeedback::MOUSE_DOWN:
-      dragging_ = true;
-      break;
+    case InteractiveMarkerFeedback::MOUSE_DOWN: dragging_ = true; break;
     case InteractiveMarkerFeedback::POSE_UPDATE:
       dragging_ = true;
       if ((ros::WallTime::now() - last_write_).toSec() >= kWritePeriod) writeChanges(feedback->pose);
@@ -112,8 +111,7 @@ void PoseGizmo::onFeedback(const visualization_msgs::InteractiveMarkerFeedbackCo
       writeChanges(feedback->pose);
       dragging_ = false;
       break;
-    default:
-      break;
+    default: break;
   }
 }
 

@@ -94,7 +94,8 @@ Marker box(const std::string& frame, const tf2::Transform& pose, double sx, doub
   marker.scale.z = sz;
   return marker;
 }
-Marker text(const std::string& frame, const tf2::Vector3& at, const std::string& content, double height, const Color& color) {
+Marker text(const std::string& frame, const tf2::Vector3& at, const std::string& content, double height,
+            const Color& color) {
   Marker marker = base(frame, Marker::TEXT_VIEW_FACING, color);
   setPose(marker, tf2::Transform(tf2::Quaternion::getIdentity(), at));
   marker.scale.z = height;
@@ -102,7 +103,8 @@ Marker text(const std::string& frame, const tf2::Vector3& at, const std::string&
   return marker;
 }
 // Arrow between two points (scale: shaft diameter, head diameter, head length).
-Marker arrow(const std::string& frame, const tf2::Vector3& from, const tf2::Vector3& to, double shaft, const Color& color) {
+Marker arrow(const std::string& frame, const tf2::Vector3& from, const tf2::Vector3& to, double shaft,
+             const Color& color) {
   Marker marker = base(frame, Marker::ARROW, color);
   marker.points = {point(from), point(to)};
   marker.scale.x = shaft;
@@ -121,10 +123,12 @@ void triad(std::vector<Marker>& out, const std::string& frame, const tf2::Transf
 }
 
 // Palm behind the goal point, fingers reaching forward along x to it, thumb to the side.
-void hand(std::vector<Marker>& out, const std::string& frame, const tf2::Transform& pose, const NodeGeometry& geometry) {
+void hand(std::vector<Marker>& out, const std::string& frame, const tf2::Transform& pose,
+          const NodeGeometry& geometry) {
   const Color color = withAlpha(statusColor(geometry), 0.45f);
   auto part = [&](double x, double y, double z, double sx, double sy, double sz) {
-    out.push_back(box(frame, pose * tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(x, y, z)), sx, sy, sz, color));
+    out.push_back(
+        box(frame, pose * tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(x, y, z)), sx, sy, sz, color));
   };
   part(-0.075, 0, 0, 0.03, 0.085, 0.095);
   for (double z : {-0.03, 0.0, 0.03}) part(-0.025, 0, z, 0.07, 0.02, 0.02);
@@ -132,9 +136,11 @@ void hand(std::vector<Marker>& out, const std::string& frame, const tf2::Transfo
 }
 
 // A translucent sphere, or a capsule along the pose's z (a cylinder and two half-sphere caps).
-void volume(std::vector<Marker>& out, const std::string& frame, const tf2::Transform& pose, const NodeGeometry& geometry) {
+void volume(std::vector<Marker>& out, const std::string& frame, const tf2::Transform& pose,
+            const NodeGeometry& geometry) {
   const ShapeVolume& shape = *geometry.shape;
-  const Color color = geometry.status == GeometryStatus::Idle && !geometry.selected ? kVolume : withAlpha(statusColor(geometry), 0.35f);
+  const Color color =
+      geometry.status == GeometryStatus::Idle && !geometry.selected ? kVolume : withAlpha(statusColor(geometry), 0.35f);
   const double d = 2 * shape.radius;
   auto sphere = [&](double z) {
     Marker ball = base(frame, Marker::SPHERE, color);
@@ -162,13 +168,16 @@ void poseMarkers(std::vector<Marker>& out, const NodeGeometry& geometry) {
   } else if (geometry.stance) {
     // Where the walk ends: both soles, squared, around the stance.
     for (double side : {1.0, -1.0}) {
-      const tf2::Transform sole = pose * tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(0, 0.1 * side, 0.01));
-      out.push_back(box(goal.frame, sole, 0.22, 0.11, 0.02, withAlpha(side > 0 ? kLeftFoot : kRightFoot, drawnAsGoal(geometry) ? 0.6f : 0.35f)));
+      const tf2::Transform sole =
+          pose * tf2::Transform(tf2::Quaternion::getIdentity(), tf2::Vector3(0, 0.1 * side, 0.01));
+      out.push_back(box(goal.frame, sole, 0.22, 0.11, 0.02,
+                        withAlpha(side > 0 ? kLeftFoot : kRightFoot, drawnAsGoal(geometry) ? 0.6f : 0.35f)));
     }
   } else if (drawnAsGoal(geometry)) {
     hand(out, goal.frame, pose, geometry);
   }
-  out.push_back(text(goal.frame, pose.getOrigin() + tf2::Vector3(0, 0, 0.13), geometry.label, 0.05, statusColor(geometry)));
+  out.push_back(
+      text(goal.frame, pose.getOrigin() + tf2::Vector3(0, 0, 0.13), geometry.label, 0.05, statusColor(geometry)));
 }
 
 void footstepMarkers(std::vector<Marker>& out, const NodeGeometry& geometry) {
@@ -177,12 +186,15 @@ void footstepMarkers(std::vector<Marker>& out, const NodeGeometry& geometry) {
   for (std::size_t i = 0; i < geometry.footsteps.size(); ++i) {
     const FootstepGoal& step = geometry.footsteps[i];
     const tf2::Transform sole = toTransform(step.x, step.y, step.z + 0.01, 0, 0, step.yaw_deg);
-    out.push_back(box(geometry.footstep_frame, sole, 0.22, 0.11, 0.02, withAlpha(step.left ? kLeftFoot : kRightFoot, alpha)));
-    out.push_back(text(geometry.footstep_frame, sole.getOrigin() + tf2::Vector3(0, 0, 0.06), std::to_string(i + 1), 0.07, number));
+    out.push_back(
+        box(geometry.footstep_frame, sole, 0.22, 0.11, 0.02, withAlpha(step.left ? kLeftFoot : kRightFoot, alpha)));
+    out.push_back(text(geometry.footstep_frame, sole.getOrigin() + tf2::Vector3(0, 0, 0.06), std::to_string(i + 1),
+                       0.07, number));
   }
   if (!geometry.pose && !geometry.footsteps.empty()) {
     const FootstepGoal& first = geometry.footsteps.front();
-    out.push_back(text(geometry.footstep_frame, tf2::Vector3(first.x, first.y, first.z + 0.16), geometry.label, 0.05, number));
+    out.push_back(
+        text(geometry.footstep_frame, tf2::Vector3(first.x, first.y, first.z + 0.16), geometry.label, 0.05, number));
   }
 }
 
@@ -279,8 +291,10 @@ std::vector<Marker> dependencyArrows(const std::vector<NodeGeometry>& scene, con
     if (length < 0.02) continue;
     const double trim = std::min(0.05, length * 0.2);
     const tf2::Vector3 direction = span / length;
-    const Color color = geometry.execute_after_named ? Color{0.55f, 0.95f, 1.0f, 0.9f} : Color{0.85f, 0.85f, 0.85f, 0.6f};
-    out.push_back(arrow(frame, from + direction * trim, to - direction * trim, geometry.execute_after_named ? 0.012 : 0.007, color));
+    const Color color =
+        geometry.execute_after_named ? Color{0.55f, 0.95f, 1.0f, 0.9f} : Color{0.85f, 0.85f, 0.85f, 0.6f};
+    out.push_back(arrow(frame, from + direction * trim, to - direction * trim,
+                        geometry.execute_after_named ? 0.012 : 0.007, color));
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].ns = kExecuteAfterNamespace;
@@ -289,7 +303,8 @@ std::vector<Marker> dependencyArrows(const std::vector<NodeGeometry>& scene, con
   return out;
 }
 
-void SceneMarkers::replaceNamespace(const std::string& ns, std::vector<Marker> markers, visualization_msgs::MarkerArray& changes) {
+void SceneMarkers::replaceNamespace(const std::string& ns, std::vector<Marker> markers,
+                                    visualization_msgs::MarkerArray& changes) {
   int& count = count_[ns];
   for (Marker& marker : markers) {
     auto shown = shown_.find({ns, marker.id});

@@ -20,7 +20,8 @@ StructureToolbar::StructureToolbar(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(3);
-  auto* add = button(this, "add", "Add", "Add a node of any registered type after the selection (inside it when it is a control node)");
+  auto* add = button(this, "add", "Add",
+                     "Add a node of any registered type after the selection (inside it when it is a control node)");
   add_menu_ = new QMenu(add);
   add->setMenu(add_menu_);
   add->setPopupMode(QToolButton::InstantPopup);
@@ -36,7 +37,8 @@ StructureToolbar::StructureToolbar(QWidget* parent) : QWidget(parent) {
   auto* copy = button(this, "copy", "Copy", "Copy the selected subtree");
   auto* paste = button(this, "paste", "Paste", "Paste the copied subtree after the selection");
   auto* mirror = button(this, "mirror", "Mirror", "Mirror the selected subtree left <-> right (sides, names, poses)");
-  for (QWidget* widget : std::initializer_list<QWidget*>{add, insert, remove, up, down, indent, outdent, copy, paste, mirror})
+  for (QWidget* widget :
+       std::initializer_list<QWidget*>{add, insert, remove, up, down, indent, outdent, copy, paste, mirror})
     layout->addWidget(widget);
   layout->addStretch();
 
@@ -48,7 +50,8 @@ StructureToolbar::StructureToolbar(QWidget* parent) : QWidget(parent) {
   connect(up, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Up)); });
   connect(down, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Down)); });
   connect(indent, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Indent)); });
-  connect(outdent, &QToolButton::clicked, this, [this] { emit moveRequested(static_cast<int>(MoveDirection::Outdent)); });
+  connect(outdent, &QToolButton::clicked, this,
+          [this] { emit moveRequested(static_cast<int>(MoveDirection::Outdent)); });
 }
 
 void StructureToolbar::setNodeTypes(const std::vector<std::string>& types) {

@@ -17,8 +17,10 @@ nlohmann::ordered_json toJson(const behavior_core::NodeDefinition& definition) {
   if (!definition.isLeaf()) {
     nlohmann::ordered_json children = nlohmann::ordered_json::array();
     for (const auto& child : definition.children()) {
-      if (!child->filePath().empty()) children.push_back({{"file", child->filePath()}});
-      else children.push_back(toJson(*child));
+      if (!child->filePath().empty())
+        children.push_back({{"file", child->filePath()}});
+      else
+        children.push_back(toJson(*child));
     }
     object["children"] = std::move(children);
   }

@@ -53,7 +53,8 @@ void TreeItemModel::describe(const NodeState& node, double now, bool dirty, Row&
   row.tooltip = tooltip;
 }
 
-bool TreeItemModel::refresh(const BehaviorTree& tree, double now, const std::vector<const behavior_core::NodeDefinition*>& dirty) {
+bool TreeItemModel::refresh(const BehaviorTree& tree, double now,
+                            const std::vector<const behavior_core::NodeDefinition*>& dirty) {
   auto isDirty = [&](const NodeState& node) {
     for (const auto* definition : dirty)
       if (definition == &node.definition()) return true;
@@ -119,7 +120,8 @@ QMimeData* TreeItemModel::mimeData(const QModelIndexList& indexes) const {
   return data;
 }
 
-bool TreeItemModel::dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int, const QModelIndex& parent) {
+bool TreeItemModel::dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int,
+                                 const QModelIndex& parent) {
   if (action != Qt::MoveAction || !data || !data->hasFormat(kNodeMime) || !parent.isValid()) return false;
   bool ok = false;
   NodeId id = data->data(kNodeMime).toUInt(&ok);

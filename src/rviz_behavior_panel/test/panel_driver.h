@@ -49,10 +49,12 @@ class PanelDriver {
   // Polls the panel until its state satisfies done.
   json waitFor(const std::function<bool(const json&)>& done, double timeout_s) {
     json state;
-    spinUntil([&] {
-      state = this->state();
-      return state.is_object() && done(state);
-    }, timeout_s);
+    spinUntil(
+        [&] {
+          state = this->state();
+          return state.is_object() && done(state);
+        },
+        timeout_s);
     return state;
   }
 

@@ -59,12 +59,16 @@ constexpr const char* kBehavior = R"({"type": "Sequence", "name": "Root", "child
   {"type": "Wait", "name": "Settle", "duration": 0.2}]})";
 
 std::string rvizConfig() {
-  return std::string("Panels:\n  - Class: rviz_behavior_panel/BehaviorTree\n    Name: Scene panel\n    Executor: ") + kExecutor +
-         "\n    Marker Topic: " + kMarkers + "\n    Gizmo Topic: " + kGizmo +
+  return std::string("Panels:\n  - Class: rviz_behavior_panel/BehaviorTree\n    Name: Scene panel\n    Executor: ") +
+         kExecutor + "\n    Marker Topic: " + kMarkers + "\n    Gizmo Topic: " + kGizmo +
          "\nVisualization Manager:\n  Class: \"\"\n  Displays:\n"
          "    - Class: rviz/Grid\n      Name: Grid\n      Enabled: true\n"
-         "    - Class: rviz/MarkerArray\n      Name: Behavior markers\n      Enabled: true\n      Marker Topic: " + kMarkers + "\n"
-         "    - Class: rviz/InteractiveMarkers\n      Name: Gizmo\n      Enabled: true\n      Update Topic: " + kGizmo + "/update\n"
+         "    - Class: rviz/MarkerArray\n      Name: Behavior markers\n      Enabled: true\n      Marker Topic: " +
+         kMarkers +
+         "\n"
+         "    - Class: rviz/InteractiveMarkers\n      Name: Gizmo\n      Enabled: true\n      Update Topic: " +
+         kGizmo +
+         "/update\n"
          "      Show Descriptions: true\n"
          // The gizmo's controls show only while the Interact tool is active.
          "  Tools:\n    - Class: rviz/Interact\n      Hide Inactive Objects: true\n    - Class: rviz/MoveCamera\n"
@@ -74,7 +78,8 @@ std::string rvizConfig() {
          "Window Geometry:\n  Height: 1000\n  Width: 1600\n";
 }
 
-geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, double x, double y, double z) {
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, double x, double y,
+                                          double z) {
   geometry_msgs::TransformStamped t;
   t.header.frame_id = parent;
   t.child_frame_id = child;
@@ -99,7 +104,8 @@ class SceneInRviz : public ::testing::Test {
     for (int number = 97; number < 200; ++number) {
       if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
       display_ = ":" + std::to_string(number);
-      xvfb_ = std::make_unique<ChildProcess>(std::vector<std::string>{"Xvfb", display_, "-screen", "0", "1600x1000x24", "-nolisten", "tcp"});
+      xvfb_ = std::make_unique<ChildProcess>(
+          std::vector<std::string>{"Xvfb", display_, "-screen", "0", "1600x1000x24", "-nolisten", "tcp"});
       if (spinUntil([&] { return fs::exists("/tmp/.X11-unix/X" + std::to_string(number)); }, 10.0)) break;
       xvfb_.reset();
       display_.clear();
@@ -120,7 +126,8 @@ class SceneInRviz : public ::testing::Test {
     panel_ = std::make_unique<PanelDriver>("scene_panel");
     markers_ = handle_->subscribe(kMarkers, 50, &SceneInRviz::onMarkers);
     gizmo_ = handle_->subscribe(std::string(kGizmo) + "/update_full", 5, &SceneInRviz::onGizmo);
-    feedback_ = handle_->advertise<visualization_msgs::InteractiveMarkerFeedback>(std::string(kGizmo) + "/feedback", 10);
+    feedback_ =
+        handle_->advertise<visualization_msgs::InteractiveMarkerFeedback>(std::string(kGizmo) + "/feedback", 10);
   }
   static void TearDownTestSuite() {
     panel_.reset();
@@ -136,8 +143,10 @@ class SceneInRviz : public ::testing::Test {
   // What the MarkerArray display holds after each message.
   static void onMarkers(const visualization_msgs::MarkerArray::ConstPtr& array) {
     for (const auto& marker : array->markers) {
-      if (marker.action == Marker::DELETE) shown_.erase({marker.ns, marker.id});
-      else shown_[{marker.ns, marker.id}] = marker;
+      if (marker.action == Marker::DELETE)
+        shown_.erase({marker.ns, marker.id});
+      else
+        shown_[{marker.ns, marker.id}] = marker;
     }
   }
   static void onGizmo(const visualization_msgs::InteractiveMarkerInit::ConstPtr& init) { gizmo_state_ = *init; }
@@ -175,7 +184,8 @@ class SceneInRviz : public ::testing::Test {
     auto arrows = markersOf(ns(name), Marker::ARROW);
     if (arrows.empty() || arrows[0].points.size() != 2) return false;
     const auto& p = arrows[0].points[0];
-    return arrows[0].header.frame_id == "door" && std::abs(p.x - x) < 1e-6 && std::abs(p.y - y) < 1e-6 && std::abs(p.z - z) < 1e-6;
+    return arrows[0].header.frame_id == "door" && std::abs(p.x - x) < 1e-6 && std::abs(p.y - y) < 1e-6 &&
+           std::abs(p.z - z) < 1e-6;
   }
 
   static inline bool up_ = false;

@@ -15,7 +15,8 @@ class TimedExecutor : public behavior_core::NodeExecutor {
   }
   behavior_core::LeafResult poll(behavior_core::ExecutionContext& context) override {
     const double duration = static_cast<const TimedDefinition&>(state().definition()).duration;
-    return context.now() - started_ >= duration ? behavior_core::LeafResult::Succeeded : behavior_core::LeafResult::Running;
+    return context.now() - started_ >= duration ? behavior_core::LeafResult::Succeeded
+                                                : behavior_core::LeafResult::Running;
   }
 
  private:

@@ -23,8 +23,8 @@
 #include "rviz_behavior_panel/subtree_json.h"
 
 using namespace behavior_core;
-using nlohmann::json;
 using behavior_core::testing::ChildProcess;
+using nlohmann::json;
 namespace fs = std::filesystem;
 using panel_testing::PanelDriver;
 using panel_testing::spinUntil;
@@ -41,17 +41,19 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
     {"type": "Wait", "name": "Inner", "duration": 0.3}]},
   {"type": "Wait", "name": "Tail", "executeAfter": "Anchor", "duration": 0.3}]})";
 
-const char* kExtra = R"({"type": "Sequence", "name": "Extra", "children": [{"type": "Checkpoint", "name": "Extra done"}]})";
+const char* kExtra =
+    R"({"type": "Sequence", "name": "Extra", "children": [{"type": "Checkpoint", "name": "Extra done"}]})";
 
 std::string rvizConfig() {
   std::string panels;
   // Two panels in one rviz: each its own marker and gizmo topics.
   for (const char* name : {"Behavior A", "Behavior B"})
-    panels += std::string("  - Class: rviz_behavior_panel/BehaviorTree\n    Name: ") + name + "\n    Executor: " + kExecutor +
-              "\n    Marker Topic: /panel_test/" + (name[9] == 'A' ? "a" : "b") + "/markers\n    Gizmo Topic: /panel_test/" +
-              (name[9] == 'A' ? "a" : "b") + "/gizmo\n";
+    panels += std::string("  - Class: rviz_behavior_panel/BehaviorTree\n    Name: ") + name +
+              "\n    Executor: " + kExecutor + "\n    Marker Topic: /panel_test/" + (name[9] == 'A' ? "a" : "b") +
+              "/markers\n    Gizmo Topic: /panel_test/" + (name[9] == 'A' ? "a" : "b") + "/gizmo\n";
   return "Panels:\n" + panels +
-         "Visualization Manager:\n  Class: \"\"\n  Displays:\n    - Class: rviz/Grid\n      Name: Grid\n      Enabled: true\n"
+         "Visualization Manager:\n  Class: \"\"\n  Displays:\n    - Class: rviz/Grid\n      Name: Grid\n      Enabled: "
+         "true\n"
          "  Global Options:\n    Fixed Frame: world\n"
          "Window Geometry:\n  Height: 1000\n  Width: 1600\n";
 }
@@ -77,7 +79,8 @@ class PanelInRviz : public ::testing::Test {
     for (int number = 90; number < 200; ++number) {
       if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
       display_ = ":" + std::to_string(number);
-      xvfb_ = std::make_unique<ChildProcess>(std::vector<std::string>{"Xvfb", display_, "-screen", "0", "1600x1000x24", "-nolisten", "tcp"});
+      xvfb_ = std::make_unique<ChildProcess>(
+          std::vector<std::string>{"Xvfb", display_, "-screen", "0", "1600x1000x24", "-nolisten", "tcp"});
       if (spinUntil([&] { return fs::exists("/tmp/.X11-unix/X" + std::to_string(number)); }, 10.0)) break;
       xvfb_.reset();
     }
@@ -160,12 +163,15 @@ TEST_F(PanelInRviz, AddEditReorderAndAutomaticExecutionReachTheRobot) {
   ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Wait 1"}})["error"], "");
   ASSERT_EQ(a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.7"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return numberField(node("Wait 1"), "duration") == 0.7; }, 5.0));
-  state = a_->waitFor([](const json& s) { return s["message"].get<std::string>().find("applied") != std::string::npos; }, 5.0);
-  EXPECT_NE(state["message"].get<std::string>().find("applied by the robot: duration = 0.7"), std::string::npos) << state["message"];
+  state = a_->waitFor(
+      [](const json& s) { return s["message"].get<std::string>().find("applied") != std::string::npos; }, 5.0);
+  EXPECT_NE(state["message"].get<std::string>().find("applied by the robot: duration = 0.7"), std::string::npos)
+      << state["message"];
 
   // Reorder: up makes it the first leaf.
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "move_up"}})["error"], "");
-  ASSERT_TRUE(spinUntil([] { return node("Wait 1") && node("Wait 1")->leaf.index == 0; }, 5.0)) << a_->state()["message"];
+  ASSERT_TRUE(spinUntil([] { return node("Wait 1") && node("Wait 1")->leaf.index == 0; }, 5.0))
+      << a_->state()["message"];
 
   // Double-clicking a leaf makes it next.
   ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Tail"}})["error"], "");
@@ -223,11 +229,14 @@ TEST_F(PanelInRviz, RefusedEditsShowTheRobotsReason) {
 // Both panels' replicas and the robot hold the same tree.
 void expectConverged(PanelDriver& a, PanelDriver& b, BehaviorTree& tree) {
   std::string robot;
-  bool converged = spinUntil([&] {
-    robot = rviz_behavior_panel::subtreeJson(*tree.rootDefinition());
-    return a.state()["tree_json"] == robot && b.state()["tree_json"] == robot;
-  }, 10.0);
-  EXPECT_TRUE(converged) << "robot: " << robot << "\nA: " << a.state()["tree_json"] << "\nB: " << b.state()["tree_json"];
+  bool converged = spinUntil(
+      [&] {
+        robot = rviz_behavior_panel::subtreeJson(*tree.rootDefinition());
+        return a.state()["tree_json"] == robot && b.state()["tree_json"] == robot;
+      },
+      10.0);
+  EXPECT_TRUE(converged) << "robot: " << robot << "\nA: " << a.state()["tree_json"]
+                         << "\nB: " << b.state()["tree_json"];
 }
 
 TEST_F(PanelInRviz, TwoPanelsEditingConcurrentlyConverge) {
@@ -238,10 +247,12 @@ TEST_F(PanelInRviz, TwoPanelsEditingConcurrentlyConverge) {
   a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "1.25"}});
   b_->send({{"op", "edit"}, {"field", "notes"}, {"value", "\"from B\""}});
   a_->send({{"op", "edit"}, {"field", "executeAfter"}, {"value", "\"Beginning\""}});
-  ASSERT_TRUE(spinUntil([] {
-    const auto& two = node("Two")->definition();
-    return two.notes == "from B" && two.executeAfter == "Beginning" && numberField(node("Two"), "duration") == 1.25;
-  }, 5.0));
+  ASSERT_TRUE(spinUntil(
+      [] {
+        const auto& two = node("Two")->definition();
+        return two.notes == "from B" && two.executeAfter == "Beginning" && numberField(node("Two"), "duration") == 1.25;
+      },
+      5.0));
   expectConverged(*a_, *b_, tree());
 }
 
@@ -253,16 +264,21 @@ TEST_F(PanelInRviz, TwoPanelsRacingOnOneFieldConverge) {
   ASSERT_EQ(b_->send({{"op", "select"}, {"node", "One"}})["error"], "");
   a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.4"}});
   b_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.6"}});
-  ASSERT_TRUE(spinUntil([] {
-    double duration = numberField(node("One"), "duration");
-    return duration == 0.4 || duration == 0.6;
-  }, 5.0));
+  ASSERT_TRUE(spinUntil(
+      [] {
+        double duration = numberField(node("One"), "duration");
+        return duration == 0.4 || duration == 0.6;
+      },
+      5.0));
   expectConverged(*a_, *b_, tree());
   // The same bug keeps a refused rename ("Anchor" -> "Renamed", above) in the refused panel.
-  json state = b_->waitFor([](const json& s) {
-    for (const auto& row : s["rows"]) if (row["label"] == "Renamed") return false;
-    return true;
-  }, 5.0);
+  json state = b_->waitFor(
+      [](const json& s) {
+        for (const auto& row : s["rows"])
+          if (row["label"] == "Renamed") return false;
+        return true;
+      },
+      5.0);
   for (const auto& row : state["rows"]) EXPECT_NE(row["label"], "Renamed");
 }
 
@@ -272,10 +288,13 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   json state = a_->send({{"op", "insert_file"}, {"file", "Extra.json"}});
   ASSERT_FALSE(state.value("refused", true)) << state["message"];
   ASSERT_TRUE(spinUntil([] { return node("Extra done") != nullptr; }, 5.0));
-  state = a_->waitFor([](const json& s) {
-    for (const auto& row : s["rows"]) if (row["label"] == "Extra.json") return true;
-    return false;
-  }, 5.0);
+  state = a_->waitFor(
+      [](const json& s) {
+        for (const auto& row : s["rows"])
+          if (row["label"] == "Extra.json") return true;
+        return false;
+      },
+      5.0);
   bool shown = false;
   for (const auto& row : state["rows"]) shown = shown || row["label"] == "Extra.json";
   EXPECT_TRUE(shown) << state["rows"].dump();
@@ -311,7 +330,8 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   std::size_t nodes = tree().nodes().size();
   state = a_->send({{"op", "load"}, {"file", "Test.json"}});
   ASSERT_FALSE(state.value("refused", true)) << state["message"];
-  ASSERT_TRUE(spinUntil([&] { return robot_->replica().synchronized() && node("Wait 1") && tree().nodes().size() == nodes; }, 10.0));
+  ASSERT_TRUE(spinUntil(
+      [&] { return robot_->replica().synchronized() && node("Wait 1") && tree().nodes().size() == nodes; }, 10.0));
   state = a_->waitFor([&](const json& s) { return s.value("synchronized", false) && s["rows"].size() == nodes; }, 10.0);
   EXPECT_EQ(state["rows"].size(), nodes);
   // The other panel sees the load too: nothing is unsaved.
@@ -326,10 +346,13 @@ TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "auto"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return tree().controls().automaticExecution; }, 5.0));
   ASSERT_TRUE(spinUntil([] { return node("Wait 1")->leaf.isExecuting; }, 5.0));
-  json state = a_->waitFor([](const json& s) {
-    for (const auto& row : s["rows"]) if (row["status"].get<std::string>().rfind("executing", 0) == 0) return true;
-    return false;
-  }, 5.0);
+  json state = a_->waitFor(
+      [](const json& s) {
+        for (const auto& row : s["rows"])
+          if (row["status"].get<std::string>().rfind("executing", 0) == 0) return true;
+        return false;
+      },
+      5.0);
   bool shown = false;
   for (const auto& row : state["rows"]) shown = shown || row["status"].get<std::string>().rfind("executing", 0) == 0;
   EXPECT_TRUE(shown) << "the panel shows no executing leaf: " << state["rows"].dump();

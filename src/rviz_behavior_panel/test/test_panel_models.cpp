@@ -159,8 +159,8 @@ TEST_F(PanelModels, PastedCopiesGetFreshNamesAndTheirReferencesFollow) {
   EXPECT_EQ(parsed["children"][0]["name"], "Reach copy 2");
   EXPECT_EQ(parsed["children"][1]["name"], "Close copy");
   EXPECT_EQ(parsed["children"][1]["executeAfter"], "Reach copy 2");  // follows the copy
-  EXPECT_EQ(parsed["children"][2]["name"], "Lift");                   // free: kept
-  EXPECT_EQ(parsed["children"][2]["executeAfter"], "Walk to door");   // outside the copy: kept
+  EXPECT_EQ(parsed["children"][2]["name"], "Lift");                  // free: kept
+  EXPECT_EQ(parsed["children"][2]["executeAfter"], "Walk to door");  // outside the copy: kept
 }
 
 TEST_F(PanelModels, InspectorGeneratesEditorsFromFieldDeclarations) {

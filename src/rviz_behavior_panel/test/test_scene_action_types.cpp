@@ -35,7 +35,8 @@ class ActionTypes : public ::testing::Test {
 };
 
 TEST_F(ActionTypes, AWalkShowsItsGoalStanceOrItsFootsteps) {
-  auto goal = geometryOf("WalkAction", R"({"parentFrame": "door_lever", "mode": "goal", "x": -0.6, "y": 0.1, "yawDeg": 10})");
+  auto goal =
+      geometryOf("WalkAction", R"({"parentFrame": "door_lever", "mode": "goal", "x": -0.6, "y": 0.1, "yawDeg": 10})");
   ASSERT_TRUE(goal && goal->pose);
   EXPECT_TRUE(goal->stance);
   EXPECT_EQ(goal->pose->frame, "door_lever");

@@ -46,7 +46,9 @@ class SceneTree : public ::testing::Test {
     tree_ = std::make_unique<BehaviorTree>(root);
   }
   const behavior_core::NodeState& node(const std::string& name) { return *tree_->findByName(name); }
-  std::vector<NodeGeometry> scene(behavior_core::NodeId selected = 0) { return readSceneGeometry(*tree_, selected, "world"); }
+  std::vector<NodeGeometry> scene(behavior_core::NodeId selected = 0) {
+    return readSceneGeometry(*tree_, selected, "world");
+  }
 
   std::shared_ptr<panel_test_nodes::HandPoseDefinition> hand_;
   std::shared_ptr<panel_test_nodes::WalkDefinition> walk_;
@@ -290,7 +292,8 @@ TEST_F(SceneTree, AWalksGoalStanceIsTwoSolesAndItsGizmoOnlyMovesWhatItDeclares) 
     }
   }
   // A hand pose declares all six.
-  EXPECT_EQ(readGeometry(node("Reach"), "world")->pose_fields, (std::array<bool, 6>{true, true, true, true, true, true}));
+  EXPECT_EQ(readGeometry(node("Reach"), "world")->pose_fields,
+            (std::array<bool, 6>{true, true, true, true, true, true}));
 }
 
 TEST(GizmoPose, DraggingWritesOnlyTheFieldsThatChanged) {
@@ -336,7 +339,9 @@ TEST(GizmoPose, DraggingAFootstepRewritesTheStepsWithThatOneMoved) {
   pose.orientation.w = turned.w();
   auto moved = movedFootstepsJson(steps, 1, pose);
   ASSERT_TRUE(moved);
-  EXPECT_EQ(*moved, R"([{"side":"left","x":0.3,"y":0.1,"z":0.0,"yawDeg":0.0},{"side":"right","x":0.75,"y":-0.1,"z":0.05,"yawDeg":20.0}])");
+  EXPECT_EQ(
+      *moved,
+      R"([{"side":"left","x":0.3,"y":0.1,"z":0.0,"yawDeg":0.0},{"side":"right","x":0.75,"y":-0.1,"z":0.05,"yawDeg":20.0}])");
   EXPECT_FALSE(movedFootstepsJson(steps, 5, pose)) << "no such step";
 }
 

@@ -61,8 +61,9 @@ class BehaviorTree {
   const RootControls& controls() const { return controls_; }
 
  private:
-  std::unique_ptr<NodeState> instantiate(const NodeDefinition::Ptr& definition, NodeState* parent,
-                                         std::unordered_map<const NodeDefinition*, std::vector<std::unique_ptr<NodeState>>>& pool);
+  std::unique_ptr<NodeState> instantiate(
+      const NodeDefinition::Ptr& definition, NodeState* parent,
+      std::unordered_map<const NodeDefinition*, std::vector<std::unique_ptr<NodeState>>>& pool);
   void index();
 
   NodeDefinition::Ptr root_definition_;

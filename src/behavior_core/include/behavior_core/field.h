@@ -20,7 +20,7 @@ enum class FieldKind {
   NodeReference,  // the name of another node in the tree
   FrameName,      // a tf2 frame id
   NumberList,
-  RecordList,     // a list of records with declared columns (FieldSpec::columns), e.g. footsteps
+  RecordList,  // a list of records with declared columns (FieldSpec::columns), e.g. footsteps
 };
 
 // What mirroring left and right does to a field (behavior_core/mirror.h). Default: names, node
@@ -50,33 +50,66 @@ struct FieldSpec {
   std::optional<double> maximum;
   std::vector<std::string> choices;
   std::string description;
-  bool required = true;  // a file without it is invalid; optional fields keep their default
+  bool required = true;          // a file without it is invalid; optional fields keep their default
   bool omit_when_empty = false;  // empty text is left out of files (notes)
   MirrorRule mirror = MirrorRule::Default;
-  std::string mirror_group;      // JointTable: the group in the robot's mirror table ("arm", "leg", ...)
+  std::string mirror_group;        // JointTable: the group in the robot's mirror table ("arm", "leg", ...)
   std::vector<FieldSpec> columns;  // RecordList: one spec per column, in order
 
-  FieldSpec& min(double v) { minimum = v; return *this; }
-  FieldSpec& max(double v) { maximum = v; return *this; }
-  FieldSpec& range(double lo, double hi) { minimum = lo; maximum = hi; return *this; }
-  FieldSpec& oneOf(std::vector<std::string> options) { kind = FieldKind::Choice; choices = std::move(options); return *this; }
-  FieldSpec& describe(std::string text) { description = std::move(text); return *this; }
-  FieldSpec& optional() { required = false; return *this; }
-  FieldSpec& omitWhenEmpty() { omit_when_empty = true; return *this; }
-  FieldSpec& as(FieldKind k) { kind = k; return *this; }
-  FieldSpec& mirrored(MirrorRule rule) { mirror = rule; return *this; }
-  FieldSpec& mirroredByTable(std::string group) { mirror = MirrorRule::JointTable; mirror_group = std::move(group); return *this; }
+  FieldSpec& min(double v) {
+    minimum = v;
+    return *this;
+  }
+  FieldSpec& max(double v) {
+    maximum = v;
+    return *this;
+  }
+  FieldSpec& range(double lo, double hi) {
+    minimum = lo;
+    maximum = hi;
+    return *this;
+  }
+  FieldSpec& oneOf(std::vector<std::string> options) {
+    kind = FieldKind::Choice;
+    choices = std::move(options);
+    return *this;
+  }
+  FieldSpec& describe(std::string text) {
+    description = std::move(text);
+    return *this;
+  }
+  FieldSpec& optional() {
+    required = false;
+    return *this;
+  }
+  FieldSpec& omitWhenEmpty() {
+    omit_when_empty = true;
+    return *this;
+  }
+  FieldSpec& as(FieldKind k) {
+    kind = k;
+    return *this;
+  }
+  FieldSpec& mirrored(MirrorRule rule) {
+    mirror = rule;
+    return *this;
+  }
+  FieldSpec& mirroredByTable(std::string group) {
+    mirror = MirrorRule::JointTable;
+    mirror_group = std::move(group);
+    return *this;
+  }
 };
 
 // Conversion of one member type to and from JSON. Specialize it to bind a new member type.
 template <class T>
 struct FieldCodec;
 
-#define BEHAVIOR_CORE_DECLARE_CODEC(T, DEFAULT_KIND)                                   \
-  template <>                                                                          \
-  struct FieldCodec<T> {                                                               \
-    static constexpr FieldKind kind = DEFAULT_KIND;                                    \
-    static void write(const T& value, const FieldSpec& spec, nlohmann::ordered_json& out); \
+#define BEHAVIOR_CORE_DECLARE_CODEC(T, DEFAULT_KIND)                                            \
+  template <>                                                                                   \
+  struct FieldCodec<T> {                                                                        \
+    static constexpr FieldKind kind = DEFAULT_KIND;                                             \
+    static void write(const T& value, const FieldSpec& spec, nlohmann::ordered_json& out);      \
     static std::string read(const nlohmann::ordered_json& in, const FieldSpec& spec, T& value); \
   };
 BEHAVIOR_CORE_DECLARE_CODEC(bool, FieldKind::Boolean)

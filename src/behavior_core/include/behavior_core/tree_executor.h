@@ -51,8 +51,8 @@ class TreeExecutor {
  private:
   enum class LastResult : std::uint8_t { None, Succeeded, Failed };
   struct LeafInfo {
-    int execute_after = -1;       // -1: Beginning
-    bool in_try = false;          // failure tolerated: it belongs to some fallback's try
+    int execute_after = -1;  // -1: Beginning
+    bool in_try = false;     // failure tolerated: it belongs to some fallback's try
     bool triggered_this_tick = false;
     LastResult last = LastResult::None;
     std::string execute_after_problem;  // non-empty when executeAfter names no earlier leaf

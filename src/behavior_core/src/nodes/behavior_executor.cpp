@@ -37,7 +37,7 @@ MirrorTable loadMirrorTable(ros::NodeHandle& private_handle) {
   }
   return table;
 }
-}
+}  // namespace
 
 BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle)
     : robot_id_(randomId()) {
@@ -133,13 +133,15 @@ bool BehaviorExecutorNode::loadFile(const std::string& file, std::string& messag
   return true;
 }
 
-bool BehaviorExecutorNode::onLoad(behavior_msgs::LoadBehavior::Request& request, behavior_msgs::LoadBehavior::Response& response) {
+bool BehaviorExecutorNode::onLoad(behavior_msgs::LoadBehavior::Request& request,
+                                  behavior_msgs::LoadBehavior::Response& response) {
   response.success = loadFile(request.file, response.message);
   if (!response.success) ROS_WARN_STREAM("load refused: " << response.message);
   return true;
 }
 
-bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request, behavior_msgs::SaveBehavior::Response& response) {
+bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request,
+                                  behavior_msgs::SaveBehavior::Response& response) {
   if (tree_.root() == nullptr) {
     response.message = "no behavior is loaded";
     return true;
@@ -159,7 +161,8 @@ bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request,
   return true;
 }
 
-bool BehaviorExecutorNode::onList(behavior_msgs::ListBehaviors::Request&, behavior_msgs::ListBehaviors::Response& response) {
+bool BehaviorExecutorNode::onList(behavior_msgs::ListBehaviors::Request&,
+                                  behavior_msgs::ListBehaviors::Response& response) {
   response.files = files_->listBehaviors();
   return true;
 }
@@ -170,26 +173,38 @@ bool BehaviorExecutorNode::onAdd(behavior_msgs::AddNode::Request& request, behav
     return true;
   }
   EditResult result = editor_->add(request.parent_id, request.index, request.definition_json, request.file);
-  if (result.ok) structureChanged(); else ROS_WARN_STREAM("add_node refused: " << result.message);
+  if (result.ok)
+    structureChanged();
+  else
+    ROS_WARN_STREAM("add_node refused: " << result.message);
   response.success = result.ok;
   response.message = result.message;
   response.node_id = result.node_id;
   return true;
 }
 
-bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request, behavior_msgs::RemoveNode::Response& response) {
+bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request,
+                                    behavior_msgs::RemoveNode::Response& response) {
   NodeState* node = tree_.find(request.node_id);
   if (node != nullptr && node->parent() != nullptr) executor_.haltSubtree(*node, ros::Time::now().toSec());
-  EditResult result = node ? editor_->remove(request.node_id) : EditResult::refused("no node with id " + std::to_string(request.node_id));
-  if (result.ok) structureChanged(); else ROS_WARN_STREAM("remove_node refused: " << result.message);
+  EditResult result = node ? editor_->remove(request.node_id)
+                           : EditResult::refused("no node with id " + std::to_string(request.node_id));
+  if (result.ok)
+    structureChanged();
+  else
+    ROS_WARN_STREAM("remove_node refused: " << result.message);
   response.success = result.ok;
   response.message = result.message;
   return true;
 }
 
-bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request, behavior_msgs::MoveNode::Response& response) {
+bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request,
+                                  behavior_msgs::MoveNode::Response& response) {
   EditResult result = editor_->move(request.node_id, request.new_parent_id, request.index);
-  if (result.ok) structureChanged(); else ROS_WARN_STREAM("move_node refused: " << result.message);
+  if (result.ok)
+    structureChanged();
+  else
+    ROS_WARN_STREAM("move_node refused: " << result.message);
   response.success = result.ok;
   response.message = result.message;
   return true;
@@ -212,7 +227,8 @@ bool BehaviorExecutorNode::onMirror(behavior_msgs::MirrorNode::Request& request,
 
 bool BehaviorExecutorNode::onValidate(behavior_msgs::ValidateBehavior::Request& request,
                                       behavior_msgs::ValidateBehavior::Response& response) {
-  LoadResult result = !request.file.empty() ? files_->loadRelative(request.file) : files_->parse(request.definition_json, "definition");
+  LoadResult result =
+      !request.file.empty() ? files_->loadRelative(request.file) : files_->parse(request.definition_json, "definition");
   for (const auto& problem : result.problems) response.problems.push_back(problem.format());
   response.success = result.ok();
   return true;
@@ -222,8 +238,10 @@ void BehaviorExecutorNode::onStart(double, const NodeState& leaf) {
   ROS_INFO_STREAM("start [" << leaf.leaf.index << "] " << leaf.definition().name);
 }
 void BehaviorExecutorNode::onFinish(double, const NodeState& leaf, bool succeeded) {
-  if (succeeded) ROS_INFO_STREAM("success [" << leaf.leaf.index << "] " << leaf.definition().name);
-  else ROS_WARN_STREAM("failure [" << leaf.leaf.index << "] " << leaf.definition().name);
+  if (succeeded)
+    ROS_INFO_STREAM("success [" << leaf.leaf.index << "] " << leaf.definition().name);
+  else
+    ROS_WARN_STREAM("failure [" << leaf.leaf.index << "] " << leaf.definition().name);
 }
 void BehaviorExecutorNode::onHalted(double, const NodeState& leaf) {
   ROS_WARN_STREAM("automatic execution stopped at failed leaf [" << leaf.leaf.index << "] " << leaf.definition().name);

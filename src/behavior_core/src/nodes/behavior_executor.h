@@ -50,7 +50,8 @@ class BehaviorExecutorNode : public ExecutionObserver {
   bool onRemove(behavior_msgs::RemoveNode::Request& request, behavior_msgs::RemoveNode::Response& response);
   bool onMove(behavior_msgs::MoveNode::Request& request, behavior_msgs::MoveNode::Response& response);
   bool onMirror(behavior_msgs::MirrorNode::Request& request, behavior_msgs::MirrorNode::Response& response);
-  bool onValidate(behavior_msgs::ValidateBehavior::Request& request, behavior_msgs::ValidateBehavior::Response& response);
+  bool onValidate(behavior_msgs::ValidateBehavior::Request& request,
+                  behavior_msgs::ValidateBehavior::Response& response);
 
   // ExecutionObserver: execution events go to rosconsole.
   void onStart(double t, const NodeState& leaf) override;

@@ -14,7 +14,8 @@
 
 namespace behavior_core {
 
-OperatorReplica::OperatorReplica(ros::NodeHandle& node_handle, const std::string& executor, const NodeTypeRegistry& registry)
+OperatorReplica::OperatorReplica(ros::NodeHandle& node_handle, const std::string& executor,
+                                 const NodeTypeRegistry& registry)
     : executor_handle_(node_handle, executor), id_(randomId()), replica_(registry, id_) {
   clock_ = std::make_unique<PeerClockSync>(executor_handle_, "clock", id_);
   edits_publisher_ = executor_handle_.advertise<behavior_msgs::OperatorEdits>("operator_edits", 20);
@@ -22,7 +23,8 @@ OperatorReplica::OperatorReplica(ros::NodeHandle& node_handle, const std::string
                                                     ros::TransportHints().tcpNoDelay());
   refusal_subscriber_ = executor_handle_.subscribe("edit_refusals", 50, &OperatorReplica::onRefusal, this);
   // Resends what the robot has not acknowledged; a dropped message costs one period.
-  flush_timer_ = executor_handle_.createWallTimer(ros::WallDuration(1.0 / 30.0), [this](const ros::WallTimerEvent&) { flush(); });
+  flush_timer_ =
+      executor_handle_.createWallTimer(ros::WallDuration(1.0 / 30.0), [this](const ros::WallTimerEvent&) { flush(); });
 }
 
 void OperatorReplica::onSnapshot(const behavior_msgs::TreeSnapshot::ConstPtr& snapshot) {
@@ -43,7 +45,8 @@ void OperatorReplica::flush() {
 bool OperatorReplica::waitForSync(double timeout_s) {
   ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
   while (ros::ok() && ros::WallTime::now() < deadline) {
-    if (replica_.synchronized() && refusal_subscriber_.getNumPublishers() > 0 && edits_publisher_.getNumSubscribers() > 0)
+    if (replica_.synchronized() && refusal_subscriber_.getNumPublishers() > 0 &&
+        edits_publisher_.getNumSubscribers() > 0)
       return true;
     ros::spinOnce();
     ros::WallDuration(0.002).sleep();
@@ -77,7 +80,8 @@ std::vector<std::string> OperatorReplica::waitForApplied(double timeout_s) {
     ros::WallDuration(0.002).sleep();
   }
   std::vector<std::string> reasons;
-  if (replica_.pendingWrites() > 0) reasons.push_back("the robot did not acknowledge the edit within " + std::to_string(timeout_s) + " s");
+  if (replica_.pendingWrites() > 0)
+    reasons.push_back("the robot did not acknowledge the edit within " + std::to_string(timeout_s) + " s");
   for (const auto& refusal : refusals_) {
     bool seen = std::find(reasons.begin(), reasons.end(), refusal.reason) != reasons.end();
     if (refusal.sequence >= first && !seen) reasons.push_back(refusal.reason);  // resends repeat a refusal

@@ -13,7 +13,8 @@ std::uint64_t randomId() {
   return id;
 }
 
-PeerClockSync::PeerClockSync(ros::NodeHandle& node_handle, const std::string& topic, std::uint64_t my_id, double rate_hz)
+PeerClockSync::PeerClockSync(ros::NodeHandle& node_handle, const std::string& topic, std::uint64_t my_id,
+                             double rate_hz)
     : my_id_(my_id) {
   publisher_ = node_handle.advertise<behavior_msgs::ClockPing>(topic, 20);
   subscriber_ = node_handle.subscribe(topic, 50, &PeerClockSync::onMessage, this, ros::TransportHints().tcpNoDelay());
@@ -43,7 +44,8 @@ void PeerClockSync::onMessage(const behavior_msgs::ClockPing& message) {
     reply.replied = ros::Time::now();
     publisher_.publish(reply);
   } else if (message.reply_to == my_id_) {
-    estimators_[message.sender_id].addRoundTrip(message.ping_sent.toSec(), message.replied.toSec(), ros::Time::now().toSec());
+    estimators_[message.sender_id].addRoundTrip(message.ping_sent.toSec(), message.replied.toSec(),
+                                                ros::Time::now().toSec());
   }
 }
 

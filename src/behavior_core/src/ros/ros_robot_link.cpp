@@ -25,9 +25,7 @@ class RosRobotLink : public RobotLink {
   }
 
   // The world frame is there before anything is published in it.
-  bool hasFrame(const std::string& frame) const override {
-    return frame == kWorldFrame || buffer_._frameExists(frame);
-  }
+  bool hasFrame(const std::string& frame) const override { return frame == kWorldFrame || buffer_._frameExists(frame); }
 
   bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose_in_world, std::string& error) const override {
     if (frame == kWorldFrame) {

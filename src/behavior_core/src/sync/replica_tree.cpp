@@ -50,7 +50,9 @@ void ReplicaTree::applySnapshot(const behavior_msgs::TreeSnapshot& snapshot, dou
   }
   // The robot has applied or refused these; its state is now the truth for them.
   pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
-                                [this](const PendingWrite& write) { return write.first_sent_in != 0 && write.first_sent_in <= acked_; }),
+                                [this](const PendingWrite& write) {
+                                  return write.first_sent_in != 0 && write.first_sent_in <= acked_;
+                                }),
                  pending_.end());
 
   for (const auto& payload : snapshot.full_payloads) applyPayload(payload, offset);
@@ -109,7 +111,8 @@ void ReplicaTree::applyPayload(const behavior_msgs::NodePayload& payload, double
   reasons_[payload.id] = payload.cannot_execute_reason;
   auto& log = logs_[payload.id];
   log.clear();
-  for (const auto& entry : payload.log) log.push_back({entry.stamp.toSec(), static_cast<LogLevel>(entry.level), entry.text});
+  for (const auto& entry : payload.log)
+    log.push_back({entry.stamp.toSec(), static_cast<LogLevel>(entry.level), entry.text});
   if (NodeState* state = tree_.find(payload.id)) {
     state->log = LogRing{};
     for (const auto& entry : log) state->log.push(entry.time, entry.level, entry.text);
@@ -158,7 +161,8 @@ bool ReplicaTree::applyTopology(const behavior_msgs::TreeSnapshot& snapshot) {
   bool same = nodes.size() == ids.size();
   for (std::size_t i = 0; same && i < ids.size(); ++i) {
     auto definition_id = definition_of_node_.find(ids[i]);
-    auto definition = definition_id == definition_of_node_.end() ? definitions_.end() : definitions_.find(definition_id->second);
+    auto definition =
+        definition_id == definition_of_node_.end() ? definitions_.end() : definitions_.find(definition_id->second);
     same = nodes[i]->id() == ids[i] && nodes[i]->children().size() == snapshot.child_counts[i] &&
            definition_id != definition_of_node_.end() && definition_id->second == snapshot.definition_ids[i] &&
            definition != definitions_.end() && definition->second.get() == &nodes[i]->definition();
@@ -212,7 +216,10 @@ bool ReplicaTree::applyTopology(const behavior_msgs::TreeSnapshot& snapshot) {
     return false;
   }
   for (auto& [definition, children] : child_lists) definition->children() = std::move(children);
-  if (tree_.rootDefinition() != root) tree_.reset(root); else tree_.rebuild();
+  if (tree_.rootDefinition() != root)
+    tree_.reset(root);
+  else
+    tree_.rebuild();
   if (!tree_.adoptIds(ids, snapshot.next_free_id)) return false;
   metadata_.prune(tree_);
   for (NodeState* node : tree_.nodes()) {
@@ -234,8 +241,7 @@ NodeState* ReplicaTree::findNode(const std::string& id_or_name) const {
   if (!id_or_name.empty() && id_or_name.find_first_not_of("0123456789") == std::string::npos) {
     try {
       if (NodeState* node = tree_.find(static_cast<NodeId>(std::stoul(id_or_name)))) return node;
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
   }
   return tree_.findByName(id_or_name);
 }
@@ -245,7 +251,8 @@ const std::string& ReplicaTree::cannotExecuteReason(NodeId id) const {
   return it == reasons_.end() ? kEmpty : it->second;
 }
 
-std::string ReplicaTree::writeField(NodeId node_id, const std::string& field_name, const std::string& value_json, double now) {
+std::string ReplicaTree::writeField(NodeId node_id, const std::string& field_name, const std::string& value_json,
+                                    double now) {
   NodeState* node = tree_.find(node_id);
   if (node == nullptr) return "no node with id " + std::to_string(node_id);
   if (isRobotOwnedField(field_name)) return "field '" + field_name + "' is robot-owned status and cannot be written";

@@ -11,19 +11,22 @@ namespace behavior_core::sync {
 namespace {
 
 std::string describe(const NodeState& node) {
-  return "node " + std::to_string(node.id()) + " (" + node.definition().typeName() + " '" + node.definition().name + "')";
+  return "node " + std::to_string(node.id()) + " (" + node.definition().typeName() + " '" + node.definition().name +
+         "')";
 }
 
 }  // namespace
 
 RobotTreeSync::RobotTreeSync(BehaviorTree& tree, std::uint64_t robot_id, std::uint64_t instance_id)
     : tree_(tree), robot_id_(robot_id), instance_id_(instance_id) {
-  for (int i = 0; i < kRootFieldCount; ++i) last_root_values_[i] = rootFieldValue(tree_.controls(), static_cast<RootField>(i));
+  for (int i = 0; i < kRootFieldCount; ++i)
+    last_root_values_[i] = rootFieldValue(tree_.controls(), static_cast<RootField>(i));
 }
 
 void RobotTreeSync::topologyChanged(double now) {
   metadata_.prune(tree_);
-  for (auto it = published_.begin(); it != published_.end();) it = tree_.find(it->first) ? std::next(it) : published_.erase(it);
+  for (auto it = published_.begin(); it != published_.end();)
+    it = tree_.find(it->first) ? std::next(it) : published_.erase(it);
   metadata_.topology = nextRecord(metadata_.topology, robot_id_, now);
   for (NodeState* node : tree_.nodes()) metadata_.of(node->definition());
 }
@@ -76,7 +79,8 @@ std::string RobotTreeSync::applyRootWrite(const behavior_msgs::FieldWrite& write
   if (incoming == current) return {};  // a resend of what is applied
   if (!incomingWins(incoming, current)) {
     return incoming.number < current.number
-               ? "stale write: modification " + std::to_string(incoming.number) + " is older than " + std::to_string(current.number)
+               ? "stale write: modification " + std::to_string(incoming.number) + " is older than " +
+                     std::to_string(current.number)
                : "lost a concurrent write with the same modification number to a later one";
   }
   RootControls proposed = tree_.controls();
@@ -84,7 +88,8 @@ std::string RobotTreeSync::applyRootWrite(const behavior_msgs::FieldWrite& write
   if (!error.empty()) return error;
   const int leaves = static_cast<int>(tree_.leaves().size());
   if (proposed.nextExecutionIndex > leaves)
-    return "next execution index " + std::to_string(proposed.nextExecutionIndex) + " is out of range 0.." + std::to_string(leaves);
+    return "next execution index " + std::to_string(proposed.nextExecutionIndex) + " is out of range 0.." +
+           std::to_string(leaves);
   tree_.controls() = proposed;
   current = incoming;
   last_root_values_[static_cast<int>(*field)] = rootFieldValue(tree_.controls(), *field);
@@ -105,7 +110,8 @@ std::string RobotTreeSync::applyNodeWrite(const behavior_msgs::FieldWrite& write
   if (incoming == current) return {};
   if (!incomingWins(incoming, current)) {
     return incoming.number < current.number
-               ? "stale write: modification " + std::to_string(incoming.number) + " is older than " + std::to_string(current.number)
+               ? "stale write: modification " + std::to_string(incoming.number) + " is older than " +
+                     std::to_string(current.number)
                : "lost a concurrent write with the same modification number to a later one";
   }
   nlohmann::ordered_json value = nlohmann::ordered_json::parse(write.value_json, nullptr, false);
@@ -114,7 +120,8 @@ std::string RobotTreeSync::applyNodeWrite(const behavior_msgs::FieldWrite& write
   // References by name must still resolve after the write; the old value comes back otherwise.
   nlohmann::ordered_json previous;
   fields[index]->write(previous);
-  const bool names_something = fields[index]->name() == "name" || fields[index]->spec().kind == FieldKind::NodeReference;
+  const bool names_something =
+      fields[index]->name() == "name" || fields[index]->spec().kind == FieldKind::NodeReference;
   std::size_t problems_before = names_something ? validateReferences(*tree_.rootDefinition(), "", "").size() : 0;
   std::string error = fields[index]->read(value);
   if (!error.empty()) return "field '" + write.field + "': " + error;
@@ -122,7 +129,8 @@ std::string RobotTreeSync::applyNodeWrite(const behavior_msgs::FieldWrite& write
     auto problems = validateReferences(*tree_.rootDefinition(), "", "");
     if (problems.size() > problems_before) {
       fields[index]->read(previous);
-      return "the write would leave a dangling reference: " + problems.back().node_path + ": " + problems.back().message;
+      return "the write would leave a dangling reference: " + problems.back().node_path + ": " +
+             problems.back().message;
     }
   }
   current = incoming;

@@ -6,7 +6,7 @@ namespace behavior_core::sync {
 
 namespace {
 const char* kNames[kRootFieldCount] = {"automaticExecution", "nextExecutionIndex", "manualStepRequested",
-                                       "concurrencyEnabled", "previewMode", "resetFailures"};
+                                       "concurrencyEnabled", "previewMode",        "resetFailures"};
 }
 
 const char* rootFieldName(RootField field) { return kNames[static_cast<int>(field)]; }

@@ -21,7 +21,8 @@ DefinitionRecords* TreeSyncMetadata::find(const NodeDefinition& definition) {
 void TreeSyncMetadata::prune(const BehaviorTree& tree) {
   std::unordered_set<const NodeDefinition*> alive;
   for (NodeState* node : tree.nodes()) alive.insert(&node->definition());
-  for (auto it = definitions_.begin(); it != definitions_.end();) it = alive.count(it->first) ? std::next(it) : definitions_.erase(it);
+  for (auto it = definitions_.begin(); it != definitions_.end();)
+    it = alive.count(it->first) ? std::next(it) : definitions_.erase(it);
 }
 
 void TreeSyncMetadata::clear() {

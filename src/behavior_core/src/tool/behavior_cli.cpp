@@ -38,9 +38,12 @@ int fail(const std::string& message) {
 }
 
 bool parseOnOff(const std::string& text, std::string& json) {
-  if (text == "on") json = "true";
-  else if (text == "off") json = "false";
-  else return false;
+  if (text == "on")
+    json = "true";
+  else if (text == "off")
+    json = "false";
+  else
+    return false;
   return true;
 }
 
@@ -94,13 +97,18 @@ int watch(OperatorReplica& replica, double seconds) {
       last_root = root.dump();
     }
     for (const NodeState* leaf : tree.leaves()) {
-      ordered_json state{{"isNext", leaf->leaf.isNextForExecution}, {"isExecuting", leaf->leaf.isExecuting},
-                         {"hasFailed", leaf->leaf.hasFailed}, {"canExecute", leaf->leaf.canExecute}};
+      ordered_json state{{"isNext", leaf->leaf.isNextForExecution},
+                         {"isExecuting", leaf->leaf.isExecuting},
+                         {"hasFailed", leaf->leaf.hasFailed},
+                         {"canExecute", leaf->leaf.canExecute}};
       std::string text = state.dump();
       if (last[leaf->id()] == text) continue;
       last[leaf->id()] = text;
-      std::cout << ordered_json{{"t", ros::Time::now().toSec()}, {"leaf", leaf->leaf.index},
-                                {"name", leaf->definition().name}, {"state", state}}.dump()
+      std::cout << ordered_json{{"t", ros::Time::now().toSec()},
+                                {"leaf", leaf->leaf.index},
+                                {"name", leaf->definition().name},
+                                {"state", state}}
+                       .dump()
                 << std::endl;
     }
   });
@@ -157,7 +165,8 @@ int main(int argc, char** argv) {
   }
 
   if (!replica.waitForSync(kSyncTimeout))
-    return fail("no complete tree from " + executor + " within " + std::to_string(kSyncTimeout) + " s (is it running?)");
+    return fail("no complete tree from " + executor + " within " + std::to_string(kSyncTimeout) +
+                " s (is it running?)");
   auto node = [&](const std::string& text) -> NodeState* { return replica.replica().findNode(text); };
   auto applied = [&](const std::string& local_error) {
     if (!local_error.empty()) return fail(local_error);
@@ -182,13 +191,16 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::string flag;
-  if (command == "auto" && parseOnOff(arg(1), flag)) return applied(replica.setRootField(sync::RootField::AutomaticExecution, flag));
-  if (command == "concurrency" && parseOnOff(arg(1), flag)) return applied(replica.setRootField(sync::RootField::ConcurrencyEnabled, flag));
+  if (command == "auto" && parseOnOff(arg(1), flag))
+    return applied(replica.setRootField(sync::RootField::AutomaticExecution, flag));
+  if (command == "concurrency" && parseOnOff(arg(1), flag))
+    return applied(replica.setRootField(sync::RootField::ConcurrencyEnabled, flag));
   if (command == "step") return applied(replica.setRootField(sync::RootField::ManualStepRequested, "true"));
   if (command == "reset-failures") return applied(replica.setRootField(sync::RootField::ResetFailures, "true"));
   if (command == "next" && args.size() == 2) {
     const std::string& index = arg(1);
-    if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) return fail("next expects a leaf index");
+    if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos)
+      return fail("next expects a leaf index");
     if (std::stoul(index) > tree.leaves().size())
       return fail("index " + index + " is out of range 0.." + std::to_string(tree.leaves().size()));
     return applied(replica.setRootField(sync::RootField::NextExecutionIndex, index));
@@ -205,7 +217,8 @@ int main(int argc, char** argv) {
     if (!parent) return fail("no node with id or name '" + arg(1) + "'");
     bool is_json = !arg(3).empty() && arg(3)[0] == '{';
     NodeId added = 0;
-    bool ok = replica.add(parent->id(), std::atoi(arg(2).c_str()), is_json ? arg(3) : "", is_json ? "" : arg(3), message, &added);
+    bool ok = replica.add(parent->id(), std::atoi(arg(2).c_str()), is_json ? arg(3) : "", is_json ? "" : arg(3),
+                          message, &added);
     if (!ok) return fail(message);
     std::cout << message << "\n";
     return 0;

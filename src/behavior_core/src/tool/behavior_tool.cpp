@@ -20,12 +20,13 @@ using namespace behavior_core;
 namespace {
 
 int usage() {
-  std::cerr << "usage: behavior_tool [--root DIR] validate FILE...\n"
-               "       behavior_tool [--root DIR] print FILE\n"
-               "       behavior_tool [--root DIR] dry-run FILE [--fail NAME[:COUNT]]... [--no-concurrency] [--max-time SEC]\n"
-               "       behavior_tool [--root DIR] mirror IN OUT [--mirror-table FILE]\n"
-               "--root: the behaviors root file references resolve against (default: config/behaviors\n"
-               "under the current directory when it exists, else the directory of the file given)\n";
+  std::cerr
+      << "usage: behavior_tool [--root DIR] validate FILE...\n"
+         "       behavior_tool [--root DIR] print FILE\n"
+         "       behavior_tool [--root DIR] dry-run FILE [--fail NAME[:COUNT]]... [--no-concurrency] [--max-time SEC]\n"
+         "       behavior_tool [--root DIR] mirror IN OUT [--mirror-table FILE]\n"
+         "--root: the behaviors root file references resolve against (default: config/behaviors\n"
+         "under the current directory when it exists, else the directory of the file given)\n";
   return 2;
 }
 
@@ -52,7 +53,8 @@ bool parseFailure(const std::string& spec, FailurePlan& plan) {
   }
 }
 
-int mirrorFile(const BehaviorFiles& files, const std::string& in, const std::string& out, const std::string& table_path) {
+int mirrorFile(const BehaviorFiles& files, const std::string& in, const std::string& out,
+               const std::string& table_path) {
   MirrorTable table;
   std::string error;
   if (!loadMirrorTableFile(table_path, table, error)) {
@@ -75,7 +77,8 @@ int mirrorFile(const BehaviorFiles& files, const std::string& in, const std::str
     std::cerr << in << ": " << error << "\n";
     return 1;
   }
-  for (const auto& file : kept) std::cerr << "note: " << file << " is another file and was kept; mirror it on its own\n";
+  for (const auto& file : kept)
+    std::cerr << "note: " << file << " is another file and was kept; mirror it on its own\n";
   if (!writeFileAtomically(files.root() / out_relative, files.serialize(*result.root), error)) {
     std::cerr << out << ": " << error << "\n";
     return 1;
@@ -103,7 +106,9 @@ int main(int argc, char** argv) {
   // The registry outlives every definition: their code lives in the plugin libraries.
   PluginNodeTypeRegistry registry;
   for (const auto& error : registry.loadErrors()) std::cerr << "warning: " << error << "\n";
-  auto filesFor = [&](const std::string& file) { return BehaviorFiles(root_arg.empty() ? defaultRoot(file) : fs::path(root_arg), registry); };
+  auto filesFor = [&](const std::string& file) {
+    return BehaviorFiles(root_arg.empty() ? defaultRoot(file) : fs::path(root_arg), registry);
+  };
 
   if (command == "validate") {
     bool all_valid = true;
@@ -130,8 +135,10 @@ int main(int argc, char** argv) {
 
   if (command == "mirror") {
     std::string table = BEHAVIOR_DEFAULT_MIRROR_TABLE;
-    if (rest.size() == 5 && rest[3] == "--mirror-table") table = rest[4];
-    else if (rest.size() != 3) return usage();
+    if (rest.size() == 5 && rest[3] == "--mirror-table")
+      table = rest[4];
+    else if (rest.size() != 3)
+      return usage();
     return mirrorFile(filesFor(file), file, rest[2], table);
   }
 

@@ -19,7 +19,10 @@ class ArmActionDefinition : public behavior_core::ActionDefinition, public PoseG
     declareSpaceMode(fields(), &mode);
     std::vector<std::string> presets = armPresetNames();
     presets.push_back(kCustomPreset);
-    fields().declare("preset", &preset).oneOf(presets).optional()
+    fields()
+        .declare("preset", &preset)
+        .oneOf(presets)
+        .optional()
         .describe("jointspace: a named posture, or custom for jointAnglesDeg.");
     declareJointAngles(fields(), &jointAnglesDeg, "arm",
                        "shoulder_pitch, shoulder_roll, shoulder_yaw, elbow, wrist_yaw, wrist_pitch, wrist_roll");

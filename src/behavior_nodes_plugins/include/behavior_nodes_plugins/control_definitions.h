@@ -13,7 +13,9 @@ class SequenceDefinition : public behavior_core::ControlDefinition {};
 // every try leaf succeeded, never started before every try leaf is done).
 class FallbackDefinition : public behavior_core::ControlDefinition {
  public:
-  behavior_core::ControlSemantics controlSemantics() const override { return behavior_core::ControlSemantics::TryCatch; }
+  behavior_core::ControlSemantics controlSemantics() const override {
+    return behavior_core::ControlSemantics::TryCatch;
+  }
 };
 
 }  // namespace behavior_nodes_plugins

@@ -21,7 +21,9 @@ struct FootstepRow {
     columns.declare("x", &x, Unit::Meters).describe("Sole position in parentFrame.");
     columns.declare("y", &y, Unit::Meters).mirrored(MirrorRule::Negate).describe("Sole position in parentFrame.");
     columns.declare("z", &z, Unit::Meters).optional().describe("Sole height in parentFrame.");
-    columns.declare("yawDeg", &yawDeg, Unit::Degrees).range(-180.0, 180.0).mirrored(MirrorRule::Negate)
+    columns.declare("yawDeg", &yawDeg, Unit::Degrees)
+        .range(-180.0, 180.0)
+        .mirrored(MirrorRule::Negate)
         .describe("Sole heading in parentFrame.");
   }
 };

@@ -16,8 +16,7 @@ class LegActionDefinition : public behavior_core::ActionDefinition, public PoseG
   LegActionDefinition() {
     declareSide(fields(), &side);
     declareSpaceMode(fields(), &mode);
-    declareJointAngles(fields(), &jointAnglesDeg, "leg",
-                       "hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll");
+    declareJointAngles(fields(), &jointAnglesDeg, "leg", "hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll");
     declareFrame(fields(), "parentFrame", &parentFrame, "taskspace: frame the sole pose is relative to.").optional();
     declarePoseGoal(fields());
   }

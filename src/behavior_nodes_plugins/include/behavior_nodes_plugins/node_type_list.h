@@ -7,25 +7,25 @@
 // that registers definitions alone needs none of the executor headers.
 
 // Types whose executors need no robot: control nodes, flow leaves and Wait.
-#define BEHAVIOR_NODES_PLUGINS_OFFLINE_TYPES(X)             \
+#define BEHAVIOR_NODES_PLUGINS_OFFLINE_TYPES(X)                   \
   X(Sequence, SequenceDefinition, behavior_core::ControlExecutor) \
   X(Fallback, FallbackDefinition, behavior_core::ControlExecutor) \
-  X(Goto, GotoDefinition, GotoExecutor)                     \
-  X(Checkpoint, CheckpointDefinition, CheckpointExecutor)   \
+  X(Goto, GotoDefinition, GotoExecutor)                           \
+  X(Checkpoint, CheckpointDefinition, CheckpointExecutor)         \
   X(Wait, WaitDefinition, WaitExecutor)
 
 // Types that command the whole-body controller (action_executors.h).
-#define BEHAVIOR_NODES_PLUGINS_ACTION_TYPES(X)                                         \
-  X(WalkAction, WalkActionDefinition, WalkActionExecutor)                              \
-  X(ArmAction, ArmActionDefinition, ArmActionExecutor)                                 \
+#define BEHAVIOR_NODES_PLUGINS_ACTION_TYPES(X)                                          \
+  X(WalkAction, WalkActionDefinition, WalkActionExecutor)                               \
+  X(ArmAction, ArmActionDefinition, ArmActionExecutor)                                  \
   X(ScrewPrimitiveAction, ScrewPrimitiveActionDefinition, ScrewPrimitiveActionExecutor) \
-  X(HandAction, HandActionDefinition, HandActionExecutor)                              \
-  X(NeckAction, NeckActionDefinition, NeckActionExecutor)                              \
-  X(SpineAction, SpineActionDefinition, SpineActionExecutor)                           \
-  X(PelvisAction, PelvisActionDefinition, PelvisActionExecutor)                        \
+  X(HandAction, HandActionDefinition, HandActionExecutor)                               \
+  X(NeckAction, NeckActionDefinition, NeckActionExecutor)                               \
+  X(SpineAction, SpineActionDefinition, SpineActionExecutor)                            \
+  X(PelvisAction, PelvisActionDefinition, PelvisActionExecutor)                         \
   X(LegAction, LegActionDefinition, LegActionExecutor)
 
-#define BEHAVIOR_NODES_PLUGINS_TYPES(X) \
+#define BEHAVIOR_NODES_PLUGINS_TYPES(X)   \
   BEHAVIOR_NODES_PLUGINS_OFFLINE_TYPES(X) \
   BEHAVIOR_NODES_PLUGINS_ACTION_TYPES(X)
 

@@ -15,10 +15,10 @@ namespace behavior_nodes_plugins {
 struct ScrewMotion {
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis_direction = Eigen::Vector3d::UnitX();  // normalized by the planner
-  double translation = 0.0;       // m along the axis
-  double rotation = 0.0;          // rad about the axis, right-handed
-  double max_linear_speed = 0.1;  // m/s of the palm along the helix
-  double max_angular_speed = 0.5; // rad/s
+  double translation = 0.0;                                   // m along the axis
+  double rotation = 0.0;                                      // rad about the axis, right-handed
+  double max_linear_speed = 0.1;                              // m/s of the palm along the helix
+  double max_angular_speed = 0.5;                             // rad/s
 };
 
 struct TimedWaypoints {

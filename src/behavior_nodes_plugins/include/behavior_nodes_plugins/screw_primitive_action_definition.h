@@ -19,15 +19,30 @@ class ScrewPrimitiveActionDefinition : public behavior_core::ActionDefinition {
     using behavior_core::Unit;
     declareSide(fields(), &side);
     declareFrame(fields(), "objectFrame", &objectFrame, "Frame the screw axis is relative to (a scene object).");
-    fields().declare("screwAxisPose", &screwAxisPose).mirrored(MirrorRule::Pose)
+    fields()
+        .declare("screwAxisPose", &screwAxisPose)
+        .mirrored(MirrorRule::Pose)
         .describe("[x, y, z (m), rollDeg, pitchDeg, yawDeg] in objectFrame; the screw axis is its x axis.");
-    fields().declare("translation", &translation, Unit::Meters).optional().range(-2.0, 2.0)
+    fields()
+        .declare("translation", &translation, Unit::Meters)
+        .optional()
+        .range(-2.0, 2.0)
         .describe("Slide along the axis.");
-    fields().declare("rotationDeg", &rotationDeg, Unit::Degrees).optional().range(-360.0, 360.0)
-        .mirrored(MirrorRule::Negate).describe("Turn about the axis (right-handed).");
-    fields().declare("maxLinearSpeed", &maxLinearSpeed, Unit::MetersPerSecond).optional().range(0.01, 2.0)
+    fields()
+        .declare("rotationDeg", &rotationDeg, Unit::Degrees)
+        .optional()
+        .range(-360.0, 360.0)
+        .mirrored(MirrorRule::Negate)
+        .describe("Turn about the axis (right-handed).");
+    fields()
+        .declare("maxLinearSpeed", &maxLinearSpeed, Unit::MetersPerSecond)
+        .optional()
+        .range(0.01, 2.0)
         .describe("Palm speed limit along the helix.");
-    fields().declare("maxAngularSpeedDeg", &maxAngularSpeedDeg, Unit::DegreesPerSecond).optional().range(1.0, 360.0)
+    fields()
+        .declare("maxAngularSpeedDeg", &maxAngularSpeedDeg, Unit::DegreesPerSecond)
+        .optional()
+        .range(1.0, 360.0)
         .describe("Turning speed limit.");
     declareTolerances(fields(), &positionTolerance, &orientationToleranceDeg);
     declareHoldPoseInWorld(fields(), &holdPoseInWorld);

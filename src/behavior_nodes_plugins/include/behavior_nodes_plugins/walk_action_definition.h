@@ -22,16 +22,27 @@ class WalkActionDefinition : public behavior_core::ActionDefinition {
     using behavior_core::MirrorRule;
     using behavior_core::Unit;
     declareFrame(fields(), "parentFrame", &parentFrame, "Frame the goal stance or the footsteps are relative to.");
-    fields().declare("mode", &mode).oneOf({kWalkToGoal, kWalkFootsteps})
+    fields()
+        .declare("mode", &mode)
+        .oneOf({kWalkToGoal, kWalkFootsteps})
         .describe("goal: plan steps to the stance x, y, yawDeg; footsteps: take the authored footsteps.");
     fields().declare("x", &x, Unit::Meters).optional().describe("Goal stance (between the feet) in parentFrame.");
-    fields().declare("y", &y, Unit::Meters).optional().mirrored(MirrorRule::Negate)
+    fields()
+        .declare("y", &y, Unit::Meters)
+        .optional()
+        .mirrored(MirrorRule::Negate)
         .describe("Goal stance (between the feet) in parentFrame.");
     declareYaw(fields(), &yawDeg).describe("Goal stance heading in parentFrame.");
     fields().declare("footsteps", &footsteps).optional().describe("Authored steps, in order (footsteps mode).");
-    fields().declare("swingDuration", &swingDuration, Unit::Seconds).optional().range(0.0, 10.0)
+    fields()
+        .declare("swingDuration", &swingDuration, Unit::Seconds)
+        .optional()
+        .range(0.0, 10.0)
         .describe("Swing time of each step; 0 = the robot's /wbc/walking/default_swing_duration.");
-    fields().declare("transferDuration", &transferDuration, Unit::Seconds).optional().range(0.0, 10.0)
+    fields()
+        .declare("transferDuration", &transferDuration, Unit::Seconds)
+        .optional()
+        .range(0.0, 10.0)
         .describe("Double-support time before each step; 0 = the robot's /wbc/walking/default_transfer_duration.");
   }
 

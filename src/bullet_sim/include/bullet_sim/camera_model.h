@@ -6,17 +6,14 @@
 #include <cmath>
 #include <string>
 
-namespace bullet_sim
-{
-struct PinholeModel
-{
+namespace bullet_sim {
+struct PinholeModel {
   int width = 320, height = 180;
   double fx = 0, fy = 0, cx = 0, cy = 0;
 
   // Square pixels, principal point at the image center. Pixel (u, v) has its center at integer
   // coordinates, as in ROS camera_info, so cx = width / 2 - 0.5.
-  static PinholeModel fromHorizontalFov(int width, int height, double horizontal_fov_rad)
-  {
+  static PinholeModel fromHorizontalFov(int width, int height, double horizontal_fov_rad) {
     PinholeModel m;
     m.width = width;
     m.height = height;
@@ -30,8 +27,7 @@ struct PinholeModel
   Eigen::Vector3d backProject(double u, double v, double z) const { return {(u - cx) / fx * z, (v - cy) / fy * z, z}; }
 };
 
-struct CameraConfig
-{
+struct CameraConfig {
   std::string frame = "head_camera_left_optical_frame";
   int width = 320, height = 180;
   int full_res_width = 1280, full_res_height = 720;
@@ -41,7 +37,9 @@ struct CameraConfig
   double baseline = 0.05;            // m, the stereo pair's
   double disparity_sigma_px = 0.15;  // matching noise at full resolution
 
-  PinholeModel model() const { return PinholeModel::fromHorizontalFov(width, height, horizontal_fov_deg * M_PI / 180.0); }
+  PinholeModel model() const {
+    return PinholeModel::fromHorizontalFov(width, height, horizontal_fov_deg * M_PI / 180.0);
+  }
   // Focal length in full-resolution pixels: stereo depth noise is set where disparity is matched.
   double fullResolutionFocal() const { return model().fx * full_res_width / width; }
 };

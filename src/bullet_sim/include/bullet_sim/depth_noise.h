@@ -8,19 +8,19 @@
 
 #include <vector>
 
-namespace bullet_sim
-{
-class StereoDepthNoise
-{
-public:
+namespace bullet_sim {
+class StereoDepthNoise {
+ public:
   explicit StereoDepthNoise(const CameraConfig& config) : config_(config) {}
 
-  double sigmaAt(double z) const { return z * z * config_.disparity_sigma_px / (config_.fullResolutionFocal() * config_.baseline); }
+  double sigmaAt(double z) const {
+    return z * z * config_.disparity_sigma_px / (config_.fullResolutionFocal() * config_.baseline);
+  }
 
   // Replaces invalid pixels by NaN and perturbs the rest; `random` makes it reproducible.
   void apply(std::vector<float>& depth, int width, int height, SeededRandom& random) const;
 
-private:
+ private:
   CameraConfig config_;
 };
 }  // namespace bullet_sim

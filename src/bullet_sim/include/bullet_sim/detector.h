@@ -10,19 +10,16 @@
 #include <string>
 #include <vector>
 
-namespace bullet_sim
-{
-struct DetectorConfig
-{
-  int min_pixels = 12;                // at 320x180 (a lever at 1.5 m covers ~25); scaled with image area
+namespace bullet_sim {
+struct DetectorConfig {
+  int min_pixels = 12;  // at 320x180 (a lever at 1.5 m covers ~25); scaled with image area
   double confidence_mean = 0.85;
   double confidence_jitter = 0.06;    // standard deviation
   double miss_probability = 0.03;     // per object per frame
   double false_positive_rate = 0.02;  // expected false detections per frame
 };
 
-struct Detection2D
-{
+struct Detection2D {
   std::string class_name;
   double confidence = 0.0;
   int x = 0, y = 0, width = 0, height = 0;  // box in pixels

@@ -22,40 +22,37 @@ class btMultiBodyJointLimitConstraint;
 class btMultiBodyConstraint;
 class btCollisionShape;
 
-namespace bullet_sim
-{
-enum class DoorHandle
-{
+namespace bullet_sim {
+enum class DoorHandle {
   Lever,   // turned down about the panel normal, on both faces
   Knob,    // turned about the panel normal, on both faces
   PushBar  // pressed toward the panel, approach face of push doors only
 };
 
-struct DoorParameters
-{
+struct DoorParameters {
   DoorHandle handle = DoorHandle::Lever;
-  double width = 0.91;          // clear opening between the posts, m
-  double height = 2.03;         // opening height, m
-  double thickness = 0.045;     // panel, m
-  double frame_depth = 0.14;    // posts, along x, m
-  double post_width = 0.08;     // m
-  double wall_width = 1.2;      // wall on each side of the frame, m (0 = none)
-  double panel_mass = 20.0;     // kg
+  double width = 0.91;        // clear opening between the posts, m
+  double height = 2.03;       // opening height, m
+  double thickness = 0.045;   // panel, m
+  double frame_depth = 0.14;  // posts, along x, m
+  double post_width = 0.08;   // m
+  double wall_width = 1.2;    // wall on each side of the frame, m (0 = none)
+  double panel_mass = 20.0;   // kg
   bool hinge_right = true;
   bool push = false;
-  double max_open = 1.75;                 // rad, the door stop at full swing
-  double closer_stiffness = 6.0;          // N m / rad
-  double closer_preload = 3.0;            // N m at the closed position
-  double closer_damping = 8.0;            // N m s / rad
-  double hinge_friction = 0.5;            // N m, Coulomb
-  double lever_height = 1.0;              // m above the floor
-  double lever_length = 0.13;             // m
-  double lever_stiffness = 0.6;           // N m / rad
-  double lever_preload = 0.3;             // N m at rest
-  double lever_damping = 0.03;            // N m s / rad
-  double lever_max = 1.05;                // rad, the lever's end stop
-  double lever_release = 0.61;            // rad; below this the latch holds a closed panel
-  double latch_engage = 0.02;             // rad of panel opening inside which the latch catches
+  double max_open = 1.75;         // rad, the door stop at full swing
+  double closer_stiffness = 6.0;  // N m / rad
+  double closer_preload = 3.0;    // N m at the closed position
+  double closer_damping = 8.0;    // N m s / rad
+  double hinge_friction = 0.5;    // N m, Coulomb
+  double lever_height = 1.0;      // m above the floor
+  double lever_length = 0.13;     // m
+  double lever_stiffness = 0.6;   // N m / rad
+  double lever_preload = 0.3;     // N m at rest
+  double lever_damping = 0.03;    // N m s / rad
+  double lever_max = 1.05;        // rad, the lever's end stop
+  double lever_release = 0.61;    // rad; below this the latch holds a closed panel
+  double latch_engage = 0.02;     // rad of panel opening inside which the latch catches
 
   // Reads the world-file keys (see README: width, closer.stiffness, lever.release_deg, ...).
   // Throws std::runtime_error for an unknown handle or a push bar on a pull door.
@@ -64,9 +61,8 @@ struct DoorParameters
   const char* handleClass() const;
 };
 
-class Door
-{
-public:
+class Door {
+ public:
   // instance ids: panel, lever, frame (frame and wall share `frame_instance`).
   Door(btMultiBodyDynamicsWorld* world, const DoorParameters& params, const Eigen::Isometry3d& pose, double dt,
        int panel_instance, int lever_instance, int frame_instance);
@@ -77,9 +73,9 @@ public:
   // Closer and lever springs and the latch; call before every physics step.
   void update();
 
-  double hingeAngle() const;    // rad, 0 closed, positive open
+  double hingeAngle() const;  // rad, 0 closed, positive open
   double hingeVelocity() const;
-  double leverAngle() const;    // rad, 0 at rest, positive turned down
+  double leverAngle() const;  // rad, 0 at rest, positive turned down
   bool latched() const { return latched_; }
   const Eigen::Isometry3d& pose() const { return pose_; }
   const DoorParameters& parameters() const { return params_; }
@@ -96,7 +92,7 @@ public:
   btMultiBody* multiBody() const { return body_; }
   Eigen::Isometry3d comPose(int link) const;  // Bullet's link frame (at the COM); -1 = frame
 
-private:
+ private:
   void addPart(int link, const Shape& shape, const Eigen::Isometry3d& local_in_link, const Color& color, int instance,
                bool collide);
 

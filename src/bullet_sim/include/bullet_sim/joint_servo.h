@@ -8,10 +8,8 @@
 #include <string>
 #include <vector>
 
-namespace bullet_sim
-{
-struct JointTarget
-{
+namespace bullet_sim {
+struct JointTarget {
   double position = 0.0;
   double velocity = 0.0;
   double effort = 0.0;
@@ -21,9 +19,8 @@ struct JointTarget
 
 double servoTorque(const JointTarget& target, double q, double qd, double effort_limit);
 
-class JointServoBank
-{
-public:
+class JointServoBank {
+ public:
   JointServoBank(std::vector<std::string> names, std::vector<double> effort_limits);
 
   // Sets targets for the named joints; arrays other than names may be empty (zeros) or match names.
@@ -42,7 +39,7 @@ public:
   const std::vector<std::string>& names() const { return names_; }
   const JointTarget& target(size_t i) const { return targets_[i]; }
 
-private:
+ private:
   std::vector<std::string> names_;
   std::vector<double> effort_limits_;
   std::map<std::string, size_t> index_;

@@ -14,20 +14,17 @@
 #include <utility>
 #include <vector>
 
-namespace bullet_sim
-{
+namespace bullet_sim {
 // A spring-damper between the pelvis and its start pose, for controller bring-up only.
-struct PelvisSupport
-{
+struct PelvisSupport {
   bool enabled = false;
   double linear_stiffness = 10000.0;  // N/m
   double linear_damping = 1000.0;     // N s/m
-  double angular_stiffness = 800.0;  // N m/rad
-  double angular_damping = 80.0;     // N m s/rad
+  double angular_stiffness = 800.0;   // N m/rad
+  double angular_damping = 80.0;      // N m s/rad
 };
 
-struct ObjectState
-{
+struct ObjectState {
   std::string name, type;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();
@@ -37,9 +34,8 @@ struct ObjectState
   std::string held_by;  // the hand holding it (or, for a door, its lever), "" if none
 };
 
-class PhysicsWorld
-{
-public:
+class PhysicsWorld {
+ public:
   PhysicsWorld(const WorldDescription& world, const RobotConfig& robot, double dt = 0.001);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
@@ -81,7 +77,7 @@ public:
   void collectRenderItems(std::vector<RenderItem>& out) const;
   const std::vector<InstanceInfo>& instances() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -9,17 +9,15 @@
 #include <string>
 #include <vector>
 
-namespace bullet_sim
-{
-struct RigidObjectSpec
-{
-  std::vector<VisualPart> parts;  // relative to the object frame; instance field unused (0)
-  double mass = 0.0;              // kg; 0 = static
+namespace bullet_sim {
+struct RigidObjectSpec {
+  std::vector<VisualPart> parts;                             // relative to the object frame; instance field unused (0)
+  double mass = 0.0;                                         // kg; 0 = static
   Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  // in the object frame
   double friction = 0.6;
   double rolling_friction = 0.0;  // m (Bullet's rolling resistance arm); balls roll, then stop
   double restitution = 0.0;
-  std::string class_name;         // detector class, empty = never detected
+  std::string class_name;  // detector class, empty = never detected
 };
 
 // Object frames: ball and box at their center; bottle, cup, cylinder, table, bin and person on

@@ -8,23 +8,19 @@
 #include <string>
 #include <vector>
 
-namespace bullet_sim
-{
-struct HoldGain
-{
+namespace bullet_sim {
+struct HoldGain {
   std::string match;  // joint-name substring; "" matches every joint
   double kp = 0.0, kd = 0.0;
 };
 
-struct HandConfig
-{
+struct HandConfig {
   std::string name;                         // "left", "right"
   std::vector<std::string> links;           // links whose contact can start a grasp; the first (the palm) holds
   std::vector<std::string> closing_joints;  // their mean commanded position says closed/open
 };
 
-struct GraspConfig
-{
+struct GraspConfig {
   std::vector<HandConfig> hands;  // none: grasps are plain contacts
   double close_threshold = 0.8;   // rad
   double open_threshold = 0.4;    // rad
@@ -33,8 +29,7 @@ struct GraspConfig
   double slip_distance = 0.03;    // m
 };
 
-struct RobotConfig
-{
+struct RobotConfig {
   std::string urdf_xml;  // empty: a world without the robot (physics tests)
   std::string urdf_path;
   std::string base_link = "pelvis";

@@ -17,18 +17,15 @@ class btMultiBodyLinkCollider;
 class btMultiBodyConstraint;
 class btCollisionShape;
 
-namespace bullet_sim
-{
-struct JointInfo
-{
+namespace bullet_sim {
+struct JointInfo {
   std::string name;
   int link = -1;  // multibody link index moved by this joint
   double lower = 0.0, upper = 0.0, effort = 0.0, velocity = 0.0, damping = 0.0;
 };
 
-class RobotModel
-{
-public:
+class RobotModel {
+ public:
   // Throws std::runtime_error if the URDF does not parse or uses unsupported joints.
   RobotModel(const std::string& urdf_xml, const std::string& base_link, btMultiBodyDynamicsWorld* world);
   ~RobotModel();
@@ -44,9 +41,9 @@ public:
   // Adds joint torques for the next step (Bullet clears them after each step).
   void addJointTorques(const std::vector<double>& tau);
 
-  Eigen::Isometry3d basePose() const;         // URDF base-link frame in the world
-  Eigen::Vector3d baseLinearVelocity() const;  // of the base link origin, world frame
-  Eigen::Vector3d baseAngularVelocity() const; // world frame
+  Eigen::Isometry3d basePose() const;           // URDF base-link frame in the world
+  Eigen::Vector3d baseLinearVelocity() const;   // of the base link origin, world frame
+  Eigen::Vector3d baseAngularVelocity() const;  // world frame
   double totalMass() const { return total_mass_; }
   void addBaseWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
 
@@ -63,10 +60,9 @@ public:
   bool linkIndex(const std::string& link, int& index) const;
   Eigen::Isometry3d linkComPose(int link) const;  // Bullet's link frame (at the COM)
 
-private:
-  struct Frame
-  {
-    int link = -1;  // multibody link index, -1 = base
+ private:
+  struct Frame {
+    int link = -1;                                             // multibody link index, -1 = base
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // URDF frame relative to the link's COM frame
   };
   btMultiBodyDynamicsWorld* world_;
@@ -77,7 +73,7 @@ private:
   std::vector<JointInfo> joints_;
   std::map<std::string, int> joint_index_;
   std::map<std::string, Frame> frames_;
-  std::map<std::string, int> link_index_;  // simulated links only
+  std::map<std::string, int> link_index_;            // simulated links only
   std::vector<std::pair<int, VisualPart>> visuals_;  // (link, part relative to the link's COM frame)
   Eigen::Vector3d base_com_offset_ = Eigen::Vector3d::Zero();
   double total_mass_ = 0.0;

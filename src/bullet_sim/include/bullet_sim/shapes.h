@@ -5,18 +5,15 @@
 #include <Eigen/Geometry>
 #include <string>
 
-namespace bullet_sim
-{
-enum class ShapeType
-{
+namespace bullet_sim {
+enum class ShapeType {
   Box,       // size = full extents (x, y, z)
   Sphere,    // size.x() = radius
   Cylinder,  // size.x() = radius, size.z() = length along local z
   Capsule    // size.x() = radius, size.z() = length of the cylindrical part along local z
 };
 
-struct Shape
-{
+struct Shape {
   ShapeType type = ShapeType::Box;
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
 
@@ -26,14 +23,12 @@ struct Shape
   static Shape capsule(double r, double length) { return {ShapeType::Capsule, {r, r, length}}; }
 };
 
-struct Color
-{
+struct Color {
   float r = 0.7f, g = 0.7f, b = 0.7f;
 };
 
 // A visible part of a body, posed relative to the body's frame.
-struct VisualPart
-{
+struct VisualPart {
   Shape shape;
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
   Color color;
@@ -41,8 +36,7 @@ struct VisualPart
 };
 
 // A visible part posed in the world, ready for the camera.
-struct RenderItem
-{
+struct RenderItem {
   Shape shape;
   Eigen::Isometry3d world = Eigen::Isometry3d::Identity();
   Color color;
@@ -50,8 +44,7 @@ struct RenderItem
 };
 
 // What a semantic instance id stands for: the detector reports `class_name`.
-struct InstanceInfo
-{
+struct InstanceInfo {
   int id = 0;
   std::string object;      // world object name, e.g. "door"
   std::string part;        // e.g. "lever", "panel"; empty for single-part objects

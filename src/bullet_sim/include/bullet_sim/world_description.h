@@ -9,23 +9,20 @@
 #include <string>
 #include <vector>
 
-namespace bullet_sim
-{
-struct ObjectDescription
-{
+namespace bullet_sim {
+struct ObjectDescription {
   std::string name;
   std::string type;  // box, ball, cylinder, bottle, cup, capsule, person, table, bin, door
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  std::map<std::string, double> numbers;      // nested YAML maps flattened: "closer.stiffness"
-  std::map<std::string, std::string> texts;   // e.g. hinge_side: right, opens: pull
-  std::map<std::string, double> randomize;    // key -> half range (pose keys: x, y, z, yaw_deg)
+  std::map<std::string, double> numbers;     // nested YAML maps flattened: "closer.stiffness"
+  std::map<std::string, std::string> texts;  // e.g. hinge_side: right, opens: pull
+  std::map<std::string, double> randomize;   // key -> half range (pose keys: x, y, z, yaw_deg)
 
   double number(const std::string& key, double fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
 };
 
-struct WorldDescription
-{
+struct WorldDescription {
   std::string name;
   uint32_t seed = 0;
   Eigen::Isometry3d robot_start = Eigen::Isometry3d::Identity();  // pose of the soles' midpoint on the floor

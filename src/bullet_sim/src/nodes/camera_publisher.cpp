@@ -7,12 +7,9 @@
 
 #include <cstring>
 
-namespace bullet_sim
-{
-namespace
-{
-sensor_msgs::CameraInfo cameraInfo(const PinholeModel& m, const std::string& frame, const ros::Time& stamp)
-{
+namespace bullet_sim {
+namespace {
+sensor_msgs::CameraInfo cameraInfo(const PinholeModel& m, const std::string& frame, const ros::Time& stamp) {
   sensor_msgs::CameraInfo info;
   info.header.stamp = stamp;
   info.header.frame_id = frame;
@@ -26,8 +23,7 @@ sensor_msgs::CameraInfo cameraInfo(const PinholeModel& m, const std::string& fra
   return info;
 }
 
-sensor_msgs::PointField field(const char* name, uint32_t offset)
-{
+sensor_msgs::PointField field(const char* name, uint32_t offset) {
   sensor_msgs::PointField f;
   f.name = name;
   f.offset = offset;
@@ -38,8 +34,7 @@ sensor_msgs::PointField field(const char* name, uint32_t offset)
 }  // namespace
 
 CameraPublisher::CameraPublisher(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& robot_file)
-  : config_(loadCameraConfig(robot_file)), random_(0)
-{
+    : config_(loadCameraConfig(robot_file)), random_(0) {
   ros::NodeHandle cam(pnh, "camera");
   cam.param("enabled", enabled_, true);
   cam.param("rate", config_.rate, config_.rate);
@@ -71,8 +66,7 @@ CameraPublisher::CameraPublisher(ros::NodeHandle& nh, ros::NodeHandle& pnh, cons
              config_.frame.c_str());
 }
 
-void CameraPublisher::ImageOutputs::advertise(ros::NodeHandle& nh)
-{
+void CameraPublisher::ImageOutputs::advertise(ros::NodeHandle& nh) {
   color = nh.advertise<sensor_msgs::Image>("color/image_raw", 2);
   color_info = nh.advertise<sensor_msgs::CameraInfo>("color/camera_info", 2);
   depth = nh.advertise<sensor_msgs::Image>("depth/image_raw", 2);
@@ -80,8 +74,7 @@ void CameraPublisher::ImageOutputs::advertise(ros::NodeHandle& nh)
   points = nh.advertise<sensor_msgs::PointCloud2>("points", 2);
 }
 
-bool CameraPublisher::requestFullResolution(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
-{
+bool CameraPublisher::requestFullResolution(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   full_res_requested_ = true;
   res.success = enabled_;
   res.message = enabled_ ? "a full-resolution frame follows at the next camera tick on /head_camera/full_res/"
@@ -89,19 +82,15 @@ bool CameraPublisher::requestFullResolution(std_srvs::Trigger::Request&, std_srv
   return true;
 }
 
-void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
-{
-  while (!pending_detections_.empty() && pending_detections_.front().first <= stamp)
-  {
+void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp) {
+  while (!pending_detections_.empty() && pending_detections_.front().first <= stamp) {
     detections_pub_.publish(pending_detections_.front().second);
     pending_detections_.pop_front();
   }
-  if (!enabled_ || stamp < next_frame_)
-    return;
+  if (!enabled_ || stamp < next_frame_) return;
   next_frame_ = stamp + ros::Duration(period_);
   Eigen::Isometry3d camera_pose;
-  if (!world.framePose(config_.frame, camera_pose))
-  {
+  if (!world.framePose(config_.frame, camera_pose)) {
     ROS_WARN_ONCE("sim: the robot has no camera frame '%s'; the head camera is off", config_.frame.c_str());
     return;
   }
@@ -115,8 +104,7 @@ void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
   array.header.frame_id = config_.frame;
   array.image_width = image_.width;
   array.image_height = image_.height;
-  for (const auto& d : detections)
-  {
+  for (const auto& d : detections) {
     behavior_msgs::Detection msg;
     msg.class_name = d.class_name;
     msg.confidence = static_cast<float>(d.confidence);
@@ -136,8 +124,7 @@ void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
 
   noise_->apply(image_.depth, image_.width, image_.height, random_);
   publishImages(image_, rasterizer_->model(), outputs_, stamp, false);
-  if (full_res_requested_)
-  {
+  if (full_res_requested_) {
     full_res_requested_ = false;
     full_rasterizer_->render(items_, camera_pose, full_image_);
     noise_->apply(full_image_.depth, full_image_.width, full_image_.height, random_);
@@ -146,11 +133,9 @@ void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp)
 }
 
 void CameraPublisher::publishImages(const RenderedImage& image, const PinholeModel& m, ImageOutputs& out,
-                                    const ros::Time& stamp, bool always)
-{
+                                    const ros::Time& stamp, bool always) {
   const int n = m.width * m.height;
-  if (always || out.color.getNumSubscribers() > 0)
-  {
+  if (always || out.color.getNumSubscribers() > 0) {
     sensor_msgs::Image color;
     color.header.stamp = stamp;
     color.header.frame_id = config_.frame;
@@ -161,8 +146,7 @@ void CameraPublisher::publishImages(const RenderedImage& image, const PinholeMod
     color.data = image.rgb;
     out.color.publish(color);
   }
-  if (always || out.depth.getNumSubscribers() > 0)
-  {
+  if (always || out.depth.getNumSubscribers() > 0) {
     sensor_msgs::Image depth;
     depth.header.stamp = stamp;
     depth.header.frame_id = config_.frame;
@@ -177,8 +161,7 @@ void CameraPublisher::publishImages(const RenderedImage& image, const PinholeMod
   const sensor_msgs::CameraInfo info = cameraInfo(m, config_.frame, stamp);
   out.color_info.publish(info);
   out.depth_info.publish(info);
-  if (always || out.points.getNumSubscribers() > 0)
-  {
+  if (always || out.points.getNumSubscribers() > 0) {
     sensor_msgs::PointCloud2 cloud;
     cloud.header.stamp = stamp;
     cloud.header.frame_id = config_.frame;
@@ -192,14 +175,13 @@ void CameraPublisher::publishImages(const RenderedImage& image, const PinholeMod
     cloud.data.resize(16 * n);
     uint8_t* point = cloud.data.data();
     for (int v = 0; v < m.height; ++v)
-      for (int u = 0; u < m.width; ++u, point += 16)
-      {
+      for (int u = 0; u < m.width; ++u, point += 16) {
         const int i = v * m.width + u;
         const float z = image.depth[i];
         const float xyz[3] = {static_cast<float>((u - m.cx) / m.fx * z), static_cast<float>((v - m.cy) / m.fy * z),
                               z};  // NaN stays NaN
-        const uint32_t rgb = (uint32_t(image.rgb[3 * i]) << 16) | (uint32_t(image.rgb[3 * i + 1]) << 8) |
-                             uint32_t(image.rgb[3 * i + 2]);
+        const uint32_t rgb =
+            (uint32_t(image.rgb[3 * i]) << 16) | (uint32_t(image.rgb[3 * i + 1]) << 8) | uint32_t(image.rgb[3 * i + 2]);
         std::memcpy(point, xyz, 12);
         std::memcpy(point + 12, &rgb, 4);
       }

@@ -18,18 +18,15 @@
 #include <deque>
 #include <memory>
 
-namespace bullet_sim
-{
-class CameraPublisher
-{
-public:
+namespace bullet_sim {
+class CameraPublisher {
+ public:
   CameraPublisher(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& robot_file);
   // Renders and publishes when a frame is due at `stamp`; publishes detections whose latency passed.
   void update(const PhysicsWorld& world, const ros::Time& stamp);
 
-private:
-  struct ImageOutputs
-  {
+ private:
+  struct ImageOutputs {
     ros::Publisher color, color_info, depth, depth_info, points;
     void advertise(ros::NodeHandle& nh);
   };

@@ -3,30 +3,24 @@
 #include <behavior_msgs/SimObjectStateArray.h>
 #include <tf2_eigen/tf2_eigen.h>
 
-namespace bullet_sim
-{
+namespace bullet_sim {
 GroundTruthPublisher::GroundTruthPublisher(ros::NodeHandle& nh, const std::string& world_frame)
-  : pub_(nh.advertise<behavior_msgs::SimObjectStateArray>("sim/ground_truth/objects", 5)), world_frame_(world_frame)
-{
-}
+    : pub_(nh.advertise<behavior_msgs::SimObjectStateArray>("sim/ground_truth/objects", 5)),
+      world_frame_(world_frame) {}
 
-void GroundTruthPublisher::publish(const PhysicsWorld& world, const ros::Time& stamp)
-{
-  if (pub_.getNumSubscribers() == 0)
-    return;
+void GroundTruthPublisher::publish(const PhysicsWorld& world, const ros::Time& stamp) {
+  if (pub_.getNumSubscribers() == 0) return;
   behavior_msgs::SimObjectStateArray msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = world_frame_;
-  for (const auto& s : world.objectStates())
-  {
+  for (const auto& s : world.objectStates()) {
     behavior_msgs::SimObjectState o;
     o.name = s.name;
     o.type = s.type;
     o.pose = tf2::toMsg(s.pose);
     tf2::toMsg(s.linear_velocity, o.twist.linear);
     tf2::toMsg(s.angular_velocity, o.twist.angular);
-    for (const auto& [name, value] : s.joints)
-    {
+    for (const auto& [name, value] : s.joints) {
       o.joint_name.push_back(name);
       o.joint_position.push_back(value);
     }

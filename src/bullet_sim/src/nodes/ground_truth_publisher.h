@@ -6,15 +6,13 @@
 
 #include <ros/ros.h>
 
-namespace bullet_sim
-{
-class GroundTruthPublisher
-{
-public:
+namespace bullet_sim {
+class GroundTruthPublisher {
+ public:
   GroundTruthPublisher(ros::NodeHandle& nh, const std::string& world_frame);
   void publish(const PhysicsWorld& world, const ros::Time& stamp);
 
-private:
+ private:
   ros::Publisher pub_;
   std::string world_frame_;
 };

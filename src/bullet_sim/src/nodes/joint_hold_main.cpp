@@ -7,23 +7,19 @@
 #include <ros/ros.h>
 #include <urdf_parser/urdf_parser.h>
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ros::init(argc, argv, "joint_hold");
   ros::NodeHandle nh, pnh("~");
   std::string robot_file;
-  if (!pnh.getParam("robot_file", robot_file))
-  {
+  if (!pnh.getParam("robot_file", robot_file)) {
     ROS_FATAL("joint_hold: ~robot_file is required");
     return 1;
   }
   const bullet_sim::RobotConfig config = bullet_sim::loadRobotConfig(robot_file);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(config.urdf_xml);
   behavior_msgs::JointCommand command;
-  for (const auto& [name, joint] : model->joints_)
-  {
-    if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS)
-      continue;
+  for (const auto& [name, joint] : model->joints_) {
+    if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS) continue;
     const bullet_sim::JointTarget target = config.holdTarget(name);
     command.name.push_back(name);
     command.position.push_back(target.position);

@@ -4,29 +4,24 @@
 #include <sensor_msgs/JointState.h>
 #include <tf2_eigen/tf2_eigen.h>
 
-namespace bullet_sim
-{
+namespace bullet_sim {
 RobotInterface::RobotInterface(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& base_link)
-  : base_link_(base_link)
-{
+    : base_link_(base_link) {
   pnh.param<std::string>("world_frame", world_frame_, "world");
   // Commands are small and must not be dropped: a deep queue, applied before the next step.
-  command_sub_ = nh.subscribe("joint_commands", 100, &RobotInterface::onCommand, this,
-                              ros::TransportHints().tcpNoDelay());
+  command_sub_ =
+      nh.subscribe("joint_commands", 100, &RobotInterface::onCommand, this, ros::TransportHints().tcpNoDelay());
   joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
   support_pub_ = nh.advertise<geometry_msgs::WrenchStamped>("sim/pelvis_support/wrench", 10);
 }
 
-void RobotInterface::onCommand(const behavior_msgs::JointCommand::ConstPtr& msg)
-{
+void RobotInterface::onCommand(const behavior_msgs::JointCommand::ConstPtr& msg) {
   pending_.push_back(msg);
   last_command_stamp_ = std::max(last_command_stamp_, msg->header.stamp);
 }
 
-void RobotInterface::applyCommands(PhysicsWorld& world)
-{
-  for (const auto& msg : pending_)
-  {
+void RobotInterface::applyCommands(PhysicsWorld& world) {
+  for (const auto& msg : pending_) {
     std::string error;
     if (!world.hasRobot() ||
         !world.servos().command(msg->name, msg->position, msg->velocity, msg->effort, msg->kp, msg->kd, &error))
@@ -35,10 +30,8 @@ void RobotInterface::applyCommands(PhysicsWorld& world)
   pending_.clear();
 }
 
-void RobotInterface::publish(const PhysicsWorld& world, const ros::Time& stamp)
-{
-  if (!world.hasRobot())
-    return;
+void RobotInterface::publish(const PhysicsWorld& world, const ros::Time& stamp) {
+  if (!world.hasRobot()) return;
   world.jointState(q_, qd_);
   sensor_msgs::JointState js;
   js.header.stamp = stamp;

@@ -11,11 +11,9 @@
 
 #include <deque>
 
-namespace bullet_sim
-{
-class RobotInterface
-{
-public:
+namespace bullet_sim {
+class RobotInterface {
+ public:
   RobotInterface(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& base_link);
 
   // Applies the commands received since the last call (in arrival order).
@@ -25,7 +23,7 @@ public:
   // Latest header stamp of a received command (lockstep: the controller answered that state).
   ros::Time lastCommandStamp() const { return last_command_stamp_; }
 
-private:
+ private:
   void onCommand(const behavior_msgs::JointCommand::ConstPtr& msg);
 
   std::string world_frame_, base_link_;

@@ -12,10 +12,8 @@
 #include <chrono>
 #include <thread>
 
-namespace bullet_sim
-{
-SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
-{
+namespace bullet_sim {
+SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   std::string world_file, robot_file, support;
   if (!pnh_.getParam("world_file", world_file) || !pnh_.getParam("robot_file", robot_file))
     throw std::runtime_error("~world_file and ~robot_file are required");
@@ -55,48 +53,40 @@ SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
   camera_ = std::make_unique<CameraPublisher>(nh_, pnh_, robot_file);
   services_ = std::make_unique<SimServices>(
       nh_, world_, [this](bool use_seed, uint32_t seed, std::string* error) { return reset(use_seed, seed, error); });
-  ROS_INFO("sim: world '%s' seed %u, %zu objects, %zu robot joints, physics %.0f Hz, real-time factor %s, pelvis "
-           "support %s",
-           nominal_world_.name.c_str(), seed_, nominal_world_.objects.size(), world_->jointNames().size(),
-           physics_rate, real_time_factor_ > 0 ? std::to_string(real_time_factor_).c_str() : "unbounded",
-           support.c_str());
+  ROS_INFO(
+      "sim: world '%s' seed %u, %zu objects, %zu robot joints, physics %.0f Hz, real-time factor %s, pelvis "
+      "support %s",
+      nominal_world_.name.c_str(), seed_, nominal_world_.objects.size(), world_->jointNames().size(), physics_rate,
+      real_time_factor_ > 0 ? std::to_string(real_time_factor_).c_str() : "unbounded", support.c_str());
 }
 
 SimNode::~SimNode() = default;
 
-std::unique_ptr<PhysicsWorld> SimNode::makeWorld(uint32_t seed) const
-{
+std::unique_ptr<PhysicsWorld> SimNode::makeWorld(uint32_t seed) const {
   auto world = std::make_unique<PhysicsWorld>(randomized(nominal_world_, seed), robot_config_, dt_);
   world->setPelvisSupport(support_);
   return world;
 }
 
-bool SimNode::reset(bool use_seed, uint32_t seed, std::string* error)
-{
-  try
-  {
+bool SimNode::reset(bool use_seed, uint32_t seed, std::string* error) {
+  try {
     // Build first: a world file that fails to load leaves the running world untouched.
     auto fresh = makeWorld(use_seed ? seed : seed_);
     if (world_->hasRobot() && fresh->hasRobot())
       fresh->servos().copyTargets(world_->servos());  // the controller's last commands persist
     time_offset_ += world_->time();
     world_ = std::move(fresh);
-    if (use_seed)
-      seed_ = seed;
+    if (use_seed) seed_ = seed;
     return true;
-  }
-  catch (const std::exception& e)
-  {
-    if (error)
-      *error = e.what();
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
     return false;
   }
 }
 
 ros::Time SimNode::now() const { return ros::Time(time_offset_ + world_->time()); }
 
-void SimNode::waitForController(const ros::Time& stamp)
-{
+void SimNode::waitForController(const ros::Time& stamp) {
   // Lockstep: the controller's answer to this state is applied before the next step, however
   // loaded the machine is; a silent controller costs at most lockstep_timeout of wall time.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_);
@@ -104,17 +94,14 @@ void SimNode::waitForController(const ros::Time& stamp)
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0002));
 }
 
-void SimNode::run()
-{
+void SimNode::run() {
   using Clock = std::chrono::steady_clock;
-  if (wait_for_command_ && world_->hasRobot())
-  {
+  if (wait_for_command_ && world_->hasRobot()) {
     // A limp robot would fall before its controller connects: hold physics (and /clock) still.
     ROS_INFO("sim: waiting for the first joint command before starting physics");
     rosgraph_msgs::Clock clock;
     clock.clock = now();
-    while (ros::ok() && !robot_->commandPending())
-    {
+    while (ros::ok() && !robot_->commandPending()) {
       clock_pub_.publish(clock);
       robot_->publish(*world_, clock.clock);
       ros::spinOnce();
@@ -126,8 +113,7 @@ void SimNode::run()
   const double sim_start = time_offset_ + world_->time();
   long step = 0;
   rosgraph_msgs::Clock clock;
-  while (ros::ok())
-  {
+  while (ros::ok()) {
     ros::spinOnce();  // commands and services run here, between steps, on this thread
     robot_->applyCommands(*world_);
     world_->step();
@@ -135,20 +121,16 @@ void SimNode::run()
     const ros::Time stamp = now();
     clock.clock = stamp;
     clock_pub_.publish(clock);
-    if (step % joint_state_every_ == 0)
-    {
+    if (step % joint_state_every_ == 0) {
       robot_->publish(*world_, stamp);
-      if (lockstep_)
-        waitForController(stamp);
+      if (lockstep_) waitForController(stamp);
     }
-    if (step % ground_truth_every_ == 0)
-      ground_truth_->publish(*world_, stamp);
+    if (step % ground_truth_every_ == 0) ground_truth_->publish(*world_, stamp);
     camera_->update(*world_, stamp);
 
     const double sim_elapsed = stamp.toSec() - sim_start;
     const double wall_elapsed = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    if (duration_ > 0 && sim_elapsed >= duration_)
-      break;
+    if (duration_ > 0 && sim_elapsed >= duration_) break;
     const double wait = pacer.waitSeconds(sim_elapsed, wall_elapsed);
     if (wait > 0.002)  // sleep in chunks; the OS cannot sleep 1 ms precisely anyway
       std::this_thread::sleep_for(std::chrono::duration<double>(wait));

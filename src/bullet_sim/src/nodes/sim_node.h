@@ -10,22 +10,20 @@
 
 #include <memory>
 
-namespace bullet_sim
-{
+namespace bullet_sim {
 class RobotInterface;
 class GroundTruthPublisher;
 class SimServices;
 class CameraPublisher;
 
-class SimNode
-{
-public:
+class SimNode {
+ public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   ~SimNode();
   // Steps until shutdown (or ~duration of simulated time when set), then logs the achieved speed.
   void run();
 
-private:
+ private:
   void waitForController(const ros::Time& stamp);
   bool reset(bool use_seed, uint32_t seed, std::string* error);
   std::unique_ptr<PhysicsWorld> makeWorld(uint32_t seed) const;

@@ -5,16 +5,13 @@
 
 #include <tf2_eigen/tf2_eigen.h>
 
-namespace bullet_sim
-{
-namespace
-{
+namespace bullet_sim {
+namespace {
 Eigen::Vector3d toEigen(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
 Eigen::Vector3d toEigen(const geometry_msgs::Point& p) { return {p.x, p.y, p.z}; }
 
 template <typename Response>
-bool answer(Response& res, bool ok, const std::string& error, const char* what)
-{
+bool answer(Response& res, bool ok, const std::string& error, const char* what) {
   res.success = ok;
   res.message = ok ? "" : error;
   if (ok)
@@ -26,8 +23,7 @@ bool answer(Response& res, bool ok, const std::string& error, const char* what)
 }  // namespace
 
 SimServices::SimServices(ros::NodeHandle& nh, std::unique_ptr<PhysicsWorld>& world, ResetFunction reset)
-  : world_(world), reset_(std::move(reset))
-{
+    : world_(world), reset_(std::move(reset)) {
   servers_.push_back(nh.advertiseService("sim/apply_wrench", &SimServices::applyWrench, this));
   servers_.push_back(nh.advertiseService("sim/apply_impulse", &SimServices::applyImpulse, this));
   servers_.push_back(nh.advertiseService("sim/set_object_pose", &SimServices::setPose, this));
@@ -36,8 +32,8 @@ SimServices::SimServices(ros::NodeHandle& nh, std::unique_ptr<PhysicsWorld>& wor
   servers_.push_back(nh.advertiseService("sim/reset", &SimServices::reset, this));
 }
 
-bool SimServices::applyWrench(behavior_msgs::SimApplyWrench::Request& req, behavior_msgs::SimApplyWrench::Response& res)
-{
+bool SimServices::applyWrench(behavior_msgs::SimApplyWrench::Request& req,
+                              behavior_msgs::SimApplyWrench::Response& res) {
   std::string error;
   const bool ok = world_->applyWrench(req.body, toEigen(req.wrench.force), toEigen(req.wrench.torque),
                                       toEigen(req.point), req.at_center_of_mass, req.duration, &error);
@@ -45,8 +41,7 @@ bool SimServices::applyWrench(behavior_msgs::SimApplyWrench::Request& req, behav
 }
 
 bool SimServices::applyImpulse(behavior_msgs::SimApplyImpulse::Request& req,
-                               behavior_msgs::SimApplyImpulse::Response& res)
-{
+                               behavior_msgs::SimApplyImpulse::Response& res) {
   std::string error;
   const bool ok =
       world_->applyImpulse(req.body, toEigen(req.linear), toEigen(req.point), req.at_center_of_mass, &error);
@@ -54,16 +49,13 @@ bool SimServices::applyImpulse(behavior_msgs::SimApplyImpulse::Request& req,
 }
 
 bool SimServices::setPose(behavior_msgs::SimSetObjectPose::Request& req,
-                          behavior_msgs::SimSetObjectPose::Response& res)
-{
+                          behavior_msgs::SimSetObjectPose::Response& res) {
   Eigen::Isometry3d pose;
   tf2::fromMsg(req.pose, pose);
   const Eigen::Vector3d spread = toEigen(req.position_spread);
-  if (spread.squaredNorm() > 0 || req.yaw_spread > 0)
-  {
+  if (spread.squaredNorm() > 0 || req.yaw_spread > 0) {
     SeededRandom random(req.seed);
-    for (int i = 0; i < 3; ++i)
-      pose.translation()[i] = random.around(pose.translation()[i], spread[i]);
+    for (int i = 0; i < 3; ++i) pose.translation()[i] = random.around(pose.translation()[i], spread[i]);
     pose.linear() = Eigen::AngleAxisd(random.around(0.0, req.yaw_spread), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                     pose.linear();
   }
@@ -73,31 +65,25 @@ bool SimServices::setPose(behavior_msgs::SimSetObjectPose::Request& req,
   return answer(res, ok, error, ("set_object_pose of " + req.name).c_str());
 }
 
-bool SimServices::addObject(behavior_msgs::SimAddObject::Request& req, behavior_msgs::SimAddObject::Response& res)
-{
+bool SimServices::addObject(behavior_msgs::SimAddObject::Request& req, behavior_msgs::SimAddObject::Response& res) {
   std::string error;
   bool ok = false;
-  try
-  {
+  try {
     ok = world_->addObject(parseObjectYaml(req.description), &error);
-  }
-  catch (const std::exception& e)
-  {
+  } catch (const std::exception& e) {
     error = e.what();
   }
   return answer(res, ok, error, "add_object");
 }
 
 bool SimServices::removeObject(behavior_msgs::SimRemoveObject::Request& req,
-                               behavior_msgs::SimRemoveObject::Response& res)
-{
+                               behavior_msgs::SimRemoveObject::Response& res) {
   std::string error;
   const bool ok = world_->removeObject(req.name, &error);
   return answer(res, ok, error, ("remove_object " + req.name).c_str());
 }
 
-bool SimServices::reset(behavior_msgs::SimReset::Request& req, behavior_msgs::SimReset::Response& res)
-{
+bool SimServices::reset(behavior_msgs::SimReset::Request& req, behavior_msgs::SimReset::Response& res) {
   std::string error;
   const bool ok = reset_(req.use_seed, req.seed, &error);
   return answer(res, ok, error, "reset");

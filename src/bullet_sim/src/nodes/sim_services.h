@@ -15,17 +15,15 @@
 #include <functional>
 #include <memory>
 
-namespace bullet_sim
-{
-class SimServices
-{
-public:
+namespace bullet_sim {
+class SimServices {
+ public:
   // `reset` rebuilds the world (optionally with a new seed) and returns false with a reason.
   using ResetFunction = std::function<bool(bool use_seed, uint32_t seed, std::string* error)>;
 
   SimServices(ros::NodeHandle& nh, std::unique_ptr<PhysicsWorld>& world, ResetFunction reset);
 
-private:
+ private:
   bool applyWrench(behavior_msgs::SimApplyWrench::Request& req, behavior_msgs::SimApplyWrench::Response& res);
   bool applyImpulse(behavior_msgs::SimApplyImpulse::Request& req, behavior_msgs::SimApplyImpulse::Response& res);
   bool setPose(behavior_msgs::SimSetObjectPose::Request& req, behavior_msgs::SimSetObjectPose::Response& res);

@@ -35,7 +35,7 @@ struct ControllerParameters {
   // this time constant) added to the feed-forward: the servos then need no error to swing the leg.
   double swing_inertia_feedforward = 0.0;
   double acceleration_filter = 0.02;  // s
-  double ankle_sway_damping = 0.0;  // N m s/rad per stance ankle, on the CoM's sway rate
+  double ankle_sway_damping = 0.0;    // N m s/rad per stance ankle, on the CoM's sway rate
   // CoM lean feedback through the joint servos: model CoM -= gain * lean + damping * lean rate.
   double com_feedback_gain = 1.0;
   double com_feedback_damping = 0.1;  // s
@@ -65,18 +65,18 @@ struct ControllerParameters {
   double pelvis_orientation_weight = 1000.0;
   PartWeights part_weights[kBodyPartCount];
   // Completion.
-  double position_tolerance = 0.005;        // m
-  double orientation_tolerance_deg = 1.0;   // deg
-  double joint_tolerance_deg = 2.0;         // jointspace commands: largest joint error
-  double hand_joint_tolerance_deg = 90.0;   // fingers stop on what they hold
-  double settle_time = 1.0;                 // s after the duration to get within tolerance
-  double default_speed = 0.25;              // m/s (and rad/s) for commands with duration 0
-  double min_duration = 0.3;                // s
-  double status_period = 0.1;               // s between repeated reports while executing
+  double position_tolerance = 0.005;       // m
+  double orientation_tolerance_deg = 1.0;  // deg
+  double joint_tolerance_deg = 2.0;        // jointspace commands: largest joint error
+  double hand_joint_tolerance_deg = 90.0;  // fingers stop on what they hold
+  double settle_time = 1.0;                // s after the duration to get within tolerance
+  double default_speed = 0.25;             // m/s (and rad/s) for commands with duration 0
+  double min_duration = 0.3;               // s
+  double status_period = 0.1;              // s between repeated reports while executing
   // Outer loop that removes the servos' steady-state error from taskspace goals (1/s).
   double taskspace_integral_gain = 2.0;
-  double max_taskspace_correction = 0.03;   // m
-  double com_velocity_filter = 0.02;        // s time constant of the measured CoM velocity
+  double max_taskspace_correction = 0.03;  // m
+  double com_velocity_filter = 0.02;       // s time constant of the measured CoM velocity
   WalkingParameters walking;
   // m: the stride footstep planners use at the default timing (walking/planned_step_length, at
   // most walking.max_step_length). The controller only publishes it (behavior_msgs/WalkingLimits).

@@ -51,8 +51,8 @@ class PartExecutor {
                   std::vector<int>* task_owner, std::vector<bool>* fixed, Eigen::VectorXd* fixed_position) const;
 
   // Reports on the running command from the measured robot and the IK's error for this part's task.
-  void evaluate(double now, const RobotModel& measured, const RobotModel& desired,
-                const IkTaskError* model_error, std::vector<CommandStatusUpdate>* updates);
+  void evaluate(double now, const RobotModel& measured, const RobotModel& desired, const IkTaskError* model_error,
+                std::vector<CommandStatusUpdate>* updates);
 
   // When the running command should end (s, controller clock): its duration's end, or, running
   // late (settling into tolerance after it), now + one status period; 0 when none runs.

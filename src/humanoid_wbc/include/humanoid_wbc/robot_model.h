@@ -63,8 +63,7 @@ class RobotModel {
   Eigen::VectorXd inertialTorques(const std::vector<Eigen::Vector3d>& link_acceleration) const;
 
   // Integrates a generalized velocity over dt (base twist in world) into base_pose and q.
-  static void integrate(const Eigen::VectorXd& velocity, double dt, Eigen::Isometry3d* base_pose,
-                        Eigen::VectorXd* q);
+  static void integrate(const Eigen::VectorXd& velocity, double dt, Eigen::Isometry3d* base_pose, Eigen::VectorXd* q);
 
  private:
   struct Link {

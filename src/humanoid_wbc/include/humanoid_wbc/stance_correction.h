@@ -20,10 +20,10 @@
 namespace humanoid_wbc {
 
 struct StanceCorrectionParameters {
-  int max_steps = 0;                   // per plan; 0: off
-  double position_tolerance = 0.01;    // m
+  int max_steps = 0;                 // per plan; 0: off
+  double position_tolerance = 0.01;  // m
   double yaw_tolerance_deg = 1.5;
-  double max_aim_offset = 0.03;        // m: the most a correction aims past its target
+  double max_aim_offset = 0.03;  // m: the most a correction aims past its target
   double max_aim_offset_yaw_deg = 3.0;
 };
 

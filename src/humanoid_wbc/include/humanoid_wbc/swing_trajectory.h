@@ -10,8 +10,8 @@ namespace humanoid_wbc {
 class SwingTrajectory {
  public:
   SwingTrajectory() = default;
-  SwingTrajectory(const Eigen::Isometry3d& lift_off, const Eigen::Isometry3d& touch_down,
-                  double duration, double swing_height);
+  SwingTrajectory(const Eigen::Isometry3d& lift_off, const Eigen::Isometry3d& touch_down, double duration,
+                  double swing_height);
 
   Eigen::Isometry3d pose(double t) const;  // t in s since lift-off, clamped to [0, duration]
   // Linear then angular velocity, world frame.

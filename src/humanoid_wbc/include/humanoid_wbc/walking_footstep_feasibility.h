@@ -14,16 +14,12 @@
 namespace humanoid_wbc {
 
 const char* footSideName(FootSide side);
-inline FootSide otherSide(FootSide side) {
-  return side == FootSide::Left ? FootSide::Right : FootSide::Left;
-}
+inline FootSide otherSide(FootSide side) { return side == FootSide::Left ? FootSide::Right : FootSide::Left; }
 
 // Returns an empty string when every step is within the limits, otherwise why the first
 // offending one is not (its index in steps, its side and the violated limit with both values).
 // left_sole / right_sole: where the feet will be when the plan starts.
-std::string checkFootstepPlan(const WalkingParameters& parameters,
-                              const Eigen::Isometry3d& left_sole,
-                              const Eigen::Isometry3d& right_sole,
-                              const std::vector<PlannedFootstep>& steps);
+std::string checkFootstepPlan(const WalkingParameters& parameters, const Eigen::Isometry3d& left_sole,
+                              const Eigen::Isometry3d& right_sole, const std::vector<PlannedFootstep>& steps);
 
 }  // namespace humanoid_wbc

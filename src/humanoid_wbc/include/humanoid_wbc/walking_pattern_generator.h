@@ -16,29 +16,29 @@ enum class FootSide { Left = 0, Right = 1 };
 
 // Loaded from config/robots/humanoid_walking.yaml (block `walking:`).
 struct WalkingParameters {
-  double com_height = 0.85;                 // m above the support soles (pendulum length)
+  double com_height = 0.85;  // m above the support soles (pendulum length)
   double gravity = 9.81;
-  double default_swing_duration = 0.7;      // s
-  double default_transfer_duration = 0.3;   // s of double support before each step
-  double default_swing_height = 0.07;       // m
-  double initial_transfer_duration = 0.6;   // s: first weight shift from standing
-  double final_transfer_duration = 0.6;     // s: weight back between the feet after the last step
-  double preview_horizon = 1.6;             // s
-  double nominal_step_width = 0.2;          // m between sole centers
-  double max_step_length = 0.45;            // m, sole travel along its own x
-  double max_step_width = 0.45;             // m, lateral distance to the stance sole
-  double min_step_width = 0.14;             // m; less would make the feet collide
-  double max_step_yaw_deg = 35.0;           // relative to the stance sole
-  double max_step_height = 0.15;            // m up or down
+  double default_swing_duration = 0.7;     // s
+  double default_transfer_duration = 0.3;  // s of double support before each step
+  double default_swing_height = 0.07;      // m
+  double initial_transfer_duration = 0.6;  // s: first weight shift from standing
+  double final_transfer_duration = 0.6;    // s: weight back between the feet after the last step
+  double preview_horizon = 1.6;            // s
+  double nominal_step_width = 0.2;         // m between sole centers
+  double max_step_length = 0.45;           // m, sole travel along its own x
+  double max_step_width = 0.45;            // m, lateral distance to the stance sole
+  double min_step_width = 0.14;            // m; less would make the feet collide
+  double max_step_yaw_deg = 35.0;          // relative to the stance sole
+  double max_step_height = 0.15;           // m up or down
 };
 
 struct PlannedFootstep {
   FootSide side = FootSide::Left;
   Eigen::Isometry3d sole_pose = Eigen::Isometry3d::Identity();  // world frame; only x, y, z, yaw used
-  double swing_duration = 0.0;     // s; <= 0 takes the default
-  double transfer_duration = 0.0;  // s; <= 0 takes the default
-  double swing_height = 0.0;       // m; <= 0 takes the default
-  std::string command_id;          // the plan it belongs to
+  double swing_duration = 0.0;                                  // s; <= 0 takes the default
+  double transfer_duration = 0.0;                               // s; <= 0 takes the default
+  double swing_height = 0.0;                                    // m; <= 0 takes the default
+  std::string command_id;                                       // the plan it belongs to
 };
 
 // Desired state at the current time, all in the world frame.
@@ -60,9 +60,9 @@ struct FootstepEvent {
   enum class Kind { StepStarted, StepLanded, PlanCompleted, PlanAborted };
   Kind kind = Kind::StepStarted;
   std::string command_id;
-  int step_index = 0;   // within its plan (the index in addFootsteps' vector); for PlanCompleted
-                        // and PlanAborted the number of its steps that have landed
-  std::string reason;   // PlanAborted only
+  int step_index = 0;  // within its plan (the index in addFootsteps' vector); for PlanCompleted
+                       // and PlanAborted the number of its steps that have landed
+  std::string reason;  // PlanAborted only
 };
 
 class WalkingPatternGenerator {
@@ -74,8 +74,7 @@ class WalkingPatternGenerator {
   WalkingPatternGenerator& operator=(WalkingPatternGenerator&&) noexcept;
 
   // Standing start from the measured sole poses and center of mass (world). Drops any queue.
-  void reset(const Eigen::Isometry3d& left_sole, const Eigen::Isometry3d& right_sole,
-             const Eigen::Vector3d& com);
+  void reset(const Eigen::Isometry3d& left_sole, const Eigen::Isometry3d& right_sole, const Eigen::Vector3d& com);
 
   // Appends steps (or replaces the queued ones when override_queue; a step in the air finishes).
   // Returns an empty string, or why the plan is infeasible (which step, which limit), in which
@@ -93,7 +92,7 @@ class WalkingPatternGenerator {
   const WalkingReference& update();
   const WalkingReference& reference() const;
 
-  bool isWalking() const;  // steps queued, a step in the air, or weight still transferring
+  bool isWalking() const;                   // steps queued, a step in the air, or weight still transferring
   std::vector<FootstepEvent> takeEvents();  // events since the last call, in order
 
   const WalkingParameters& parameters() const;

@@ -29,7 +29,7 @@ struct QueuedStep {
   double swing_duration = 0.0;
   double transfer_duration = 0.0;
   double swing_height = 0.0;
-  int step_index = 0;  // within its plan
+  int step_index = 0;                       // within its plan
   std::shared_ptr<WalkingPlanRecord> plan;  // none for a ghost
   // A ghost step shifts the weight and holds it like a real step would, but its foot never lifts
   // (no events either). A stop or an override puts one where the old plan's next step was, so
@@ -80,13 +80,12 @@ double shareOfStance(FootSide stance);  // 1 when the left foot carries all the 
 // queue[cursor.step] (or back between the feet when the queue is done); a non-positive duration
 // takes the final transfer duration.
 WalkingPhase transferPhase(const WalkingCursor& cursor, const std::deque<QueuedStep>& queue,
-                           const WalkingParameters& parameters, double start,
-                           const Eigen::Vector2d& zmp, double share, double duration);
+                           const WalkingParameters& parameters, double start, const Eigen::Vector2d& zmp, double share,
+                           double duration);
 
 // Replaces cursor.phase by the one that follows it; a landing swing also moves the foot and
 // advances cursor.step. A step queued while the weight went back between the feet starts with a
 // transfer of at least initial_transfer_duration.
-void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedStep>& queue,
-                  WalkingCursor& cursor);
+void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedStep>& queue, WalkingCursor& cursor);
 
 }  // namespace humanoid_wbc

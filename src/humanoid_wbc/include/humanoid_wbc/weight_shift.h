@@ -32,8 +32,8 @@ class WeightShift {
   void restart() { shift_ = 0.0; }
 
  private:
-  double step_;        // shift progress per tick
-  double shift_time_;  // s
+  double step_;         // shift progress per tick
+  double shift_time_;   // s
   double shift_ = 0.0;  // 0..1 of the way from the CoM reference to over the standing foot
   int standing_side_ = -1;
   bool lifted_[2] = {false, false};

@@ -52,8 +52,7 @@ class WholeBodyController {
   // Statuses of everything below come out of takeStatusUpdates(), each executing or queued one
   // with its expected completion (CommandStatusUpdate::expected_completion).
   void submit(const PartCommand& command);
-  void submitFootsteps(const std::string& command_id, const std::vector<PlannedFootstep>& steps,
-                       bool override_queue);
+  void submitFootsteps(const std::string& command_id, const std::vector<PlannedFootstep>& steps, bool override_queue);
   void stop(const std::vector<std::string>& command_ids);  // empty: all
 
   void update(const MeasuredState& measured, JointTargets* targets);
@@ -75,7 +74,7 @@ class WholeBodyController {
   void updateWalking();
   void detectFall(const MeasuredState& measured);
   std::array<Eigen::Isometry3d, 2> measuredSoles() const;  // flattened, by FootSide
-  double soleHeight() const;  // mean height of the sole references
+  double soleHeight() const;                               // mean height of the sole references
   void shiftWeightForLiftedLeg();
   void putDownReleasedLegs();
   void applyComFeedback();

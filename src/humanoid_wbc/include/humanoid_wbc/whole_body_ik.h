@@ -16,8 +16,8 @@
 namespace humanoid_wbc {
 
 struct IkTask {
-  int link = -1;  // -1: the center of mass (position only)
-  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();  // world
+  int link = -1;                                              // -1: the center of mass (position only)
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();   // world
   Eigen::Vector3d position_weight = Eigen::Vector3d::Zero();  // per world axis
   Eigen::Vector3d orientation_weight = Eigen::Vector3d::Zero();
 };
@@ -28,12 +28,12 @@ struct IkTaskError {
 };
 
 struct IkSettings {
-  double damping = 1e-4;             // on every generalized velocity
-  double task_gain = 0.5;            // share of each task's error corrected per iteration (< 1 avoids overshoot)
-  double posture_weight = 1e-3;      // pulls free joints toward the posture reference
-  double max_position_step = 0.02;   // m of task error handled per iteration
-  double max_orientation_step = 0.1; // rad
-  int iterations = 1;                // Gauss-Newton steps per tick
+  double damping = 1e-4;              // on every generalized velocity
+  double task_gain = 0.5;             // share of each task's error corrected per iteration (< 1 avoids overshoot)
+  double posture_weight = 1e-3;       // pulls free joints toward the posture reference
+  double max_position_step = 0.02;    // m of task error handled per iteration
+  double max_orientation_step = 0.1;  // rad
+  int iterations = 1;                 // Gauss-Newton steps per tick
   int max_active_set_passes = 6;
 };
 
@@ -45,8 +45,8 @@ class WholeBodyIk {
   // fixed[j]: joint j is driven to fixed_position(j) (jointspace commands), not solved for.
   // Returns the tasks' errors at the configuration it started from.
   std::vector<IkTaskError> solve(const std::vector<IkTask>& tasks, const std::vector<bool>& fixed,
-                                 const Eigen::VectorXd& fixed_position, const Eigen::VectorXd& posture,
-                                 double dt, Eigen::Isometry3d* base_pose, Eigen::VectorXd* q);
+                                 const Eigen::VectorXd& fixed_position, const Eigen::VectorXd& posture, double dt,
+                                 Eigen::Isometry3d* base_pose, Eigen::VectorXd* q);
 
   // Task error at the model's current configuration (call model.update first).
   static IkTaskError taskError(const RobotModel& model, const IkTask& task, Eigen::Matrix<double, 6, 1>* residual);

@@ -12,8 +12,8 @@
 namespace humanoid_wbc {
 
 struct ZmpPreviewWeights {
-  double zmp_error = 1.0;   // on the integrated ZMP tracking error
-  double jerk = 1e-7;       // on the CoM jerk (input), relative to zmp_error
+  double zmp_error = 1.0;  // on the integrated ZMP tracking error
+  double jerk = 1e-7;      // on the CoM jerk (input), relative to zmp_error
 };
 
 class ZmpPreviewController {
@@ -32,8 +32,7 @@ class ZmpPreviewController {
   // Moves the state one period ahead with the chosen jerk.
   void advance();
   // Position, velocity and acceleration (x, y) tau seconds after the current period start.
-  void sample(double tau, Eigen::Vector2d& position, Eigen::Vector2d& velocity,
-              Eigen::Vector2d& acceleration) const;
+  void sample(double tau, Eigen::Vector2d& position, Eigen::Vector2d& velocity, Eigen::Vector2d& acceleration) const;
 
   const State& state() const { return state_; }
   const Eigen::Vector2d& jerk() const { return jerk_; }

@@ -31,9 +31,8 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     return;
   }
   controller_ = std::make_unique<WholeBodyController>(std::move(model), parameters);
-  controller_->setFrameResolver([this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) {
-    return resolve(pose, world, why);
-  });
+  controller_->setFrameResolver(
+      [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); });
   command_msg_.name = controller_->model().jointNames();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   joint_command_pub_ = nh.advertise<behavior_msgs::JointCommand>("joint_commands", 10);
@@ -57,8 +56,7 @@ WbcNode::~WbcNode() {
   }
   wake_.notify_all();
   if (control_thread_.joinable()) control_thread_.join();
-  if (tick_count_ > 0)
-    ROS_INFO("wbc: %ld ticks, %.0f us per tick on average", tick_count_, tick_us_sum_ / tick_count_);
+  if (tick_count_ > 0) ROS_INFO("wbc: %ld ticks, %.0f us per tick on average", tick_count_, tick_us_sum_ / tick_count_);
 }
 
 void WbcNode::onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -137,9 +135,10 @@ void WbcNode::applyInbox(Inbox& inbox) {
   for (const PartCommand& command : inbox.commands) controller_->submit(command);
   for (const auto& plan : inbox.plans) {
     std::vector<PlannedFootstep> steps;
-    const std::string error = fromMessage(*plan, [this](const FramePose& pose, Eigen::Isometry3d* world,
-                                                        std::string* why) { return resolve(pose, world, why); },
-                                          &steps);
+    const std::string error = fromMessage(
+        *plan,
+        [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); },
+        &steps);
     if (!error.empty()) {
       CommandStatusUpdate refusal;
       refusal.command_id = plan->command_id;
@@ -212,21 +211,27 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
     const Eigen::Vector3d mb = measured.base_pose.translation();
     const Eigen::Vector3d dc = controller_->model().com(), rc = controller_->comReference();
     const Eigen::Vector3d mc = controller_->measuredModel().com();
-    const Eigen::Vector3d ls = controller_->model().linkPose(controller_->model().linkIndex("left_sole_frame")).translation();
-    const Eigen::Isometry3d rmp = controller_->measuredModel().linkPose(controller_->model().linkIndex("right_sole_frame"));
-    const Eigen::Isometry3d lmp = controller_->measuredModel().linkPose(controller_->model().linkIndex("left_sole_frame"));
+    const Eigen::Vector3d ls =
+        controller_->model().linkPose(controller_->model().linkIndex("left_sole_frame")).translation();
+    const Eigen::Isometry3d rmp =
+        controller_->measuredModel().linkPose(controller_->model().linkIndex("right_sole_frame"));
+    const Eigen::Isometry3d lmp =
+        controller_->measuredModel().linkPose(controller_->model().linkIndex("left_sole_frame"));
     const Eigen::Vector3d lm = lmp.translation();
     const Eigen::Matrix3d dbr = controller_->model().basePose().linear(), mbr = measured.base_pose.linear();
     ROS_INFO_THROTTLE(0.1, "dbg3 t=%.2f base yaw d %.3f m %.3f roll d %.3f m %.3f walking %d", measured.time,
-                      std::atan2(dbr(1, 0), dbr(0, 0)), std::atan2(mbr(1, 0), mbr(0, 0)), std::atan2(dbr(2, 1), dbr(2, 2)),
-                      std::atan2(mbr(2, 1), mbr(2, 2)), controller_->walking());
+                      std::atan2(dbr(1, 0), dbr(0, 0)), std::atan2(mbr(1, 0), mbr(0, 0)),
+                      std::atan2(dbr(2, 1), dbr(2, 2)), std::atan2(mbr(2, 1), mbr(2, 2)), controller_->walking());
     ROS_INFO_THROTTLE(0.1, "dbg2 t=%.2f rsole m(%.3f %.3f %.3f) yaw L %.3f R %.3f tilt R %.3f %.3f", measured.time,
                       rmp.translation().x(), rmp.translation().y(), rmp.translation().z(),
-                      std::atan2(lmp.linear()(1, 0), lmp.linear()(0, 0)), std::atan2(rmp.linear()(1, 0), rmp.linear()(0, 0)),
-                      rmp.linear()(2, 0), rmp.linear()(2, 1));
-    ROS_INFO_THROTTLE(0.25, "dbg t=%.2f base d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) com d(%.3f %.3f) ref(%.3f %.3f) m(%.3f %.3f) lsole d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) solve %.0fus",
-                      measured.time, db.x(), db.y(), db.z(), mb.x(), mb.y(), mb.z(), dc.x(), dc.y(), rc.x(), rc.y(), mc.x(), mc.y(),
-                      ls.x(), ls.y(), ls.z(), lm.x(), lm.y(), lm.z(), controller_->lastSolveMicroseconds());
+                      std::atan2(lmp.linear()(1, 0), lmp.linear()(0, 0)),
+                      std::atan2(rmp.linear()(1, 0), rmp.linear()(0, 0)), rmp.linear()(2, 0), rmp.linear()(2, 1));
+    ROS_INFO_THROTTLE(0.25,
+                      "dbg t=%.2f base d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) com d(%.3f %.3f) ref(%.3f %.3f) m(%.3f "
+                      "%.3f) lsole d(%.3f %.3f %.3f) m(%.3f %.3f %.3f) solve %.0fus",
+                      measured.time, db.x(), db.y(), db.z(), mb.x(), mb.y(), mb.z(), dc.x(), dc.y(), rc.x(), rc.y(),
+                      mc.x(), mc.y(), ls.x(), ls.y(), ls.z(), lm.x(), lm.y(), lm.z(),
+                      controller_->lastSolveMicroseconds());
   }
   for (const CommandStatusUpdate& update : controller_->takeStatusUpdates()) publishStatus(update);
   tick_us_sum_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
@@ -235,7 +240,9 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
 
 void WbcNode::publishTargets(const JointTargets& targets, const ros::Time& stamp) {
   command_msg_.header.stamp = stamp;
-  const auto copy = [](const Eigen::VectorXd& v, std::vector<double>* out) { out->assign(v.data(), v.data() + v.size()); };
+  const auto copy = [](const Eigen::VectorXd& v, std::vector<double>* out) {
+    out->assign(v.data(), v.data() + v.size());
+  };
   copy(targets.position, &command_msg_.position);
   copy(targets.velocity, &command_msg_.velocity);
   copy(targets.effort, &command_msg_.effort);
@@ -254,8 +261,8 @@ void WbcNode::publishStatus(const CommandStatusUpdate& update) {
   msg.reason = update.reason;
   if (update.expected_completion > 0) msg.expected_completion = ros::Time(update.expected_completion);
   if (update.state == CommandState::Failed || update.state == CommandState::Aborted)
-    ROS_INFO("wbc: %s %s: %s", update.command_id.c_str(),
-             update.state == CommandState::Failed ? "failed" : "aborted", update.reason.c_str());
+    ROS_INFO("wbc: %s %s: %s", update.command_id.c_str(), update.state == CommandState::Failed ? "failed" : "aborted",
+             update.reason.c_str());
   status_pub_.publish(msg);
 }
 

@@ -9,9 +9,7 @@ namespace humanoid_wbc {
 
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Andrew's monotone chain; returns the hull counter-clockwise without repeating the first point.
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
@@ -33,8 +31,7 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
   return hull;
 }
 
-Eigen::Vector2d nearestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                 const Eigen::Vector2d& p) {
+Eigen::Vector2d nearestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
   const Eigen::Vector2d ab = b - a;
   const double length2 = ab.squaredNorm();
   if (length2 <= 0.0) return a;
@@ -49,9 +46,8 @@ BalanceStabilizer::BalanceStabilizer(const BalanceStabilizerParameters& paramete
   if (!(dt > 0.0)) throw std::invalid_argument("BalanceStabilizer: dt must be positive");
   if (!(walking_parameters.com_height > 0.0) || !(walking_parameters.gravity > 0.0))
     throw std::invalid_argument("BalanceStabilizer: com_height and gravity must be positive");
-  if (parameters.dcm_gain < 0.0 || parameters.offset_leak < 0.0 ||
-      parameters.max_com_offset < 0.0 || parameters.max_zmp_offset < 0.0 ||
-      parameters.zmp_margin < 0.0)
+  if (parameters.dcm_gain < 0.0 || parameters.offset_leak < 0.0 || parameters.max_com_offset < 0.0 ||
+      parameters.max_zmp_offset < 0.0 || parameters.zmp_margin < 0.0)
     throw std::invalid_argument("BalanceStabilizer: gains, limits and margin must not be negative");
   if (!(parameters.sole_front + parameters.sole_back > 2.0 * parameters.zmp_margin) ||
       !(parameters.sole_half_width > parameters.zmp_margin))
@@ -65,8 +61,7 @@ void BalanceStabilizer::reset() {
   output_ = BalanceStabilizerOutput();
 }
 
-std::vector<Eigen::Vector2d> BalanceStabilizer::supportPolygon(
-    const WalkingReference& reference) const {
+std::vector<Eigen::Vector2d> BalanceStabilizer::supportPolygon(const WalkingReference& reference) const {
   const double m = parameters_.zmp_margin;
   const double front = parameters_.sole_front - m, back = -parameters_.sole_back + m;
   const double half = parameters_.sole_half_width - m;
@@ -75,8 +70,7 @@ std::vector<Eigen::Vector2d> BalanceStabilizer::supportPolygon(
     if (!reference.in_contact[side]) continue;
     const Eigen::Isometry3d& sole = reference.sole[side];
     for (double x : {back, front})
-      for (double y : {-half, half})
-        corners.push_back((sole * Eigen::Vector3d(x, y, 0.0)).head<2>());
+      for (double y : {-half, half}) corners.push_back((sole * Eigen::Vector3d(x, y, 0.0)).head<2>());
   }
   return convexHull(corners);
 }
@@ -102,9 +96,9 @@ Eigen::Vector2d BalanceStabilizer::clampToPolygon(const std::vector<Eigen::Vecto
   return inside ? p : nearest;
 }
 
-const BalanceStabilizerOutput& BalanceStabilizer::update(
-    const WalkingReference& reference, const Eigen::Vector3d& measured_com,
-    const Eigen::Vector3d& measured_com_velocity) {
+const BalanceStabilizerOutput& BalanceStabilizer::update(const WalkingReference& reference,
+                                                         const Eigen::Vector3d& measured_com,
+                                                         const Eigen::Vector3d& measured_com_velocity) {
   output_.com_position = reference.com_position;
   if (!measured_com.allFinite() || !measured_com_velocity.allFinite()) {
     // Without a usable measurement the plan is the best guess; keep the last correction.
@@ -113,15 +107,13 @@ const BalanceStabilizerOutput& BalanceStabilizer::update(
     return output_;
   }
   const Eigen::Vector2d com_error = measured_com.head<2>() - reference.com_position.head<2>();
-  const Eigen::Vector2d velocity_error =
-      measured_com_velocity.head<2>() - reference.com_velocity.head<2>();
+  const Eigen::Vector2d velocity_error = measured_com_velocity.head<2>() - reference.com_velocity.head<2>();
   output_.dcm_error = com_error + velocity_error / omega_;
 
   // With the DCM xi = c + c_dot / omega, xi_dot = omega (xi - p): moving the ZMP by
   // (1 + k / omega) times the DCM error makes that error decay at rate k.
   Eigen::Vector2d zmp_shift = (1.0 + parameters_.dcm_gain / omega_) * output_.dcm_error;
-  if (zmp_shift.norm() > parameters_.max_zmp_offset)
-    zmp_shift *= parameters_.max_zmp_offset / zmp_shift.norm();
+  if (zmp_shift.norm() > parameters_.max_zmp_offset) zmp_shift *= parameters_.max_zmp_offset / zmp_shift.norm();
   const Eigen::Vector2d wanted = reference.zmp + zmp_shift;
   output_.commanded_zmp = clampToPolygon(supportPolygon(reference), wanted);
   output_.zmp_saturated = (output_.commanded_zmp - wanted).norm() > 1e-9;

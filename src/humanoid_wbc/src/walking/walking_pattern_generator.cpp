@@ -15,17 +15,15 @@ namespace humanoid_wbc {
 
 namespace {
 
-constexpr double kPreviewPeriod = 0.01;    // s; the preview runs at most this often
-constexpr double kHeightBandwidth = 6.0;   // rad/s of the CoM height's critically damped filter
+constexpr double kPreviewPeriod = 0.01;   // s; the preview runs at most this often
+constexpr double kHeightBandwidth = 6.0;  // rad/s of the CoM height's critically damped filter
 constexpr double kTimeTolerance = 1e-9;
 // Share of a transfer that starts now (not foreseen by the preview) spent holding the ZMP.
 constexpr double kUnforeseenHoldFraction = 0.5;
 // A ghost step holds the weight for this share of the swing it stands in for.
 constexpr double kGhostHoldFraction = 1.0;
 
-int previewSubsteps(double dt) {
-  return std::max(1, static_cast<int>(std::lround(kPreviewPeriod / dt)));
-}
+int previewSubsteps(double dt) { return std::max(1, static_cast<int>(std::lround(kPreviewPeriod / dt))); }
 
 }  // namespace
 
@@ -34,8 +32,7 @@ struct WalkingPatternGenerator::Impl {
       : parameters(p),
         dt(control_dt),
         substeps(previewSubsteps(control_dt)),
-        preview(control_dt * previewSubsteps(control_dt), p.com_height, p.gravity,
-                p.preview_horizon) {
+        preview(control_dt * previewSubsteps(control_dt), p.com_height, p.gravity, p.preview_horizon) {
     preview_buffer.resize(preview.previewLength());
   }
 
@@ -64,24 +61,20 @@ struct WalkingPatternGenerator::Impl {
     return std::any_of(queue.begin(), queue.end(), [](const QueuedStep& s) { return !s.ghost; });
   }
 
-  QueuedStep resolve(const PlannedFootstep& step, int index,
-                     const std::shared_ptr<WalkingPlanRecord>& plan) const {
+  QueuedStep resolve(const PlannedFootstep& step, int index, const std::shared_ptr<WalkingPlanRecord>& plan) const {
     QueuedStep queued;
     queued.side = step.side;
     queued.target = flattenedPose(step.sole_pose);
-    queued.swing_duration =
-        step.swing_duration > 0.0 ? step.swing_duration : parameters.default_swing_duration;
-    queued.transfer_duration = step.transfer_duration > 0.0 ? step.transfer_duration
-                                                            : parameters.default_transfer_duration;
-    queued.swing_height =
-        step.swing_height > 0.0 ? step.swing_height : parameters.default_swing_height;
+    queued.swing_duration = step.swing_duration > 0.0 ? step.swing_duration : parameters.default_swing_duration;
+    queued.transfer_duration =
+        step.transfer_duration > 0.0 ? step.transfer_duration : parameters.default_transfer_duration;
+    queued.swing_height = step.swing_height > 0.0 ? step.swing_height : parameters.default_swing_height;
     queued.step_index = index;
     queued.plan = plan;
     return queued;
   }
 
-  void emit(FootstepEvent::Kind kind, const WalkingPlanRecord& plan, int index,
-            const std::string& reason = "") {
+  void emit(FootstepEvent::Kind kind, const WalkingPlanRecord& plan, int index, const std::string& reason = "") {
     FootstepEvent event;
     event.kind = kind;
     event.command_id = plan.command_id;
@@ -95,8 +88,7 @@ struct WalkingPatternGenerator::Impl {
   std::vector<std::shared_ptr<WalkingPlanRecord>> unfinishedPlans() const {
     std::vector<std::shared_ptr<WalkingPlanRecord>> plans = awaiting_completion;
     for (const QueuedStep& step : queue)
-      if (step.plan && std::find(plans.begin(), plans.end(), step.plan) == plans.end())
-        plans.push_back(step.plan);
+      if (step.plan && std::find(plans.begin(), plans.end(), step.plan) == plans.end()) plans.push_back(step.plan);
     return plans;
   }
 
@@ -109,8 +101,7 @@ struct WalkingPatternGenerator::Impl {
   // A plan given more steps meanwhile (same command id) completes after its new last landing.
   void completeAwaiting() {
     for (const auto& plan : awaiting_completion)
-      if (!plan->aborted && plan->steps_left == 0)
-        emit(FootstepEvent::Kind::PlanCompleted, *plan, plan->steps_landed);
+      if (!plan->aborted && plan->steps_left == 0) emit(FootstepEvent::Kind::PlanCompleted, *plan, plan->steps_landed);
     awaiting_completion.clear();
   }
 
@@ -118,8 +109,7 @@ struct WalkingPatternGenerator::Impl {
   void plannedStart(bool after_queue, Eigen::Isometry3d& left, Eigen::Isometry3d& right) const {
     Eigen::Isometry3d feet[2] = {sole[0], sole[1]};
     const std::size_t count = after_queue ? queue.size() : (swinging() ? 1 : 0);
-    for (std::size_t i = 0; i < count && i < queue.size(); ++i)
-      feet[static_cast<int>(queue[i].side)] = queue[i].target;
+    for (std::size_t i = 0; i < count && i < queue.size(); ++i) feet[static_cast<int>(queue[i].side)] = queue[i].target;
     left = feet[0];
     right = feet[1];
   }
@@ -164,8 +154,7 @@ struct WalkingPatternGenerator::Impl {
   }
 
   void advanceTo(double t) {
-    while (cursor.phase.kind != WalkingPhase::Kind::Standing &&
-           t >= cursor.phase.end() - kTimeTolerance) {
+    while (cursor.phase.kind != WalkingPhase::Kind::Standing && t >= cursor.phase.end() - kTimeTolerance) {
       const WalkingPhase finished = cursor.phase;
       advancePhase(parameters, queue, cursor);
       if (finished.kind == WalkingPhase::Kind::Transfer && finished.prepares_step) {
@@ -236,8 +225,7 @@ struct WalkingPatternGenerator::Impl {
     const double period = preview.period();
     for (std::size_t j = 0; j < preview_buffer.size(); ++j) {
       const double sample_time = t + static_cast<double>(j + 1) * period;
-      while (future.phase.kind != WalkingPhase::Kind::Standing &&
-             sample_time >= future.phase.end() - kTimeTolerance)
+      while (future.phase.kind != WalkingPhase::Kind::Standing && sample_time >= future.phase.end() - kTimeTolerance)
         advancePhase(parameters, queue, future);
       preview_buffer[j] = future.phase.zmpAt(sample_time);
     }
@@ -251,8 +239,8 @@ struct WalkingPatternGenerator::Impl {
 
   void updateHeight() {
     const double share = cursor.phase.shareAt(now());
-    const double target = share * sole[0].translation().z() +
-                          (1.0 - share) * sole[1].translation().z() + parameters.com_height;
+    const double target =
+        share * sole[0].translation().z() + (1.0 - share) * sole[1].translation().z() + parameters.com_height;
     const double w = kHeightBandwidth;
     com_z_acceleration = w * w * (target - com_z) - 2.0 * w * com_z_velocity;
     com_z_velocity += com_z_acceleration * dt;
@@ -293,11 +281,9 @@ WalkingPatternGenerator::WalkingPatternGenerator(const WalkingParameters& parame
 
 WalkingPatternGenerator::~WalkingPatternGenerator() = default;
 WalkingPatternGenerator::WalkingPatternGenerator(WalkingPatternGenerator&&) noexcept = default;
-WalkingPatternGenerator& WalkingPatternGenerator::operator=(WalkingPatternGenerator&&) noexcept =
-    default;
+WalkingPatternGenerator& WalkingPatternGenerator::operator=(WalkingPatternGenerator&&) noexcept = default;
 
-void WalkingPatternGenerator::reset(const Eigen::Isometry3d& left_sole,
-                                    const Eigen::Isometry3d& right_sole,
+void WalkingPatternGenerator::reset(const Eigen::Isometry3d& left_sole, const Eigen::Isometry3d& right_sole,
                                     const Eigen::Vector3d& com) {
   Impl& m = *impl_;
   for (const auto& plan : m.unfinishedPlans()) m.abort(plan, "walking reset");
@@ -323,8 +309,7 @@ void WalkingPatternGenerator::reset(const Eigen::Isometry3d& left_sole,
   m.fillReference();
 }
 
-std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFootstep>& steps,
-                                                  bool override_queue) {
+std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFootstep>& steps, bool override_queue) {
   Impl& m = *impl_;
   Eigen::Isometry3d left, right;
   m.plannedStart(!override_queue, left, right);
@@ -353,16 +338,14 @@ std::string WalkingPatternGenerator::addFootsteps(const std::vector<PlannedFoots
   if (override_queue) {
     std::vector<std::shared_ptr<WalkingPlanRecord>> dropped;
     for (std::size_t i = m.swinging() ? 1 : 0; i < m.queue.size(); ++i)
-      if (m.queue[i].plan &&
-          std::find(dropped.begin(), dropped.end(), m.queue[i].plan) == dropped.end())
+      if (m.queue[i].plan && std::find(dropped.begin(), dropped.end(), m.queue[i].plan) == dropped.end())
         dropped.push_back(m.queue[i].plan);
     const FootSide next_stance = otherSide(steps.front().side);
     settle_first = m.dropQueuedSteps(&next_stance) || settle_first;
     const std::string new_id = steps.front().command_id;
     for (const auto& plan : dropped) {
-      const bool continued = std::any_of(steps.begin(), steps.end(), [&](const PlannedFootstep& s) {
-        return s.command_id == plan->command_id;
-      });
+      const bool continued = std::any_of(steps.begin(), steps.end(),
+                                         [&](const PlannedFootstep& s) { return s.command_id == plan->command_id; });
       if (!continued) m.abort(plan, "replaced by plan '" + new_id + "'");
     }
   }
@@ -417,9 +400,7 @@ Eigen::Matrix<double, 6, 1> WalkingPatternGenerator::soleVelocity(FootSide side)
   return m.swing.velocity(m.now() - m.cursor.phase.start);
 }
 
-Eigen::Vector2d WalkingPatternGenerator::plannedZmp() const {
-  return impl_->cursor.phase.zmpAt(impl_->now());
-}
+Eigen::Vector2d WalkingPatternGenerator::plannedZmp() const { return impl_->cursor.phase.zmpAt(impl_->now()); }
 
 double WalkingPatternGenerator::time() const { return impl_->now(); }
 
@@ -429,8 +410,8 @@ double WalkingPatternGenerator::plannedTimeLeft(const std::string& command_id) c
 
 int WalkingPatternGenerator::queuedStepCount() const {
   const auto& queue = impl_->queue;
-  const int waiting = static_cast<int>(std::count_if(queue.begin(), queue.end(),
-                                                     [](const QueuedStep& s) { return !s.ghost; }));
+  const int waiting =
+      static_cast<int>(std::count_if(queue.begin(), queue.end(), [](const QueuedStep& s) { return !s.ghost; }));
   return waiting - (impl_->footInAir() ? 1 : 0);
 }
 

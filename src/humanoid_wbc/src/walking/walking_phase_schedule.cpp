@@ -30,8 +30,8 @@ double WalkingPhase::shareAt(double t, double* rate) const {
 double shareOfStance(FootSide stance) { return stance == FootSide::Left ? 1.0 : 0.0; }
 
 WalkingPhase transferPhase(const WalkingCursor& cursor, const std::deque<QueuedStep>& queue,
-                           const WalkingParameters& parameters, double start,
-                           const Eigen::Vector2d& zmp, double share, double duration) {
+                           const WalkingParameters& parameters, double start, const Eigen::Vector2d& zmp, double share,
+                           double duration) {
   WalkingPhase phase;
   phase.kind = WalkingPhase::Kind::Transfer;
   phase.start = start;
@@ -50,18 +50,15 @@ WalkingPhase transferPhase(const WalkingCursor& cursor, const std::deque<QueuedS
   return phase;
 }
 
-void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedStep>& queue,
-                  WalkingCursor& cursor) {
+void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedStep>& queue, WalkingCursor& cursor) {
   const WalkingPhase finished = cursor.phase;
   switch (finished.kind) {
-    case WalkingPhase::Kind::Standing:
-      return;
+    case WalkingPhase::Kind::Standing: return;
     case WalkingPhase::Kind::Transfer: {
       if (cursor.step < queue.size() && !finished.prepares_step) {
-        const double duration = std::max(queue[cursor.step].transfer_duration,
-                                          parameters.initial_transfer_duration);
-        cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to,
-                                     finished.share_to, duration);
+        const double duration = std::max(queue[cursor.step].transfer_duration, parameters.initial_transfer_duration);
+        cursor.phase =
+            transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to, finished.share_to, duration);
         return;
       }
       if (cursor.step >= queue.size()) {
@@ -88,17 +85,16 @@ void advancePhase(const WalkingParameters& parameters, const std::deque<QueuedSt
       ++cursor.step;
       const bool more = cursor.step < queue.size();
       if (more && queue[cursor.step].settle_first) {
-        cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to,
-                                     finished.share_to, parameters.final_transfer_duration);
+        cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to, finished.share_to,
+                                     parameters.final_transfer_duration);
         cursor.phase.prepares_step = false;
         cursor.phase.zmp_to = 0.5 * (cursor.foot[0] + cursor.foot[1]);
         cursor.phase.share_to = 0.5;
         return;
       }
-      const double duration =
-          more ? queue[cursor.step].transfer_duration : parameters.final_transfer_duration;
-      cursor.phase = transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to,
-                                   finished.share_to, duration);
+      const double duration = more ? queue[cursor.step].transfer_duration : parameters.final_transfer_duration;
+      cursor.phase =
+          transferPhase(cursor, queue, parameters, finished.end(), finished.zmp_to, finished.share_to, duration);
       return;
     }
   }

@@ -9,8 +9,7 @@ namespace {
 
 // Solves P = A'PA - A'PB (R + B'PB)^-1 B'PA + Q by fixed-point iteration; the augmented system
 // is stabilizable and detectable, so the iteration converges from P = Q.
-Eigen::Matrix4d solveRiccati(const Eigen::Matrix4d& a, const Eigen::Vector4d& b,
-                             const Eigen::Matrix4d& q, double r) {
+Eigen::Matrix4d solveRiccati(const Eigen::Matrix4d& a, const Eigen::Vector4d& b, const Eigen::Matrix4d& q, double r) {
   Eigen::Matrix4d p = q;
   for (int iteration = 0; iteration < 200000; ++iteration) {
     const double denominator = r + b.dot(p * b);
@@ -26,12 +25,13 @@ Eigen::Matrix4d solveRiccati(const Eigen::Matrix4d& a, const Eigen::Vector4d& b,
 
 }  // namespace
 
-ZmpPreviewController::ZmpPreviewController(double period, double com_height, double gravity,
-                                           double horizon, const ZmpPreviewWeights& weights)
+ZmpPreviewController::ZmpPreviewController(double period, double com_height, double gravity, double horizon,
+                                           const ZmpPreviewWeights& weights)
     : period_(period), h_over_g_(com_height / gravity) {
   if (!(period > 0.0) || !(com_height > 0.0) || !(gravity > 0.0) || !(horizon > period))
-    throw std::invalid_argument("ZmpPreviewController: period, com_height, gravity and horizon "
-                                "must be positive, and the horizon longer than the period");
+    throw std::invalid_argument(
+        "ZmpPreviewController: period, com_height, gravity and horizon "
+        "must be positive, and the horizon longer than the period");
   if (!(weights.zmp_error > 0.0) || !(weights.jerk > 0.0))
     throw std::invalid_argument("ZmpPreviewController: weights must be positive");
   const double t = period;
@@ -59,8 +59,7 @@ ZmpPreviewController::ZmpPreviewController(double period, double com_height, dou
   integral_gain_ = b_aug.dot(p * unit_error) / denominator;
   state_gain_ = (b_aug.transpose() * p * f_aug) / denominator;
 
-  const Eigen::Matrix4d closed_loop =
-      a_aug - b_aug * (b_aug.transpose() * p * a_aug) / denominator;
+  const Eigen::Matrix4d closed_loop = a_aug - b_aug * (b_aug.transpose() * p * a_aug) / denominator;
   const int length = static_cast<int>(std::lround(horizon / period));
   preview_gains_.resize(length);
   preview_gains_[0] = -integral_gain_;
@@ -81,8 +80,7 @@ void ZmpPreviewController::reset(const Eigen::Vector2d& com) {
 
 Eigen::Vector2d ZmpPreviewController::zmp() const { return (c_ * state_).transpose(); }
 
-void ZmpPreviewController::computeJerk(const Eigen::Vector2d& zmp_now,
-                                       const std::vector<Eigen::Vector2d>& preview) {
+void ZmpPreviewController::computeJerk(const Eigen::Vector2d& zmp_now, const std::vector<Eigen::Vector2d>& preview) {
   if (static_cast<int>(preview.size()) < previewLength())
     throw std::invalid_argument("ZmpPreviewController: preview shorter than the horizon");
   // Incremental form (the one the gains are optimal for): the jerk changes by the feedback of
@@ -97,9 +95,8 @@ void ZmpPreviewController::computeJerk(const Eigen::Vector2d& zmp_now,
     feedforward += preview_gains_[j] * (preview[j] - previous);
     previous = preview[j];
   }
-  const Eigen::Vector2d increment = -integral_gain_ * error -
-                                    (state_gain_ * (state_ - previous_state_)).transpose() -
-                                    feedforward;
+  const Eigen::Vector2d increment =
+      -integral_gain_ * error - (state_gain_ * (state_ - previous_state_)).transpose() - feedforward;
   jerk_ = previous_jerk_ + increment;
 }
 
@@ -109,8 +106,7 @@ void ZmpPreviewController::advance() {
   state_ = a_ * state_ + b_ * jerk_.transpose();
 }
 
-void ZmpPreviewController::sample(double tau, Eigen::Vector2d& position,
-                                  Eigen::Vector2d& velocity,
+void ZmpPreviewController::sample(double tau, Eigen::Vector2d& position, Eigen::Vector2d& velocity,
                                   Eigen::Vector2d& acceleration) const {
   const Eigen::Vector2d p0 = state_.row(0).transpose();
   const Eigen::Vector2d v0 = state_.row(1).transpose();

@@ -32,8 +32,7 @@ class FootstepQueue : public ::testing::Test {
     while (generator.isWalking() && generator.time() < 120.0) runUntil(Kind::PlanCompleted, 1.0);
     for (const auto& event : generator.takeEvents()) events.push_back(event);
   }
-  void expectRefused(const std::vector<PlannedFootstep>& plan, const std::string& step_name,
-                     const std::string& limit) {
+  void expectRefused(const std::vector<PlannedFootstep>& plan, const std::string& step_name, const std::string& limit) {
     const std::string why = generator.addFootsteps(plan, false);
     EXPECT_NE(why.find(step_name), std::string::npos) << why;
     EXPECT_NE(why.find(limit), std::string::npos) << why;
@@ -50,15 +49,13 @@ TEST_F(FootstepQueue, RefusesInfeasibleStepsNamingStepAndLimit) {
   const PlannedFootstep fine = step(FootSide::Left, solePose(0.2, w() / 2));
   expectRefused({fine, step(FootSide::Right, solePose(0.2 + parameters.max_step_length + 0.05, -w() / 2))},
                 "step 1 (right)", "max_step_length");
-  expectRefused({step(FootSide::Left, solePose(0.1, -w() / 2 + 0.05))}, "step 0 (left)",
-                "min_step_width");
+  expectRefused({step(FootSide::Left, solePose(0.1, -w() / 2 + 0.05))}, "step 0 (left)", "min_step_width");
   expectRefused({step(FootSide::Left, solePose(0.1, -0.05))}, "step 0 (left)", "cross");
-  expectRefused({step(FootSide::Left, solePose(0.0, -w() / 2 + parameters.max_step_width + 0.05))},
-                "step 0", "max_step_width");
-  expectRefused({fine, step(FootSide::Right, solePose(0.2, -w() / 2, 0.9))}, "step 1",
-                "max_step_yaw_deg");
-  expectRefused({step(FootSide::Left, solePose(0.1, w() / 2, 0, parameters.max_step_height + 0.05))},
-                "step 0", "max_step_height");
+  expectRefused({step(FootSide::Left, solePose(0.0, -w() / 2 + parameters.max_step_width + 0.05))}, "step 0",
+                "max_step_width");
+  expectRefused({fine, step(FootSide::Right, solePose(0.2, -w() / 2, 0.9))}, "step 1", "max_step_yaw_deg");
+  expectRefused({step(FootSide::Left, solePose(0.1, w() / 2, 0, parameters.max_step_height + 0.05))}, "step 0",
+                "max_step_height");
   PlannedFootstep hurried = fine;
   hurried.swing_duration = 0.05;
   expectRefused({hurried}, "step 0", "swing_duration");
@@ -74,8 +71,7 @@ TEST_F(FootstepQueue, AppendedStepsAreCheckedFromWhereTheQueueLeavesTheFeet) {
   // 0.4 m from where the right foot stands now, but it is left that moved: fine.
   EXPECT_EQ(generator.addFootsteps({step(FootSide::Right, solePose(0.8, -w() / 2), "b")}, false), "");
   // Left again, 0.85 m ahead of the right foot's queued pose: too long.
-  const std::string why =
-      generator.addFootsteps({step(FootSide::Left, solePose(1.65, w() / 2), "c")}, false);
+  const std::string why = generator.addFootsteps({step(FootSide::Left, solePose(1.65, w() / 2), "c")}, false);
   EXPECT_NE(why.find("max_step_length"), std::string::npos) << why;
   EXPECT_EQ(generator.queuedStepCount(), 2);
 }
@@ -94,8 +90,7 @@ TEST_F(FootstepQueue, EventsArriveInOrderAndThePlanCompletesBetweenTheFeet) {
   }
   for (const auto& event : events) EXPECT_EQ(event.command_id, "plan");
   const WalkingReference& now = generator.reference();
-  const Eigen::Vector2d middle =
-      0.5 * (now.sole[0].translation().head<2>() + now.sole[1].translation().head<2>());
+  const Eigen::Vector2d middle = 0.5 * (now.sole[0].translation().head<2>() + now.sole[1].translation().head<2>());
   EXPECT_LT((generator.plannedZmp() - middle).norm(), 1e-9);
   EXPECT_NEAR(now.left_support_share, 0.5, 1e-9);
   EXPECT_FALSE(generator.isWalking());
@@ -105,9 +100,8 @@ TEST_F(FootstepQueue, OverrideLetsTheStepInTheAirLand) {
   ASSERT_EQ(generator.addFootsteps(straightPlan(2.0, 0.3, w()), false), "");
   ASSERT_TRUE(runUntil(Kind::StepStarted));
   events.clear();
-  const std::vector<PlannedFootstep> replacement = {
-      step(FootSide::Right, solePose(0.3, -w() / 2), "new"),
-      step(FootSide::Left, solePose(0.3, w() / 2), "new")};
+  const std::vector<PlannedFootstep> replacement = {step(FootSide::Right, solePose(0.3, -w() / 2), "new"),
+                                                    step(FootSide::Left, solePose(0.3, w() / 2), "new")};
   ASSERT_EQ(generator.addFootsteps(replacement, true), "");
   for (const auto& event : generator.takeEvents()) events.push_back(event);
   ASSERT_EQ(events.size(), 1u);
@@ -117,9 +111,8 @@ TEST_F(FootstepQueue, OverrideLetsTheStepInTheAirLand) {
   EXPECT_FALSE(generator.reference().in_contact[0]);  // the left foot is still in the air
   runToEnd();
   const std::vector<std::pair<Kind, std::string>> expected = {
-      {Kind::PlanAborted, "plan"}, {Kind::StepLanded, "plan"}, {Kind::StepStarted, "new"},
-      {Kind::StepLanded, "new"},   {Kind::StepStarted, "new"}, {Kind::StepLanded, "new"},
-      {Kind::PlanCompleted, "new"}};
+      {Kind::PlanAborted, "plan"}, {Kind::StepLanded, "plan"}, {Kind::StepStarted, "new"},  {Kind::StepLanded, "new"},
+      {Kind::StepStarted, "new"},  {Kind::StepLanded, "new"},  {Kind::PlanCompleted, "new"}};
   ASSERT_EQ(events.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(events[i].kind, expected[i].first) << i;
@@ -162,8 +155,7 @@ TEST_F(FootstepQueue, StopFinishesTheStepInTheAirThenStands) {
   EXPECT_EQ(now[0].step_index, 1);
   const WalkingReference& end = trace.back();
   EXPECT_NEAR(end.sole[1].translation().x(), 0.6, 1e-12);
-  const Eigen::Vector2d middle =
-      0.5 * (end.sole[0].translation().head<2>() + end.sole[1].translation().head<2>());
+  const Eigen::Vector2d middle = 0.5 * (end.sole[0].translation().head<2>() + end.sole[1].translation().head<2>());
   EXPECT_LT((end.com_position.head<2>() - middle).norm(), 0.01);
 }
 
@@ -174,10 +166,10 @@ TEST_F(FootstepQueue, StopWhileStandingDoesNothing) {
 }
 
 TEST_F(FootstepQueue, TwoStepsOfTheSameFootKeepTheOtherInSupport) {
-  ASSERT_EQ(generator.addFootsteps({step(FootSide::Left, solePose(0.2, w() / 2)),
-                                    step(FootSide::Left, solePose(0.35, w() / 2 + 0.05))},
-                                   false),
-            "");
+  ASSERT_EQ(
+      generator.addFootsteps(
+          {step(FootSide::Left, solePose(0.2, w() / 2)), step(FootSide::Left, solePose(0.35, w() / 2 + 0.05))}, false),
+      "");
   const auto trace = runToRest(generator);
   int left_airborne = 0;
   for (const auto& reference : trace) {
@@ -196,9 +188,9 @@ TEST_F(FootstepQueue, AppendedPlanCompletesTheFirstAtItsLastLanding) {
   ASSERT_EQ(generator.addFootsteps({step(FootSide::Left, solePose(0.3, w() / 2), "a")}, false), "");
   ASSERT_EQ(generator.addFootsteps({step(FootSide::Right, solePose(0.3, -w() / 2), "b")}, false), "");
   runToEnd();
-  const std::vector<std::pair<Kind, std::string>> expected = {
-      {Kind::StepStarted, "a"}, {Kind::StepLanded, "a"},  {Kind::PlanCompleted, "a"},
-      {Kind::StepStarted, "b"}, {Kind::StepLanded, "b"}, {Kind::PlanCompleted, "b"}};
+  const std::vector<std::pair<Kind, std::string>> expected = {{Kind::StepStarted, "a"},   {Kind::StepLanded, "a"},
+                                                              {Kind::PlanCompleted, "a"}, {Kind::StepStarted, "b"},
+                                                              {Kind::StepLanded, "b"},    {Kind::PlanCompleted, "b"}};
   ASSERT_EQ(events.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(events[i].kind, expected[i].first) << i;
@@ -213,8 +205,8 @@ TEST_F(FootstepQueue, StepsAddedToAPlanWhileItSettlesCompleteItLater) {
   ASSERT_TRUE(generator.takeEvents().empty());
   ASSERT_EQ(generator.addFootsteps({step(FootSide::Right, solePose(0.3, -w() / 2))}, false), "");
   runToEnd();
-  const std::vector<Kind> expected = {Kind::StepStarted, Kind::StepLanded, Kind::StepStarted,
-                                      Kind::StepLanded, Kind::PlanCompleted};
+  const std::vector<Kind> expected = {Kind::StepStarted, Kind::StepLanded, Kind::StepStarted, Kind::StepLanded,
+                                      Kind::PlanCompleted};
   ASSERT_EQ(events.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(events[i].kind, expected[i]) << i;
   EXPECT_EQ(events.back().step_index, 2);  // both steps landed

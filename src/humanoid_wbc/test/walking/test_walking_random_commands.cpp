@@ -16,8 +16,7 @@ using Kind = FootstepEvent::Kind;
 class RandomCommands : public ::testing::TestWithParam<unsigned> {
  protected:
   // A step `side` can take from where the feet will be, with a small chance of being infeasible.
-  PlannedFootstep randomStep(FootSide side, const Eigen::Isometry3d feet[2], const std::string& id,
-                             bool& feasible) {
+  PlannedFootstep randomStep(FootSide side, const Eigen::Isometry3d feet[2], const std::string& id, bool& feasible) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const Eigen::Isometry3d& stance = feet[static_cast<int>(side == FootSide::Left ? FootSide::Right : FootSide::Left)];
     const double dx = -0.15 + 0.5 * unit(random);
@@ -78,8 +77,8 @@ TEST_P(RandomCommands, StayBalancedAndConsistent) {
       }
       const std::string why = generator.addFootsteps(plan, override_queue);
       if (!all_feasible) {
-      EXPECT_NE(why, "") << "an infeasible plan was accepted";
-    }
+        EXPECT_NE(why, "") << "an infeasible plan was accepted";
+      }
       if (!why.empty()) {
         ++refused;
       } else {
@@ -135,16 +134,14 @@ TEST_P(RandomCommands, StayBalancedAndConsistent) {
   // The ZMP of the CoM motion stays in the support polygon of the feet in contact.
   int outside = 0;
   for (std::size_t i = 1; i + 1 < trace.size(); ++i) {
-    const Eigen::Vector2d acceleration = (trace[i + 1].com_position - 2.0 * trace[i].com_position +
-                                          trace[i - 1].com_position).head<2>() / (kDt * kDt);
-    const Eigen::Vector2d zmp =
-        trace[i].com_position.head<2>() - (p.com_height / p.gravity) * acceleration;
+    const Eigen::Vector2d acceleration =
+        (trace[i + 1].com_position - 2.0 * trace[i].com_position + trace[i - 1].com_position).head<2>() / (kDt * kDt);
+    const Eigen::Vector2d zmp = trace[i].com_position.head<2>() - (p.com_height / p.gravity) * acceleration;
     if (!insidePolygon(polygons.supportPolygon(trace[i]), zmp)) ++outside;
   }
   EXPECT_EQ(outside, 0);
   const WalkingReference& end = trace.back();
-  const Eigen::Vector2d middle =
-      0.5 * (end.sole[0].translation().head<2>() + end.sole[1].translation().head<2>());
+  const Eigen::Vector2d middle = 0.5 * (end.sole[0].translation().head<2>() + end.sole[1].translation().head<2>());
   EXPECT_LT((end.com_position.head<2>() - middle).norm(), 0.01);
 }
 

@@ -19,8 +19,7 @@ WalkingReference standingReference(const WalkingParameters& p) {
 // A linear inverted pendulum whose ZMP is what the stabilizer commands (ideal ZMP tracking by the
 // robot's joint servos), pushed at time zero.
 struct PushedPendulum {
-  PushedPendulum(const WalkingParameters& p, const Eigen::Vector2d& push_velocity)
-      : omega2(p.gravity / p.com_height) {
+  PushedPendulum(const WalkingParameters& p, const Eigen::Vector2d& push_velocity) : omega2(p.gravity / p.com_height) {
     com << 0.0, 0.0, p.com_height;
     velocity << push_velocity, 0.0;
   }

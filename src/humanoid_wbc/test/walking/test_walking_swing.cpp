@@ -8,9 +8,7 @@ namespace {
 
 using namespace walking_test;
 
-double yawOf(const Eigen::Isometry3d& pose) {
-  return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
-}
+double yawOf(const Eigen::Isometry3d& pose) { return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)); }
 
 TEST(SwingTrajectory, StartsAndEndsAtRestOnThePoses) {
   const Eigen::Isometry3d from = solePose(0.0, 0.1, 0.1, 0.0);
@@ -92,10 +90,8 @@ TEST_F(SwingInWalk, FootLandsExactlyOnThePlannedPoseWithZeroVelocity) {
   // Zero velocity at both ends, by the accessor and by differences of the poses.
   EXPECT_LT(velocity[lift].norm(), 1e-3);
   EXPECT_LT(velocity[land - 1].norm(), 1e-3);
-  EXPECT_LT((trace[land].sole[0].translation() - trace[land - 1].sole[0].translation()).norm() / kDt,
-            1e-3);
-  EXPECT_LT((trace[lift].sole[0].translation() - trace[lift - 1].sole[0].translation()).norm() / kDt,
-            1e-3);
+  EXPECT_LT((trace[land].sole[0].translation() - trace[land - 1].sole[0].translation()).norm() / kDt, 1e-3);
+  EXPECT_LT((trace[lift].sole[0].translation() - trace[lift - 1].sole[0].translation()).norm() / kDt, 1e-3);
   EXPECT_NEAR(yawOf(trace.back().sole[0]), 0.3, 1e-12);
 }
 
@@ -114,9 +110,7 @@ TEST_F(SwingInWalk, SupportShareFollowsThePhases) {
     }
     EXPECT_GE(r.left_support_share, 0.0);
     EXPECT_LE(r.left_support_share, 1.0);
-    if (i > 0)
-      largest_jump = std::max(largest_jump,
-                              std::abs(r.left_support_share - trace[i - 1].left_support_share));
+    if (i > 0) largest_jump = std::max(largest_jump, std::abs(r.left_support_share - trace[i - 1].left_support_share));
   }
   EXPECT_LT(largest_jump, 0.05);  // continuous: no jump at lift-off or touch-down
   EXPECT_NEAR(trace.back().left_support_share, 0.5, 1e-9);

@@ -19,8 +19,7 @@ struct ZmpStatistics {
 
 // ZMP from the CoM by central differences, checked against the support polygon of the feet
 // in contact, shrunk by `margin`.
-ZmpStatistics checkZmp(const std::vector<WalkingReference>& trace, const WalkingParameters& p,
-                       double margin) {
+ZmpStatistics checkZmp(const std::vector<WalkingReference>& trace, const WalkingParameters& p, double margin) {
   BalanceStabilizerParameters polygon_parameters;
   polygon_parameters.zmp_margin = margin;
   const BalanceStabilizer polygon_maker(polygon_parameters, p, kDt);
@@ -31,10 +30,9 @@ ZmpStatistics checkZmp(const std::vector<WalkingReference>& trace, const Walking
   for (std::size_t i = 1; i + 1 < trace.size(); ++i) {
     const Eigen::Vector2d c = trace[i].com_position.head<2>();
     const Eigen::Vector2d acceleration =
-        (trace[i + 1].com_position.head<2>() - 2.0 * c + trace[i - 1].com_position.head<2>()) /
-        (kDt * kDt);
-    stats.max_acceleration_mismatch = std::max(
-        stats.max_acceleration_mismatch, (acceleration - trace[i].com_acceleration.head<2>()).norm());
+        (trace[i + 1].com_position.head<2>() - 2.0 * c + trace[i - 1].com_position.head<2>()) / (kDt * kDt);
+    stats.max_acceleration_mismatch =
+        std::max(stats.max_acceleration_mismatch, (acceleration - trace[i].com_acceleration.head<2>()).norm());
     const Eigen::Vector2d zmp = c - (p.com_height / p.gravity) * acceleration;
     if (!insidePolygon(polygon_maker.supportPolygon(trace[i]), zmp)) ++stats.outside_samples;
     const auto polygon = exact_polygon.supportPolygon(trace[i]);
@@ -45,15 +43,13 @@ ZmpStatistics checkZmp(const std::vector<WalkingReference>& trace, const Walking
       const Eigen::Vector2d edge = (b - a).normalized();
       inside = std::min(inside, edge.x() * (zmp - a).y() - edge.y() * (zmp - a).x());
     }
-    stats.worst_inside_margin =
-        std::min(stats.worst_inside_margin, distance_out > 0.0 ? -distance_out : inside);
+    stats.worst_inside_margin = std::min(stats.worst_inside_margin, distance_out > 0.0 ? -distance_out : inside);
   }
   return stats;
 }
 
 void expectRestBetweenFeet(const WalkingReference& end, const WalkingParameters& p) {
-  const Eigen::Vector2d middle =
-      0.5 * (end.sole[0].translation().head<2>() + end.sole[1].translation().head<2>());
+  const Eigen::Vector2d middle = 0.5 * (end.sole[0].translation().head<2>() + end.sole[1].translation().head<2>());
   EXPECT_LT((end.com_position.head<2>() - middle).norm(), 0.01);
   EXPECT_LT(end.com_velocity.norm(), 0.01);
   const double sole_height = 0.5 * (end.sole[0].translation().z() + end.sole[1].translation().z());
@@ -125,15 +121,13 @@ TEST_F(ZmpPreviewPlans, AtTheStepYawLimit) {
 }
 
 TEST_F(ZmpPreviewPlans, WideSidewaysSteps) {
-  walk(sidewaysPlan(0.4, parameters.max_step_width - parameters.nominal_step_width,
-                    parameters.nominal_step_width));
+  walk(sidewaysPlan(0.4, parameters.max_step_width - parameters.nominal_step_width, parameters.nominal_step_width));
 }
 
 TEST_F(ZmpPreviewPlans, StartsFromACoMAwayFromTheFeetMiddle) {
   WalkingPatternGenerator generator(parameters, kDt);
   const double w = parameters.nominal_step_width;
-  generator.reset(solePose(0, w / 2), solePose(0, -w / 2),
-                  Eigen::Vector3d(0.03, -0.02, parameters.com_height - 0.01));
+  generator.reset(solePose(0, w / 2), solePose(0, -w / 2), Eigen::Vector3d(0.03, -0.02, parameters.com_height - 0.01));
   EXPECT_TRUE(generator.isWalking());  // bringing the CoM over the feet's middle
   trace = runToRest(generator);
   EXPECT_EQ(checkZmp(trace, parameters, 0.005).outside_samples, 0);
@@ -174,8 +168,7 @@ TEST_F(ZmpPreviewPlans, OverridesAndStopsAtAnyMomentKeepTheZmpInside) {
       run.insert(run.end(), rest.begin(), rest.end());
       const ZmpStatistics stats = checkZmp(run, parameters, 0.005);
       EXPECT_EQ(stats.outside_samples, 0)
-          << "re-planned at " << at << " s, variant " << variant << ", worst margin "
-          << stats.worst_inside_margin;
+          << "re-planned at " << at << " s, variant " << variant << ", worst margin " << stats.worst_inside_margin;
       expectRestBetweenFeet(run.back(), parameters);
     }
   }

@@ -58,8 +58,10 @@ inline WalkingParameters robotWalkingParameters() {
   WalkingParameters p;
   auto set = [&](const char* key, double& field) {
     const auto it = v.find(key);
-    if (it != v.end()) field = it->second;
-    else ADD_FAILURE() << "walking." << key << " missing in " << walkingConfigPath();
+    if (it != v.end())
+      field = it->second;
+    else
+      ADD_FAILURE() << "walking." << key << " missing in " << walkingConfigPath();
   };
   set("com_height", p.com_height);
   set("gravity", p.gravity);
@@ -83,8 +85,10 @@ inline BalanceStabilizerParameters robotBalanceParameters() {
   BalanceStabilizerParameters p;
   auto set = [&](const char* key, double& field) {
     const auto it = v.find(key);
-    if (it != v.end()) field = it->second;
-    else ADD_FAILURE() << "balance." << key << " missing in " << walkingConfigPath();
+    if (it != v.end())
+      field = it->second;
+    else
+      ADD_FAILURE() << "balance." << key << " missing in " << walkingConfigPath();
   };
   set("dcm_gain", p.dcm_gain);
   set("offset_leak", p.offset_leak);
@@ -104,8 +108,7 @@ inline Eigen::Isometry3d solePose(double x, double y, double yaw = 0.0, double z
   return pose;
 }
 
-inline PlannedFootstep step(FootSide side, const Eigen::Isometry3d& pose,
-                            const std::string& id = "plan") {
+inline PlannedFootstep step(FootSide side, const Eigen::Isometry3d& pose, const std::string& id = "plan") {
   PlannedFootstep s;
   s.side = side;
   s.sole_pose = pose;
@@ -116,8 +119,7 @@ inline PlannedFootstep step(FootSide side, const Eigen::Isometry3d& pose,
 // Feet side by side at the origin, nominal width apart, CoM above their middle.
 inline void resetStanding(WalkingPatternGenerator& generator) {
   const double w = generator.parameters().nominal_step_width;
-  generator.reset(solePose(0, w / 2), solePose(0, -w / 2),
-                  Eigen::Vector3d(0, 0, generator.parameters().com_height));
+  generator.reset(solePose(0, w / 2), solePose(0, -w / 2), Eigen::Vector3d(0, 0, generator.parameters().com_height));
 }
 
 // Straight ahead until both feet are `distance` forward, each step `length` past the stance foot.
@@ -159,14 +161,16 @@ inline std::vector<PlannedFootstep> turningPlan(double angle, double per_step, d
 }
 
 // Runs until the generator stops walking (plus `settle` seconds), recording each reference.
-inline std::vector<WalkingReference> runToRest(WalkingPatternGenerator& generator,
-                                               double settle = 1.5, double limit = 120.0) {
+inline std::vector<WalkingReference> runToRest(WalkingPatternGenerator& generator, double settle = 1.5,
+                                               double limit = 120.0) {
   std::vector<WalkingReference> trace;
   double rest_time = 0.0;
   for (double t = 0.0; t < limit; t += kDt) {
     trace.push_back(generator.update());
-    if (generator.isWalking()) rest_time = 0.0;
-    else if ((rest_time += kDt) >= settle) break;
+    if (generator.isWalking())
+      rest_time = 0.0;
+    else if ((rest_time += kDt) >= settle)
+      break;
   }
   return trace;
 }

@@ -45,29 +45,32 @@ struct ScrewGoal {
   std::array<double, 6> axis_pose{};  // x, y, z, rollDeg, pitchDeg, yawDeg in frame; its x is the axis
   double translation = 0, rotation_deg = 0;
   bool operator==(const ScrewGoal& o) const {
-    return frame == o.frame && axis_pose == o.axis_pose && translation == o.translation && rotation_deg == o.rotation_deg;
+    return frame == o.frame && axis_pose == o.axis_pose && translation == o.translation &&
+           rotation_deg == o.rotation_deg;
   }
 };
 
 struct ShapeVolume {
   bool capsule = false;
   double radius = 0, length = 0;  // length: the capsule's cylinder, between the two half spheres
-  bool operator==(const ShapeVolume& o) const { return capsule == o.capsule && radius == o.radius && length == o.length; }
+  bool operator==(const ShapeVolume& o) const {
+    return capsule == o.capsule && radius == o.radius && length == o.length;
+  }
 };
 
 enum class GeometryStatus { Idle, Next, Executing, Failed };
 
 struct NodeGeometry {
   behavior_core::NodeId id = 0;
-  std::string label;         // "3 Reach handle": leaf index and name
-  std::string side;          // the node's `side` field when it has one ("left", "right")
+  std::string label;  // "3 Reach handle": leaf index and name
+  std::string side;   // the node's `side` field when it has one ("left", "right")
   std::optional<PoseGoal> pose;
   std::array<bool, 6> pose_fields{};  // which of x..yawDeg the node declares (none: a frame's origin)
   bool stance = false;                // the pose is a walk's goal stance
   std::string footstep_frame;
   std::vector<FootstepGoal> footsteps;
   std::optional<ScrewGoal> screw;
-  std::optional<ShapeVolume> shape;  // placed at `pose`
+  std::optional<ShapeVolume> shape;         // placed at `pose`
   behavior_core::NodeId execute_after = 0;  // the leaf this one waits for, when that leaf has geometry
   bool execute_after_named = false;         // named in executeAfter (not just the previous leaf)
   GeometryStatus status = GeometryStatus::Idle;
@@ -76,10 +79,9 @@ struct NodeGeometry {
   bool empty() const { return !pose && footsteps.empty() && !screw; }
   bool operator==(const NodeGeometry& o) const {
     return id == o.id && label == o.label && side == o.side && pose == o.pose && pose_fields == o.pose_fields &&
-           stance == o.stance && footstep_frame == o.footstep_frame &&
-           footsteps == o.footsteps && screw == o.screw && shape == o.shape && execute_after == o.execute_after &&
-           execute_after_named == o.execute_after_named && status == o.status &&
-           selected == o.selected;
+           stance == o.stance && footstep_frame == o.footstep_frame && footsteps == o.footsteps && screw == o.screw &&
+           shape == o.shape && execute_after == o.execute_after && execute_after_named == o.execute_after_named &&
+           status == o.status && selected == o.selected;
   }
 };
 

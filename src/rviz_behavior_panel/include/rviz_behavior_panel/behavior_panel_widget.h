@@ -20,7 +20,7 @@ class QTreeView;
 namespace behavior_core {
 class OperatorReplica;
 class PluginNodeTypeRegistry;
-}
+}  // namespace behavior_core
 
 namespace rviz_behavior_panel {
 

@@ -24,7 +24,8 @@ namespace rviz_behavior_panel {
 
 class PoseGizmo {
  public:
-  using FieldWriter = std::function<void(behavior_core::NodeId, const std::string& field, const std::string& value_json)>;
+  using FieldWriter =
+      std::function<void(behavior_core::NodeId, const std::string& field, const std::string& value_json)>;
   static constexpr const char* kMarkerName = "pose_gizmo";
 
   // server: the panel's interactive marker server (its topics are <ns>/update, /feedback, ...).

@@ -1,9 +1,9 @@
 #pragma once
 // The authoring scene as rviz markers, built from NodeGeometry: axis triads and a translucent hand
 // for pose goals, sole-sized numbered boxes for footsteps (left red, right green), an arrow and a
-// helix for screw motions, translucent spheres and capsules for shape volumes, a small triad with its name for every referenced frame, and arrows from
-// each leaf to the leaf it executes after. Every marker is in the frame its field names
-// (header.frame_id, stamp 0, frame-locked), so rviz places it through tf. No ROS node, no Qt.
+// helix for screw motions, translucent spheres and capsules for shape volumes, a small triad with its name for every
+// referenced frame, and arrows from each leaf to the leaf it executes after. Every marker is in the frame its field
+// names (header.frame_id, stamp 0, frame-locked), so rviz places it through tf. No ROS node, no Qt.
 
 #include <functional>
 #include <map>
@@ -33,7 +33,8 @@ std::vector<visualization_msgs::Marker> nodeMarkers(const NodeGeometry& geometry
 std::vector<visualization_msgs::Marker> frameMarkers(const std::vector<std::string>& frames);
 // From the leaf waited for to the waiting one, in the waiting leaf's frame (lookup bridges frames;
 // a link whose frames tf cannot relate is left out).
-std::vector<visualization_msgs::Marker> dependencyArrows(const std::vector<NodeGeometry>& scene, const FrameLookup& lookup);
+std::vector<visualization_msgs::Marker> dependencyArrows(const std::vector<NodeGeometry>& scene,
+                                                         const FrameLookup& lookup);
 
 // Remembers what was published and turns each new scene into the changes only: markers that are new
 // or differ (ADD) and markers that are gone (DELETE). Unchanged nodes are not rebuilt.

@@ -42,7 +42,8 @@ class TreeItemModel : public QAbstractItemModel {
   Qt::DropActions supportedDropActions() const override { return Qt::MoveAction; }
   QStringList mimeTypes() const override;
   QMimeData* mimeData(const QModelIndexList& indexes) const override;
-  bool dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column, const QModelIndex& parent) override;
+  bool dropMimeData(const QMimeData* data, Qt::DropAction action, int row, int column,
+                    const QModelIndex& parent) override;
 
   QModelIndex index(int row, int column, const QModelIndex& parent = QModelIndex()) const override;
   QModelIndex parent(const QModelIndex& child) const override;
@@ -59,8 +60,8 @@ class TreeItemModel : public QAbstractItemModel {
  private:
   struct Row {
     behavior_core::NodeId id = 0;
-    int parent = -1;           // row number in rows_, -1 for the root
-    int position = 0;          // place among its parent's children
+    int parent = -1;   // row number in rows_, -1 for the root
+    int position = 0;  // place among its parent's children
     std::vector<int> children;
     QString texts[ColumnCount];
     QString tooltip;

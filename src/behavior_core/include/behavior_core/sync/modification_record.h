@@ -11,9 +11,7 @@ struct ModificationRecord {
   std::uint32_t number = 0;
   double stamp = 0.0;  // seconds, local clock
 
-  bool operator==(const ModificationRecord& other) const {
-    return writer == other.writer && number == other.number;
-  }
+  bool operator==(const ModificationRecord& other) const { return writer == other.writer && number == other.number; }
   bool operator!=(const ModificationRecord& other) const { return !(*this == other); }
 };
 

@@ -79,7 +79,7 @@ class ReplicaTree {
   bool request_all_ = true;
   std::set<std::uint32_t> requests_;
 
-  std::unordered_map<std::uint32_t, NodeDefinition::Ptr> definitions_;  // by the robot's definition id
+  std::unordered_map<std::uint32_t, NodeDefinition::Ptr> definitions_;   // by the robot's definition id
   std::unordered_map<std::uint32_t, std::uint32_t> definition_of_node_;  // robot node id -> definition id
   std::unordered_map<std::uint32_t, std::uint32_t> known_revision_;      // definition id -> revision held
   std::unordered_map<std::uint32_t, std::string> reasons_;               // node id -> cannot-execute reason
