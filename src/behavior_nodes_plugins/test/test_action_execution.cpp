@@ -7,6 +7,7 @@
 
 #include "behavior_nodes_plugins/joint_presets.h"
 #include "behavior_nodes_plugins/pose_math.h"
+#include "behavior_nodes_plugins/walking_limits.h"
 #include "fake_robot_link.h"
 
 using namespace behavior_nodes_plugins::test_support;
@@ -38,18 +39,8 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Pose& pose) {
   return out;
 }
 
-// The limits the controller would publish: 0.2 m strides (at most 0.4), 0.2 m wide, 30 deg turns.
-behavior_msgs::WalkingLimits walkingLimits() {
-  behavior_msgs::WalkingLimits limits;
-  limits.max_step_length = 0.4;
-  limits.planned_step_length = 0.2;
-  limits.nominal_step_width = 0.2;
-  limits.max_step_yaw_deg = 30.0;
-  limits.default_swing_duration = 0.7;
-  limits.default_transfer_duration = 0.3;
-  limits.leg_weight_shift_time = 1.0;
-  return limits;
-}
+// What a controller would publish: the dry run's limits (0.2 m strides at most 0.4, 0.2 m wide, 30 deg).
+behavior_msgs::WalkingLimits walkingLimits() { return behavior_nodes_plugins::dryRunWalkingLimits(); }
 
 class ActionExecution : public ::testing::Test {
  protected:
