@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test: install what is missing, build, run gtest and rostest through catkin, fuzz the JSON
-# loader and the sync messages for a bounded time, check the house style (.clang-format, file
-# sizes), and end with one line "N passed, N failed".
+# loader and the sync messages for a bounded time, run the ROS-free gtests again under ASan+UBSan,
+# check the house style (.clang-format, file sizes), and end with one line "N passed, N failed".
 # FUZZ_SECONDS (default 60) bounds the fuzz run.
 set -eo pipefail
 source "$(dirname "$0")/scripts/workspace.sh"
@@ -14,6 +14,7 @@ rm -rf "$results"
 # run_tests exits 0 even when tests fail; the results are read below.
 catkin_make run_tests -j1 || ws_log "run_tests reported a problem; counting results"
 test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-60}" "$results/fuzz" || true
+test/sanitizers/build_and_run.sh "$results/sanitizers" || true
 scripts/check_format.sh "$results/style" || true
 
 set +e
