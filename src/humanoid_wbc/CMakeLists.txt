@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs geometry_msgs behavior_msgs
+find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs geometry_msgs behavior_msgs
   tf2 tf2_ros tf2_eigen tf2_geometry_msgs kdl_parser)
 find_package(Eigen3 REQUIRED)
 find_package(orocos_kdl REQUIRED)
@@ -15,13 +15,14 @@ find_package(urdfdom REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES humanoid_wbc
-  CATKIN_DEPENDS roscpp sensor_msgs geometry_msgs behavior_msgs
+  CATKIN_DEPENDS roscpp sensor_msgs std_msgs geometry_msgs behavior_msgs
   DEPENDS EIGEN3)
 
 # Core library: robot model, whole-body IK, command manager, walking. No ROS headers (kdl_parser
 # only for reading the URDF string).
 file(GLOB WALKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/walking/*.cpp)
 set(CORE_SOURCES
+  src/balance_monitor.cpp
   src/body_parts.cpp
   src/controller_parameters.cpp
   src/fall_monitor.cpp

@@ -5,6 +5,14 @@ project(integration_tests)
 find_package(catkin REQUIRED)
 catkin_package()
 
+# Test-only helpers, runnable with rosrun from the source tree and installed beside the tests'
+# launch pieces: door_sweep (seeded sweeps of a behavior), its per-run monitor and launch file,
+# plot_balance.py (figures from the controller's /wbc/balance).
+catkin_install_python(PROGRAMS scripts/door_sweep scripts/sweep_monitor.py scripts/plot_balance.py
+  scripts/lever_frame_publisher.py scripts/object_frame_publisher.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   file(GLOB _integration_tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/test/*.test)

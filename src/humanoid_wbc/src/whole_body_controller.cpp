@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "humanoid_wbc/balance_monitor.h"
 #include "humanoid_wbc/fall_monitor.h"
 #include "humanoid_wbc/feed_forward.h"
 #include "humanoid_wbc/walking_coordinator.h"
@@ -53,6 +54,7 @@ WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, cons
   posture_ = std::make_unique<WalkingPosture>(parameters_.control_period, parameters_.walking_pelvis_drop,
                                               parameters_.walking_posture_time);
   feed_forward_ = std::make_unique<FeedForward>(*desired_, parameters_);
+  balance_ = std::make_unique<BalanceMonitor>(*desired_, parameters_.control_period, 0.02);
 }
 
 WholeBodyController::~WholeBodyController() = default;
@@ -287,7 +289,12 @@ void WholeBodyController::update(const MeasuredState& measured, JointTargets* ta
   measured_com_velocity_ += blend * ((com - measured_com_) / dt - measured_com_velocity_);
   measured_com_ = com;
   detectFall(measured);
+  balance_->update(now_, *measured_, measured.effort, measured_com_velocity_, soleHeight());
   updateWalking();
+  BalanceSample& sample = balance_->sample();
+  sample.com_reference = com_reference_;
+  sample.soles = measuredSoles();
+  for (int side = 0; side < 2; ++side) sample.in_contact[side] = walking_->feet().inContact(side);
 
   desired_->update(desired_base_, desired_q_);
   const Eigen::Isometry3d world_to_model = desired_base_ * measured.base_pose.inverse();

@@ -24,6 +24,8 @@
 
 namespace humanoid_wbc {
 
+class BalanceMonitor;
+struct BalanceSample;
 class FallMonitor;
 class FeedForward;
 class WalkingCoordinator;
@@ -33,7 +35,8 @@ class WeightShift;
 struct MeasuredState {
   double time = 0.0;  // s
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
-  Eigen::VectorXd q, qd;  // model joint order
+  Eigen::VectorXd q, qd;   // model joint order
+  Eigen::VectorXd effort;  // measured joint torques, model order (empty: unknown)
 };
 
 struct JointTargets {  // model joint order
@@ -68,6 +71,8 @@ class WholeBodyController {
   // The world sole poses and CoM the IK tracks now (world frame).
   Eigen::Isometry3d soleReference(FootSide side) const;
   Eigen::Vector3d comReference() const { return com_reference_; }
+  // This tick's measured balance (CoM, ZMP, capture point, soles, hand forces): diagnostics.
+  const BalanceMonitor& balance() const { return *balance_; }
 
  private:
   void initialize(const MeasuredState& measured);
@@ -91,6 +96,7 @@ class WholeBodyController {
   std::unique_ptr<WeightShift> weight_shift_;
   std::unique_ptr<WalkingPosture> posture_;
   std::unique_ptr<FeedForward> feed_forward_;
+  std::unique_ptr<BalanceMonitor> balance_;
   FrameResolver resolver_;
   std::vector<CommandStatusUpdate> updates_;
 

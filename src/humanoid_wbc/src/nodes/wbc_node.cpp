@@ -4,6 +4,9 @@
 
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <std_msgs/Float64MultiArray.h>
+
+#include "humanoid_wbc/balance_monitor.h"
 #include "message_conversion.h"
 #include "wbc_parameters.h"
 
@@ -40,6 +43,7 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // Latched: footstep planners plan nothing until they have the controller's limits.
   walking_limits_pub_ = nh.advertise<behavior_msgs::WalkingLimits>("wbc/walking_limits", 1, true);
   walking_limits_pub_.publish(walkingLimits(parameters));
+  balance_pub_ = nh.advertise<std_msgs::Float64MultiArray>("wbc/balance", 50);
   joint_state_sub_ = nh.subscribe("joint_states", 1, &WbcNode::onJointState, this, ros::TransportHints().tcpNoDelay());
   command_sub_ = nh.subscribe("wbc/body_part_command", 50, &WbcNode::onBodyPartCommand, this);
   footstep_sub_ = nh.subscribe("wbc/footsteps", 20, &WbcNode::onFootsteps, this);
@@ -181,11 +185,13 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
   measured.base_pose = tf2::transformToEigen(base);
   measured.q = Eigen::VectorXd::Zero(model.jointCount());
   measured.qd = Eigen::VectorXd::Zero(model.jointCount());
+  if (state.effort.size() == state.name.size()) measured.effort = Eigen::VectorXd::Zero(model.jointCount());
   for (size_t i = 0; i < state.name.size(); ++i) {
     const int j = state_to_model_[i];
     if (j < 0) continue;
     if (i < state.position.size()) measured.q(j) = state.position[i];
     if (i < state.velocity.size()) measured.qd(j) = state.velocity[i];
+    if (measured.effort.size() > 0) measured.effort(j) = state.effort[i];
   }
 
   if (measured.time <= 0.0) {
@@ -206,6 +212,7 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
   controller_->update(measured, &targets);
 
   publishTargets(targets, state.header.stamp);
+  if (++balance_ticks_ % 10 == 0 && balance_pub_.getNumSubscribers() > 0) publishBalance();
   if (debug_) {
     const Eigen::Vector3d db = controller_->model().basePose().translation();
     const Eigen::Vector3d mb = measured.base_pose.translation();
@@ -249,6 +256,17 @@ void WbcNode::publishTargets(const JointTargets& targets, const ros::Time& stamp
   copy(targets.kp, &command_msg_.kp);
   copy(targets.kd, &command_msg_.kd);
   joint_command_pub_.publish(command_msg_);
+}
+
+void WbcNode::publishBalance() {
+  // Diagnostics at 50 Hz (only while someone listens): one array, its labels in the layout.
+  std_msgs::Float64MultiArray msg;
+  msg.layout.dim.resize(1);
+  msg.layout.dim[0].label = BalanceMonitor::labels();
+  msg.data = controller_->balance().flatten();
+  msg.layout.dim[0].size = msg.data.size();
+  msg.layout.dim[0].stride = msg.data.size();
+  balance_pub_.publish(msg);
 }
 
 void WbcNode::publishStatus(const CommandStatusUpdate& update) {

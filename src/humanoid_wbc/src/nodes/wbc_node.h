@@ -51,13 +51,15 @@ class WbcNode {
   bool resolve(const FramePose& pose, Eigen::Isometry3d* world, std::string* error) const;
   void publishTargets(const JointTargets& targets, const ros::Time& stamp);
   void publishStatus(const CommandStatusUpdate& update);
+  void publishBalance();
 
   std::string world_frame_, base_frame_;
   std::unique_ptr<WholeBodyController> controller_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber joint_state_sub_, command_sub_, footstep_sub_, stop_sub_;
-  ros::Publisher joint_command_pub_, status_pub_, walking_limits_pub_;
+  ros::Publisher joint_command_pub_, status_pub_, walking_limits_pub_, balance_pub_;
+  long balance_ticks_ = 0;
 
   std::mutex mutex_;
   std::condition_variable wake_;

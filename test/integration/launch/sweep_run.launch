@@ -1,0 +1,60 @@
+<!-- One run of door_sweep (rosrun integration_tests door_sweep): the door tests' pieces
+     (simulator + whole-body controller, the test-only object frames, the executor running the
+     behavior automatically) with a seed, and sweep_monitor.py, which writes the outcome to
+     result_file and ends the launch. task: door (lever frames from the world file) or carry
+     (object frames of `ball`). -->
+<launch>
+  <arg name="world"/>
+  <arg name="behavior"/>
+  <arg name="seed" default="0"/>
+  <arg name="task" default="door"/>
+  <arg name="ball" default="ball_1"/>
+  <arg name="hand" default="right"/>
+  <arg name="result_file"/>
+  <arg name="progress_file" default=""/>
+  <arg name="balance_log" default=""/>
+  <arg name="timeout" default="240.0"/>
+  <arg name="min_open_deg" default="30.0"/>
+  <arg name="settle" default="3.0"/>
+  <arg name="push_newtons" default="0.0"/>
+  <arg name="push_duration" default="0.2"/>
+  <arg name="push_leaf" default="Pull door open"/>
+  <arg name="push_delay" default="1.0"/>
+  <arg name="push_direction" default="[-1.0, 0.0, 0.0]"/>
+  <arg name="wbc_overrides" default=""/>
+  <arg name="config_dir" default="$(dirname)/../../../config"/>
+  <include file="$(find humanoid_wbc)/launch/robot.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="camera" value="false"/>
+    <arg name="headless" value="true"/>
+    <arg name="overrides" value="$(arg wbc_overrides)"/>
+  </include>
+  <node if="$(eval task == 'door')" name="lever_frames" pkg="integration_tests" type="lever_frame_publisher.py">
+    <param name="world_file" value="$(arg config_dir)/worlds/$(arg world).yaml"/>
+  </node>
+  <node if="$(eval task == 'carry')" name="object_frames" pkg="integration_tests" type="object_frame_publisher.py">
+    <rosparam param="objects" subst_value="true">[$(arg ball)]</rosparam>
+  </node>
+  <include file="$(find behavior_core)/launch/executor.launch">
+    <arg name="behavior" value="$(arg behavior)"/>
+    <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
+    <arg name="auto" value="true"/>
+  </include>
+  <node name="sweep_monitor" pkg="integration_tests" type="sweep_monitor.py" required="true" output="screen">
+    <param name="task" value="$(arg task)"/>
+    <param name="ball" value="$(arg ball)"/>
+    <param name="hand" value="$(arg hand)"/>
+    <param name="result_file" value="$(arg result_file)"/>
+    <param name="progress_file" value="$(arg progress_file)"/>
+    <param name="balance_log" value="$(arg balance_log)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="min_open_deg" value="$(arg min_open_deg)"/>
+    <param name="settle" value="$(arg settle)"/>
+    <param name="push_newtons" value="$(arg push_newtons)"/>
+    <param name="push_duration" value="$(arg push_duration)"/>
+    <param name="push_leaf" value="$(arg push_leaf)"/>
+    <param name="push_delay" value="$(arg push_delay)"/>
+    <rosparam param="push_direction" subst_value="true">$(arg push_direction)</rosparam>
+  </node>
+</launch>

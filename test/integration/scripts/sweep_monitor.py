@@ -1,0 +1,226 @@
+#!/usr/bin/env python3
+"""One run of door_sweep (test-only; it reads the simulator's ground truth, which behaviors never
+do): watches the executor run its behavior on the simulator and the controller, optionally pushes
+the pelvis while a named leaf executes, and writes the outcome as JSON to ~result_file, then exits
+(the launch file marks it required, so the whole run ends with it).
+
+Outcome: finished (the behavior ran to its end), max_open_deg (door), carried_m / held (carry),
+fall (the controller's reason, or the ground-truth pelvis below MIN_PELVIS_HEIGHT), failed_leaf
+and its reason (the leaf's last warning or error log), sim_s, wall_s, push (what was applied).
+
+Parameters: ~task (door | carry), ~door, ~ball, ~hand, ~min_open_deg, ~min_distance, ~timeout
+(s of wall time), ~settle (s of sim time watched after the behavior finished, for a late fall),
+~push_newtons, ~push_duration, ~push_leaf, ~push_delay (s of sim time after the leaf starts),
+~push_direction ([x, y, z] in the world), ~balance_log (CSV of /wbc/balance, empty: none),
+~progress_file (one line per event, appended; empty: stdout).
+"""
+import json
+import math
+import threading
+import time
+
+import rospy
+from behavior_msgs.msg import CommandStatus, SimObjectStateArray, TreeSnapshot
+from behavior_msgs.srv import SimApplyWrench, SimApplyWrenchRequest
+from std_msgs.msg import Float64MultiArray
+
+MIN_PELVIS_HEIGHT = 0.6  # m above the floor, as the integration tests' watch
+
+
+class SweepMonitor:
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.task = rospy.get_param("~task", "door")
+        self.door = rospy.get_param("~door", "door")
+        self.ball = rospy.get_param("~ball", "ball_1")
+        self.hand = rospy.get_param("~hand", "right")
+        self.min_open_deg = rospy.get_param("~min_open_deg", 30.0)
+        self.min_distance = rospy.get_param("~min_distance", 2.0)
+        self.timeout = rospy.get_param("~timeout", 240.0)
+        self.settle = rospy.get_param("~settle", 3.0)
+        self.push_newtons = rospy.get_param("~push_newtons", 0.0)
+        self.push_duration = rospy.get_param("~push_duration", 0.2)
+        self.push_leaf = rospy.get_param("~push_leaf", "Pull door open")
+        self.push_delay = rospy.get_param("~push_delay", 1.0)
+        self.push_direction = rospy.get_param("~push_direction", [-1.0, 0.0, 0.0])
+        self.progress_file = rospy.get_param("~progress_file", "")
+        self.result_file = rospy.get_param("~result_file")
+        self.names, self.logs = {}, {}
+        self.executing, self.started = set(), {}  # leaf names; leaf name -> sim time it started
+        self.finished = False
+        self.finish_time = None
+        self.failed_leaf = None
+        self.fall = self.fall_leaf = None
+        self.failed_at = None  # wall time the failed leaf was seen
+        self.last_failed_status = None
+        self.max_open_deg = self.hinge_deg = 0.0
+        self.min_pelvis = None
+        self.ball_start, self.ball_now = None, None
+        self.grasped = self.dropped = self.held = False
+        self.push = None
+        self.balance_log = None
+        path = rospy.get_param("~balance_log", "")
+        if path:
+            self.balance_log = open(path, "w")
+            rospy.Subscriber("/wbc/balance", Float64MultiArray, self.on_balance, queue_size=50)
+        rospy.Subscriber("/behavior_executor/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
+        rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
+        rospy.Subscriber("/wbc/command_status", CommandStatus, self.on_status, queue_size=100)
+
+    def say(self, text):
+        line = "[%7.2f s] %s" % (rospy.get_time(), text)
+        if self.progress_file:
+            with open(self.progress_file, "a") as f:
+                f.write(line + "\n")
+        else:
+            print(line, flush=True)
+
+    def on_balance(self, message):
+        with self.lock:
+            leaf = "|".join(sorted(self.executing))
+            if self.balance_log.tell() == 0 and message.layout.dim:
+                self.balance_log.write("time,leaf,hinge_deg," + message.layout.dim[0].label + "\n")
+            self.balance_log.write("%.3f,%s,%.2f,%s\n" % (rospy.get_time(), leaf, self.hinge_deg,
+                                                          ",".join("%.5f" % v for v in message.data)))
+
+    def set_fall(self, reason):  # under the lock
+        self.fall = reason
+        self.fall_leaf = "|".join(sorted(self.executing)) or None  # what ran when it fell
+        self.say("fall: %s (executing: %s)" % (reason, self.fall_leaf))
+
+    def on_status(self, status):
+        with self.lock:
+            if status.status == CommandStatus.FAILED:
+                self.last_failed_status = "%s: %s" % (status.command_id, status.reason)
+                if "fell" in status.reason and self.fall is None:
+                    self.set_fall(status.reason)
+
+    def on_objects(self, message):
+        with self.lock:
+            for state in message.objects:
+                if state.name == "robot":
+                    z = state.pose.position.z
+                    self.min_pelvis = z if self.min_pelvis is None else min(self.min_pelvis, z)
+                    if z <= MIN_PELVIS_HEIGHT and self.fall is None:
+                        self.set_fall("pelvis %.2f m above the floor (ground truth)" % z)
+                elif state.name == self.door and self.task == "door":
+                    hinge = dict(zip(state.joint_name, state.joint_position)).get("hinge", 0.0)
+                    self.hinge_deg = math.degrees(hinge)
+                    self.max_open_deg = max(self.max_open_deg, self.hinge_deg)
+                elif state.name == self.ball and self.task == "carry" and not self.finished:
+                    position = (state.pose.position.x, state.pose.position.y)
+                    if self.ball_start is None:
+                        self.ball_start = position
+                    self.ball_now = position
+                    held = state.held_by == self.hand
+                    self.dropped = self.dropped or (self.grasped and not held)
+                    self.grasped = self.grasped or held
+                    self.held = held
+
+    def on_tree(self, snapshot):
+        with self.lock:
+            for payload in snapshot.full_payloads:  # only what changed: names accumulate
+                try:
+                    self.names[payload.id] = json.loads(payload.definition_json).get("name", "")
+                except ValueError:
+                    pass
+                for entry in payload.log:
+                    if entry.level >= entry.WARN:
+                        self.logs[payload.id] = entry.text
+            executing = set()
+            for node_id, bits in zip(snapshot.ids, snapshot.status_bits):
+                name = self.names.get(node_id, "#%d" % node_id)
+                if bits & TreeSnapshot.STATUS_FAILED and self.failed_leaf is None:
+                    self.failed_leaf = (node_id, name)
+                    self.say("leaf '%s' failed" % name)
+                if bits & TreeSnapshot.STATUS_EXECUTING and not snapshot.child_counts[snapshot.ids.index(node_id)]:
+                    executing.add(name)
+            for name in executing - self.executing:
+                self.started[name] = rospy.get_time()
+                self.say("leaf '%s' executing" % name)
+            self.executing = executing
+            finished = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
+            if finished and not self.finished:
+                self.say("behavior finished")
+                self.finish_time = rospy.get_time()
+            self.finished = finished
+
+    def maybe_push(self):
+        if self.push_newtons <= 0 or self.push is not None:
+            return
+        with self.lock:
+            start = self.started.get(self.push_leaf)
+            if start is None or rospy.get_time() < start + self.push_delay:
+                return
+        d = self.push_direction
+        norm = math.sqrt(sum(v * v for v in d)) or 1.0
+        request = SimApplyWrenchRequest(body="robot", at_center_of_mass=True, duration=self.push_duration)
+        request.wrench.force.x, request.wrench.force.y, request.wrench.force.z = (
+            self.push_newtons * v / norm for v in d)
+        try:
+            rospy.wait_for_service("/sim/apply_wrench", 5.0)
+            reply = rospy.ServiceProxy("/sim/apply_wrench", SimApplyWrench)(request)
+            self.push = {"newtons": self.push_newtons, "duration": self.push_duration, "leaf": self.push_leaf,
+                         "at": rospy.get_time(), "ok": reply.success, "message": reply.message}
+        except (rospy.ROSException, rospy.ServiceException) as e:
+            self.push = {"ok": False, "message": str(e)}
+        self.say("push %.0f N for %.2f s: %s" % (self.push_newtons, self.push_duration,
+                                                  "applied" if self.push.get("ok") else self.push["message"]))
+
+    def carried(self):
+        if self.ball_start is None or self.ball_now is None:
+            return 0.0
+        return math.hypot(self.ball_now[0] - self.ball_start[0], self.ball_now[1] - self.ball_start[1])
+
+    def run(self):
+        begin = time.monotonic()
+        outcome = "timeout"
+        while not rospy.is_shutdown():
+            self.maybe_push()
+            with self.lock:
+                if self.fall is not None:
+                    outcome = "fell"
+                    break
+                if self.failed_leaf is not None:
+                    # A fall fails the leaves too; its report may come a moment later.
+                    self.failed_at = self.failed_at or time.monotonic()
+                    if time.monotonic() > self.failed_at + 1.0:
+                        outcome = "leaf failed"
+                        break
+                if self.finished and self.finish_time is not None and rospy.get_time() >= self.finish_time + self.settle:
+                    outcome = "finished"
+                    break
+            if time.monotonic() - begin > self.timeout:
+                break
+            time.sleep(0.1)
+        self.write(outcome, time.monotonic() - begin)
+
+    def write(self, outcome, wall_s):
+        with self.lock:
+            result = {"outcome": outcome, "finished": outcome == "finished", "fall": self.fall,
+                      "sim_s": rospy.get_time(), "wall_s": wall_s, "push": self.push,
+                      "min_pelvis_z": self.min_pelvis, "executing": sorted(self.executing)}
+            if self.fall is not None:
+                result["failed_leaf"] = self.fall_leaf
+                result["failed_reason"] = self.fall
+            elif self.failed_leaf is not None:
+                result["failed_leaf"] = self.failed_leaf[1]
+                result["failed_reason"] = self.logs.get(self.failed_leaf[0]) or self.last_failed_status
+            if self.task == "door":
+                result["max_open_deg"] = self.max_open_deg
+                result["success"] = result["finished"] and not self.fall and self.max_open_deg >= self.min_open_deg
+            else:
+                held = self.held
+                result.update(carried_m=self.carried(), grasped=self.grasped, dropped=self.dropped, held=held)
+                result["success"] = (result["finished"] and not self.fall and self.grasped and not self.dropped and
+                                     held and self.carried() >= self.min_distance)
+        if self.balance_log:
+            self.balance_log.close()
+        with open(self.result_file, "w") as f:
+            json.dump(result, f)
+        self.say("done: %s" % outcome)
+
+
+if __name__ == "__main__":
+    rospy.init_node("sweep_monitor")
+    SweepMonitor().run()
