@@ -98,4 +98,15 @@ stance_correction: {max_steps: 6, position_tolerance: 0.01, yaw_tolerance_deg: 1
 # the reason, and footstep plans are refused until the robot is up again.
 fall: {pelvis_height: 0.6, tilt_deg: 45.0}
 leg_weight_shift_time: 1.0     # s: a leg command first moves the CoM over the other foot
+# Holding a door (lab notes, issue 19): pulling a door whose panel the robot's own body stops,
+# the IK followed the hand's goal with the arm, the spine and the body, the hand pushed with
+# 100 - 400 N, the feet slipped 10 - 20 deg in yaw, the body tilted back 5 - 8 deg, and letting
+# go of the lever threw it over backward (4 of 10 seeds). Each hand's IK goal now stays within
+# max_goal_lead of the measured hand (m), and max_joint_error (rad, shoulders and elbows; 0: off)
+# can bound their servo errors as well.
+arm_compliance: {max_goal_lead: 0.05, max_joint_error: 0.0}
+# The CoM reference leans against the hands' external forces (estimated from the arms' measured
+# torques): share of the ZMP shift F h / (m g) compensated, forces below deadband (N) ignored,
+# filter (s) and max (m) of the offset; off while walking.
+hand_force_compensation: {share: 1.0, deadband: 10.0, filter: 0.3, max: 0.04}
 balance_enabled: false        # the stabilizer destabilizes standing on these servos (see docs/humanoid_wbc_lab_notes.md)

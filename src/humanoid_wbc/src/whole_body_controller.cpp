@@ -40,6 +40,10 @@ WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, cons
     kd_(j) = gains.kd;
   }
   sole_link_ = {desired_->linkIndex("left_sole_frame"), desired_->linkIndex("right_sole_frame")};
+  for (BodyPart arm : {BodyPart::LeftArm, BodyPart::RightArm})
+    for (const std::string& joint : bodyPartInfo(arm).joints)  // shoulders and elbows: the wrists push little
+      if (joint.find("wrist") == std::string::npos && desired_->jointIndex(joint) >= 0)
+        arm_joints_.push_back(desired_->jointIndex(joint));
   resolver_ = [](const FramePose& pose, Eigen::Isometry3d* world, std::string* error) {
     if (pose.frame_id == "world") {
       *world = pose.pose;
@@ -205,6 +209,7 @@ void WholeBodyController::updateWalking() {
   // The CoM stays over the soles where they really are.
   com_reference_.head<2>() += walking_->feet().comShift(left_share_);
   shiftWeightForLiftedLeg();
+  compensateHandForces();
   applyComFeedback();
   posture_->update(walking_->plansRunning());
   walking_->report(now_, soles, measured_com_, &updates_);
@@ -231,6 +236,45 @@ void WholeBodyController::applyComFeedback() {
   Eigen::Vector2d correction = -parameters_.com_feedback_gain * lean - parameters_.com_feedback_damping * lean_rate;
   if (correction.norm() > parameters_.max_com_feedback) correction *= parameters_.max_com_feedback / correction.norm();
   com_reference_.head<2>() += correction;
+}
+
+void WholeBodyController::compensateHandForces() {
+  // A force F on a hand at height h above the soles moves the ZMP by (h F_xy - d_xy F_z) / (m g)
+  // (d: the hand's horizontal offset from the CoM). Moving the CoM reference the other way by as
+  // much keeps the ZMP where the reference puts it: the body leans against a held door instead of
+  // the ankles' servos taking it up until the feet rock. Forces within the deadband (the arms'
+  // own motion, the estimate's noise) count for nothing; the offset follows with a lag, decays
+  // when the hand lets go, and stays off while walking.
+  BalanceSample& sample = balance_->sample();
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  if (parameters_.hand_force_compensation > 0 && !walking()) {
+    const double weight = desired_->mass() * 9.81;
+    for (int side = 0; side < 2; ++side) {
+      Eigen::Vector3d force = sample.hand_force[side];
+      const double magnitude = force.norm();
+      if (magnitude <= parameters_.hand_force_deadband) continue;
+      force *= 1.0 - parameters_.hand_force_deadband / magnitude;
+      const Eigen::Vector3d hand = sample.hand_position[side];
+      const double height = hand.z() - soleHeight();
+      const Eigen::Vector2d lever = hand.head<2>() - com_reference_.head<2>();
+      target -= (height * force.head<2>() - lever * force.z()) / weight;
+    }
+    target *= parameters_.hand_force_compensation;
+    if (target.norm() > parameters_.max_hand_force_offset) target *= parameters_.max_hand_force_offset / target.norm();
+  }
+  const double dt = parameters_.control_period;
+  hand_force_offset_ += dt / (dt + parameters_.hand_force_filter) * (target - hand_force_offset_);
+  com_reference_.head<2>() += hand_force_offset_;
+  sample.com_offset = hand_force_offset_;
+}
+
+void WholeBodyController::limitArmServoErrors(const Eigen::VectorXd& measured_q) {
+  // The servos push an arm with kp times its error: bounding the error bounds the push, so an
+  // arm held back (a door blocked by the robot's own body, a goal past what the door allows)
+  // presses with a bounded force while the IK still says where the hand should go.
+  const double bound = parameters_.arm_max_joint_error;
+  if (bound <= 0 || measured_q.size() != desired_q_.size()) return;
+  for (int j : arm_joints_) desired_q_(j) = std::clamp(desired_q_(j), measured_q(j) - bound, measured_q(j) + bound);
 }
 
 void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_to_model) {
@@ -277,6 +321,20 @@ void WholeBodyController::buildTasks(double now, const Eigen::Isometry3d& world_
     part->contribute(now, anchored ? Eigen::Isometry3d::Identity() : world_to_model, &tasks_, &task_owner_, &fixed_,
                      &fixed_position_);
   }
+  leashHandGoals(world_to_model);
+}
+
+void WholeBodyController::leashHandGoals(const Eigen::Isometry3d& world_to_model) {
+  const double lead = parameters_.arm_max_goal_lead;
+  if (lead <= 0) return;
+  for (size_t t = 0; t < tasks_.size(); ++t) {
+    const int owner = task_owner_[t];
+    if (owner != static_cast<int>(BodyPart::LeftArm) && owner != static_cast<int>(BodyPart::RightArm)) continue;
+    if (tasks_[t].link < 0) continue;
+    const Eigen::Vector3d hand = world_to_model * measured_->linkPose(tasks_[t].link).translation();
+    const Eigen::Vector3d ahead = tasks_[t].target.translation() - hand;
+    if (ahead.norm() > lead) tasks_[t].target.translation() = hand + ahead * (lead / ahead.norm());
+  }
 }
 
 void WholeBodyController::update(const MeasuredState& measured, JointTargets* targets) {
@@ -310,6 +368,7 @@ void WholeBodyController::update(const MeasuredState& measured, JointTargets* ta
   const std::vector<IkTaskError> errors =
       ik_->solve(tasks_, fixed_, fixed_position_, home_q_, dt, &desired_base_, &desired_q_);
   solve_us_ = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  limitArmServoErrors(measured.q);
 
   desired_->update(desired_base_, desired_q_);
   for (auto& part : executors_) {

@@ -5,9 +5,11 @@
   <arg name="behavior"/>
   <arg name="mirror_of" default=""/>
   <arg name="test_name"/>
+  <arg name="seed" default="0" doc="the world's randomization (0: nominal)"/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
   <include file="$(find humanoid_wbc)/launch/robot.launch">
     <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="camera" value="false"/>
     <arg name="headless" value="true"/>
   </include>

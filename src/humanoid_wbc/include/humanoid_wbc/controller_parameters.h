@@ -54,6 +54,21 @@ struct ControllerParameters {
   // this far. It fails every command that runs, and footstep plans are refused while it lasts.
   double fall_pelvis_height = 0.6;  // m
   double fall_tilt_deg = 45.0;
+  // Arm compliance: each arm joint's servo target stays within this of the measured joint, so an
+  // arm held back by what it holds (a door the robot's own body blocks) pushes with at most
+  // kp * this, instead of a force that grows with the goal's distance and yanks the robot.
+  double arm_max_joint_error = 0.0;  // rad, 0: off
+  // And each hand's IK goal stays within this of where the measured hand is (seen from the
+  // measured pelvis), so the IK does not twist the spine and the body after a hand that what it
+  // holds keeps back: the goal yields, the push stays bounded, and it is back on its path as soon
+  // as the hand follows again.
+  double arm_max_goal_lead = 0.0;  // m, 0: off
+  // External-force compensation: the CoM reference moves so that the hands' estimated external
+  // forces (BalanceMonitor) keep the ZMP where the reference puts it (ZMP shift F h / (m g)).
+  double hand_force_compensation = 0.0;  // share, 0: off
+  double hand_force_deadband = 10.0;     // N: smaller estimates (arm motion, noise) are ignored
+  double hand_force_filter = 0.3;        // s, time constant of the CoM offset
+  double max_hand_force_offset = 0.04;   // m
   // A leg command first moves the CoM over the other foot, in this long.
   double leg_weight_shift_time = 1.0;  // s
   IkSettings ik;

@@ -83,6 +83,9 @@ class WholeBodyController {
   void shiftWeightForLiftedLeg();
   void putDownReleasedLegs();
   void applyComFeedback();
+  void compensateHandForces();
+  void limitArmServoErrors(const Eigen::VectorXd& measured_q);
+  void leashHandGoals(const Eigen::Isometry3d& world_to_model);
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
@@ -104,7 +107,9 @@ class WholeBodyController {
   double now_ = 0.0;
   Eigen::Isometry3d desired_base_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd desired_q_, previous_q_, home_q_, desired_velocity_, kp_, kd_;
-  std::vector<int> sole_link_;  // by FootSide
+  std::vector<int> sole_link_;   // by FootSide
+  std::vector<int> arm_joints_;  // both arms' shoulder and elbow joints, model indices
+  Eigen::Vector2d hand_force_offset_ = Eigen::Vector2d::Zero();
   // The CoM references of this tick: the walking generator's, moved by the feet's offsets, the
   // weight shift and the lean feedback.
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();

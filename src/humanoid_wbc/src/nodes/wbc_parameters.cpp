@@ -39,6 +39,12 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("fall/pelvis_height", p.fall_pelvis_height, p.fall_pelvis_height);
   pnh.param("fall/tilt_deg", p.fall_tilt_deg, p.fall_tilt_deg);
   pnh.param("leg_weight_shift_time", p.leg_weight_shift_time, p.leg_weight_shift_time);
+  pnh.param("arm_compliance/max_joint_error", p.arm_max_joint_error, p.arm_max_joint_error);
+  pnh.param("arm_compliance/max_goal_lead", p.arm_max_goal_lead, p.arm_max_goal_lead);
+  pnh.param("hand_force_compensation/share", p.hand_force_compensation, p.hand_force_compensation);
+  pnh.param("hand_force_compensation/deadband", p.hand_force_deadband, p.hand_force_deadband);
+  pnh.param("hand_force_compensation/filter", p.hand_force_filter, p.hand_force_filter);
+  pnh.param("hand_force_compensation/max", p.max_hand_force_offset, p.max_hand_force_offset);
   XmlRpc::XmlRpcValue gains;
   if (pnh.getParam("gains", gains) && gains.getType() == XmlRpc::XmlRpcValue::TypeArray) {
     for (int i = 0; i < gains.size(); ++i) {
