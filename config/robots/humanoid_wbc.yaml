@@ -102,11 +102,14 @@ leg_weight_shift_time: 1.0     # s: a leg command first moves the CoM over the o
 # the IK followed the hand's goal with the arm, the spine and the body, the hand pushed with
 # 100 - 400 N, the feet slipped 10 - 20 deg in yaw, the body tilted back 5 - 8 deg, and letting
 # go of the lever threw it over backward (4 of 10 seeds). Each hand's IK goal now stays within
-# max_goal_lead of the measured hand (m), and max_joint_error (rad, shoulders and elbows; 0: off)
-# can bound their servo errors as well.
-arm_compliance: {max_goal_lead: 0.05, max_joint_error: 0.0}
-# The CoM reference leans against the hands' external forces (estimated from the arms' measured
+# max_goal_lead of the measured hand (m): no fall on 20 seeds (0.05 m held the door back, which
+# then opened less than 30 deg on more seeds). max_joint_error (rad, shoulders and elbows; 0: off)
+# can bound their servo errors as well (0.15 with the wrists: the lever no longer turned).
+arm_compliance: {max_goal_lead: 0.08, max_joint_error: 0.0}
+# The CoM reference can lean against the hands' external forces (estimated from the arms' measured
 # torques): share of the ZMP shift F h / (m g) compensated, forces below deadband (N) ignored,
-# filter (s) and max (m) of the offset; off while walking.
-hand_force_compensation: {share: 1.0, deadband: 10.0, filter: 0.3, max: 0.04}
+# filter (s) and max (m) of the offset; off while walking. Off (share 0): the estimate reads
+# 30 - 45 N while the lever turns (the lever's spring needs ~7 N), the body leaned back 4 cm and
+# the hand lost the lever's orientation (Turn lever failed on 4 of 20 seeds; lab notes).
+hand_force_compensation: {share: 0.0, deadband: 10.0, filter: 0.3, max: 0.04}
 balance_enabled: false        # the stabilizer destabilizes standing on these servos (see docs/humanoid_wbc_lab_notes.md)

@@ -3,7 +3,7 @@
 --keep DIR writes DIR/seed_N/balance.csv): CoM, ZMP (from the CoM's acceleration), capture point,
 the CoM reference and the support polygon's extent (both sole boxes) along x and y, the hands'
 estimated external forces, the CoM offset of the external-force compensation, and the pelvis yaw
-and tilt, with the executing leaves marked. Needs matplotlib (Debian: python3-matplotlib).
+and tilt and the door's opening, with the executing leaves marked. Needs matplotlib (Debian: python3-matplotlib).
 
   plot_balance.py OUT.png CSV [CSV...] [--labels A,B] [--from T] [--to T] [--title TEXT]
 """
@@ -103,6 +103,8 @@ def main():
         ax = axes[4][col]
         ax.plot(t, [math.degrees(v) for v in column(rows, "pelvis_yaw")], label="pelvis yaw")
         ax.plot(t, column(rows, "pelvis_tilt_deg"), label="pelvis tilt")
+        if rows and "hinge_deg" in rows[0]:
+            ax.plot(t, column(rows, "hinge_deg"), label="door opening")
         ax.set_ylabel("deg")
         ax.set_xlabel("sim time (s)")
         ax.legend(fontsize=7, loc="upper left")
