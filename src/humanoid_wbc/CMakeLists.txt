@@ -82,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_stance_correction.cpp
     test/test_controller_parameters.cpp
     test/test_expected_completion.cpp
+    test/test_arm_compliance.cpp
     test/test_fall_monitor.cpp
     test/test_feed_forward.cpp
     test/test_swing_aim.cpp
