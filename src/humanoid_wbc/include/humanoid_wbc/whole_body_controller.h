@@ -24,6 +24,8 @@
 
 namespace humanoid_wbc {
 
+class BalanceMonitor;
+struct BalanceSample;
 class FallMonitor;
 class FeedForward;
 class WalkingCoordinator;
@@ -33,7 +35,8 @@ class WeightShift;
 struct MeasuredState {
   double time = 0.0;  // s
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
-  Eigen::VectorXd q, qd;  // model joint order
+  Eigen::VectorXd q, qd;   // model joint order
+  Eigen::VectorXd effort;  // measured joint torques, model order (empty: unknown)
 };
 
 struct JointTargets {  // model joint order
@@ -68,6 +71,8 @@ class WholeBodyController {
   // The world sole poses and CoM the IK tracks now (world frame).
   Eigen::Isometry3d soleReference(FootSide side) const;
   Eigen::Vector3d comReference() const { return com_reference_; }
+  // This tick's measured balance (CoM, ZMP, capture point, soles, hand forces): diagnostics.
+  const BalanceMonitor& balance() const { return *balance_; }
 
  private:
   void initialize(const MeasuredState& measured);
@@ -78,6 +83,9 @@ class WholeBodyController {
   void shiftWeightForLiftedLeg();
   void putDownReleasedLegs();
   void applyComFeedback();
+  void compensateHandForces();
+  void limitArmServoErrors(const Eigen::VectorXd& measured_q);
+  void leashHandGoals(const Eigen::Isometry3d& world_to_model);
   void buildTasks(double now, const Eigen::Isometry3d& world_to_model);
   void fillTargets(JointTargets* targets);
   PartExecutor& executor(BodyPart part) { return *executors_[static_cast<int>(part)]; }
@@ -91,6 +99,7 @@ class WholeBodyController {
   std::unique_ptr<WeightShift> weight_shift_;
   std::unique_ptr<WalkingPosture> posture_;
   std::unique_ptr<FeedForward> feed_forward_;
+  std::unique_ptr<BalanceMonitor> balance_;
   FrameResolver resolver_;
   std::vector<CommandStatusUpdate> updates_;
 
@@ -98,7 +107,9 @@ class WholeBodyController {
   double now_ = 0.0;
   Eigen::Isometry3d desired_base_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd desired_q_, previous_q_, home_q_, desired_velocity_, kp_, kd_;
-  std::vector<int> sole_link_;  // by FootSide
+  std::vector<int> sole_link_;   // by FootSide
+  std::vector<int> arm_joints_;  // both arms' shoulder and elbow joints, model indices
+  Eigen::Vector2d hand_force_offset_ = Eigen::Vector2d::Zero();
   // The CoM references of this tick: the walking generator's, moved by the feet's offsets, the
   // weight shift and the lean feedback.
   Eigen::Vector3d com_reference_ = Eigen::Vector3d::Zero();
