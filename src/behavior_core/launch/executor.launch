@@ -8,6 +8,10 @@
   <arg name="node_name" default="behavior_executor"/>
   <!-- Joint sign table: ~mirror_node and the action nodes' right-side joint presets. -->
   <arg name="mirror_table" default="$(find behavior_core)/../../config/robots/humanoid_mirror.yaml"/>
+  <!-- The behavior scene: a behavior_core::SceneProvider plugin by name, e.g.
+       scene_objects_plugins/RosScene; empty runs no perception. Its parameters: scene_config. -->
+  <arg name="scene_plugin" default=""/>
+  <arg name="scene_config" default="$(find behavior_core)/../../config/scene/scene.yaml"/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
     <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
@@ -15,5 +19,7 @@
     <param name="tick_rate" value="$(arg tick_rate)"/>
     <param name="sync_rate" value="$(arg sync_rate)"/>
     <param name="mirror_table_file" value="$(arg mirror_table)"/>
+    <param name="scene_plugin" value="$(arg scene_plugin)"/>
+    <rosparam if="$(eval scene_plugin != '')" command="load" ns="scene" file="$(arg scene_config)"/>
   </node>
 </launch>

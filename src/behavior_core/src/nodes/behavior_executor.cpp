@@ -51,7 +51,8 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   mirror_table_ = loadMirrorTable(private_handle);
   robot_link_ = makeRosRobotLink(node_handle);
   log_sink_ = std::make_unique<RosconsoleLogSink>();
-  robot_ = std::make_unique<RobotContext>(RobotContext{*robot_link_, scene_, mirror_table_, *log_sink_});
+  BehaviorScene& scene = loadScene(node_handle, private_handle);
+  robot_ = std::make_unique<RobotContext>(RobotContext{*robot_link_, scene, mirror_table_, *log_sink_});
   tree_.setExecutorFactory(makeExecutorFactory(registry_, *robot_));
   executor_.setObserver(this);
   sync_ = std::make_unique<sync::RobotTreeSync>(tree_, robot_id_, randomId());
@@ -81,6 +82,30 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   sync_timer_ = node_handle.createTimer(ros::Duration(1.0 / sync_rate), &BehaviorExecutorNode::publishTree, this);
   ROS_INFO_STREAM("behavior executor ticking at " << tick_rate << " Hz, publishing at " << sync_rate
                                                   << " Hz, behaviors root " << behaviors_dir);
+}
+
+// ~scene_plugin: a behavior_core::SceneProvider lookup name (e.g. scene_objects_plugins/RosScene);
+// empty runs no perception. A plugin that fails to load leaves the executor running without a scene
+// (every scene action then says why) rather than taking the robot's task down with it.
+BehaviorScene& BehaviorExecutorNode::loadScene(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle) {
+  std::string plugin = private_handle.param<std::string>("scene_plugin", "");
+  if (plugin.empty()) {
+    ROS_INFO("no ~scene_plugin: this executor runs no behavior scene");
+    return empty_scene_;
+  }
+  try {
+    scene_loader_ =
+        std::make_unique<pluginlib::ClassLoader<SceneProvider>>("behavior_core", "behavior_core::SceneProvider");
+    scene_provider_ = scene_loader_->createUniqueInstance(plugin);
+    scene_provider_->initialize("scene", node_handle);
+    ROS_INFO_STREAM("behavior scene: " << plugin << " (parameters under ~scene)");
+    return scene_provider_->scene();
+  } catch (const std::exception& error) {
+    ROS_ERROR_STREAM("~scene_plugin '" << plugin << "' failed to start: " << error.what()
+                                       << "; running without a behavior scene");
+    scene_provider_.reset();
+    return empty_scene_;
+  }
 }
 
 void BehaviorExecutorNode::onEdits(const behavior_msgs::OperatorEdits::ConstPtr& edits) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 
 #include <behavior_msgs/AddNode.h>
@@ -26,6 +27,7 @@
 #include "behavior_core/robot_context.h"
 #include "behavior_core/robot_link.h"
 #include "behavior_core/ros/peer_clock_sync.h"
+#include "behavior_core/scene_provider.h"
 #include "behavior_core/sync/robot_tree_sync.h"
 #include "behavior_core/tree_editor.h"
 #include "behavior_core/tree_executor.h"
@@ -42,6 +44,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   void onEdits(const behavior_msgs::OperatorEdits::ConstPtr& edits);
   bool loadFile(const std::string& file, std::string& message);
   void structureChanged();
+  BehaviorScene& loadScene(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle);
 
   bool onLoad(behavior_msgs::LoadBehavior::Request& request, behavior_msgs::LoadBehavior::Response& response);
   bool onSave(behavior_msgs::SaveBehavior::Request& request, behavior_msgs::SaveBehavior::Response& response);
@@ -66,7 +69,11 @@ class BehaviorExecutorNode : public ExecutionObserver {
   // What every executor is given (robot_context.h); declared before the tree, which holds executors.
   MirrorTable mirror_table_;
   std::unique_ptr<RobotLink> robot_link_;
-  EmptyScene scene_;  // until the behavior scene lands
+  // The behavior scene: the SceneProvider plugin ~scene_plugin names, else none (EmptyScene). The
+  // loader is declared before the provider, whose code lives in its library.
+  EmptyScene empty_scene_;
+  std::unique_ptr<pluginlib::ClassLoader<SceneProvider>> scene_loader_;
+  pluginlib::UniquePtr<SceneProvider> scene_provider_;
   std::unique_ptr<NodeLogSink> log_sink_;
   std::unique_ptr<RobotContext> robot_;
   BehaviorTree tree_;

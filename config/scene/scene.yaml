@@ -1,0 +1,13 @@
+# The behavior scene's parameters (scene_objects_plugins/RosScene), loaded under ~scene by
+# behavior_core/launch/executor.launch when scene_plugin is set. Defaults are the paper's.
+detection_topics: [/head_camera/detections]  # add a topic per extra detector on the same camera
+cloud_topic: /head_camera/points             # organized, the detections' image size
+world_frame: world
+publish_rate: 20.0          # Hz: tf2 frames scene/<name> (each perception sent once)
+min_mask_points: 5          # depth points under a mask, at least, for a centroid
+# Persistent detections
+match_distance: 0.5         # m: same class within this distance is the same detection
+history_window: 2.0         # s of history; a detection not seen for this long is lost
+position_alpha: 0.5         # weight of a new centroid in the filtered position
+stable_frequency: 1.0       # Hz over the window, at least, to be stable
+stable_confidence: 0.25     # mean confidence over the window, at least, to be stable

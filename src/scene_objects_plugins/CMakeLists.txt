@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.10)
+project(scene_objects_plugins)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msgs pluginlib roscpp sensor_msgs std_msgs
+                                        tf2_ros tf2_eigen)
+find_package(Eigen3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES scene_objects scene_objects_plugin_registry
+  CATKIN_DEPENDS behavior_core behavior_msgs geometry_msgs pluginlib roscpp sensor_msgs std_msgs tf2_ros tf2_eigen
+  DEPENDS EIGEN3
+)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+
+# The scene: persistent detections, mask centroids, object types, the scene and SceneAction.
+# Message types but no ros/ros.h; unit-tested without a master.
+add_library(scene_objects
+  src/composite_frame.cpp
+  src/detected_object.cpp
+  src/mask_points.cpp
+  src/object_type_registry.cpp
+  src/persistent_detections.cpp
+  src/scene.cpp
+  src/scene_action.cpp
+  src/scene_object.cpp
+)
+target_link_libraries(scene_objects ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
+add_dependencies(scene_objects ${catkin_EXPORTED_TARGETS})
+
+# The plugins (object types, SceneAction). Nothing links it: pluginlib loads it, so its factories
+# are registered once.
+add_library(scene_objects_plugins src/plugin_exports.cpp)
+target_link_libraries(scene_objects_plugins scene_objects ${catkin_LIBRARIES})
+
+# Object types from pluginlib, apart from the core so it stays free of ROS.
+add_library(scene_objects_plugin_registry src/plugin_object_type_registry.cpp)
+target_link_libraries(scene_objects_plugin_registry scene_objects ${catkin_LIBRARIES})
+
+# The thin ROS side: subscriptions, tf2 in and out, loaded by the executor through pluginlib.
+add_library(scene_objects_ros src/ros/ros_scene_provider.cpp)
+target_link_libraries(scene_objects_ros scene_objects_plugin_registry ${catkin_LIBRARIES})
+
+install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest per feature, no ROS master.
+  foreach(feature persistent_detections mask_points detected_object composite_frame scene scene_action)
+    catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
+    target_link_libraries(test_${feature} scene_objects gtest_main)
+  endforeach()
+  # Everything this package exports loads by name through pluginlib.
+  catkin_add_gtest(test_scene_plugin_loading test/test_scene_plugin_loading.cpp)
+  target_link_libraries(test_scene_plugin_loading scene_objects_plugin_registry ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(test_scene_plugin_loading scene_objects_plugins scene_objects_ros)
+
+  # On the real simulator: the scene, fed by the camera, publishes scene/<ball> where the ball is.
+  find_package(rostest REQUIRED)
+  add_rostest(test/scene_ball_frame.test DEPENDENCIES scene_objects_plugins scene_objects_ros)
+endif()

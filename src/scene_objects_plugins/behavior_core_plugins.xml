@@ -1,0 +1,10 @@
+<library path="lib/libscene_objects_plugins">
+  <class name="SceneAction" type="scene_objects_plugins::SceneActionType" base_class_type="behavior_core::NodeType">
+    <description>Set up, freeze, unfreeze or delete a behavior scene object, or clear the scene.</description>
+  </class>
+</library>
+<library path="lib/libscene_objects_ros">
+  <class name="scene_objects_plugins/RosScene" type="scene_objects_plugins::RosSceneProvider" base_class_type="behavior_core::SceneProvider">
+    <description>The behavior scene fed by the head camera's detections and point cloud, published on tf2 as scene/NAME.</description>
+  </class>
+</library>

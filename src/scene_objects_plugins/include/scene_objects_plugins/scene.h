@@ -1,0 +1,92 @@
+#pragma once
+// The behavior scene: the persistent detections and the privileged scene objects behaviors
+// reference by name (paper, "Behavior scene"). Perception feeds it detections from its own thread;
+// the tick thread runs scene actions and asks whether an object is ready. One mutex guards it and
+// is held only for bookkeeping (matching centroids, recomputing a few frames), never for image or
+// cloud processing, so a tick does not wait on perception. No ROS headers: the ROS provider
+// (ros_scene_provider) publishes frames() on tf2.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <behavior_core/behavior_scene.h>
+
+#include "scene_objects_plugins/object_type_registry.h"
+#include "scene_objects_plugins/persistent_detections.h"
+#include "scene_objects_plugins/scene_object.h"
+
+namespace scene_objects_plugins {
+
+// "scene/<object>" for part "", else "scene/<object>/<part>".
+std::string sceneFrameId(const std::string& object, const std::string& part = "");
+
+class Scene : public behavior_core::BehaviorScene {
+ public:
+  // Frames that are no scene object (tf2's, e.g. "pelvis"), in world: "" or the reason.
+  using FrameLookup = std::function<std::string(const std::string& frame, Eigen::Isometry3d& pose_in_world)>;
+
+  // types must outlive the scene.
+  explicit Scene(const SceneObjectTypeRegistry& types, PersistentDetectionParams params = {});
+  ~Scene() override;
+  void setFrameLookup(FrameLookup lookup);
+
+  // Perception: one image's detections (centroids in world) seen from camera_in_world (its
+  // optical frame) at stamp; then lost detections are pruned and live objects refreshed at now.
+  void addDetections(double stamp, const std::vector<RawDetection>& detections,
+                     const Eigen::Isometry3d& camera_in_world, double now);
+  // Prunes and refreshes live objects without new detections (composites of robot frames move).
+  void refresh(double now);
+
+  struct Frame {
+    std::string object;
+    std::string part;
+    Eigen::Isometry3d pose_in_world;
+    double stamp;  // of the perception it comes from
+    bool frozen;
+  };
+  // Every object's frames, objects in setup order.
+  std::vector<Frame> frames() const;
+  struct Detection {
+    PersistentDetection detection;
+    bool stable;
+  };
+  std::vector<Detection> persistentDetections(double now) const;
+  // The objects' definitions: a JSON array of {"type", "name", fields...}.
+  std::string objectDefinitions() const;
+
+  // behavior_core::BehaviorScene
+  std::vector<std::string> objectNames() const override;
+  bool objectReady(const std::string& name, double now, std::string& reason) const override;
+  std::string setupObject(const std::string& type, const std::string& name, const std::string& fields_json,
+                          double now) override;
+  std::string setObjectFrozen(const std::string& name, bool frozen, double now) override;
+  std::string deleteObject(const std::string& name) override;
+  std::string clearObjects() override;
+
+ private:
+  class View;
+  struct Entry {
+    std::unique_ptr<SceneObject> object;
+    std::string refresh_error;  // why the last refresh kept the old frames
+  };
+  Entry* findLocked(const std::string& name);
+  const Entry* findLocked(const std::string& name) const;
+  std::vector<std::string> sourceObjectsLocked(const SceneObject& object) const;
+  bool dependsOnLocked(const std::string& object, const std::string& on) const;
+  void refreshLocked(double now);
+
+  const SceneObjectTypeRegistry& types_;
+  mutable std::mutex mutex_;
+  PersistentDetections detections_;
+  Eigen::Isometry3d camera_ = Eigen::Isometry3d::Identity();
+  bool has_camera_ = false;
+  FrameLookup lookup_;
+  std::vector<Entry> entries_;  // setup order
+  std::unique_ptr<View> view_;
+};
+
+}  // namespace scene_objects_plugins

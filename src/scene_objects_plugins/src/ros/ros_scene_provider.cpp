@@ -1,0 +1,191 @@
+#include "ros_scene_provider.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/String.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include "scene_objects_plugins/mask_points.h"
+
+namespace scene_objects_plugins {
+
+namespace {
+constexpr std::size_t kCloudsKept = 10;  // 1 s of a 10 Hz camera: detections come 80 ms after their image
+constexpr double kPendingLimit = 1.0;    // s a detection array waits for its cloud and tf2
+}  // namespace
+
+RosSceneProvider::~RosSceneProvider() {
+  if (spinner_) spinner_->stop();
+  for (auto& subscriber : subscribers_) subscriber.shutdown();
+  frame_timer_.stop();
+  status_timer_.stop();
+}
+
+behavior_core::BehaviorScene& RosSceneProvider::scene() {
+  if (!scene_) throw std::runtime_error("the scene provider is not initialized");
+  return *scene_;
+}
+
+void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node_handle) {
+  ros::NodeHandle params("~" + name);
+  types_ = std::make_unique<PluginSceneObjectTypeRegistry>();
+  for (const auto& error : types_->loadErrors()) ROS_ERROR_STREAM_NAMED("scene", error);
+  PersistentDetectionParams detection;
+  params.param("match_distance", detection.match_distance, detection.match_distance);
+  params.param("history_window", detection.history_window, detection.history_window);
+  params.param("position_alpha", detection.position_alpha, detection.position_alpha);
+  params.param("stable_frequency", detection.stable_frequency, detection.stable_frequency);
+  params.param("stable_confidence", detection.stable_confidence, detection.stable_confidence);
+  int min_points = static_cast<int>(min_mask_points_);
+  params.param("min_mask_points", min_points, min_points);
+  min_mask_points_ = static_cast<std::size_t>(std::max(1, min_points));
+  params.param<std::string>("world_frame", world_frame_, "world");
+  double publish_rate = params.param("publish_rate", 20.0);
+  std::string cloud_topic = params.param<std::string>("cloud_topic", "/head_camera/points");
+  std::vector<std::string> detection_topics{"/head_camera/detections"};
+  params.param("detection_topics", detection_topics, detection_topics);
+
+  scene_ = std::make_unique<Scene>(*types_, detection);
+  node_handle_ = std::make_unique<ros::NodeHandle>(node_handle);
+  node_handle_->setCallbackQueue(&queue_);
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, *node_handle_, true);
+  broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  scene_->setFrameLookup([this](const std::string& frame, Eigen::Isometry3d& pose) -> std::string {
+    try {
+      pose = tf2::transformToEigen(tf_buffer_->lookupTransform(world_frame_, frame, ros::Time(0)));
+      return "";
+    } catch (const tf2::TransformException& error) {
+      return std::string("tf2: ") + error.what();
+    }
+  });
+  subscribers_.push_back(node_handle_->subscribe(cloud_topic, 2, &RosSceneProvider::onCloud, this));
+  for (const auto& topic : detection_topics) {
+    subscribers_.push_back(node_handle_->subscribe(topic, 10, &RosSceneProvider::onDetections, this));
+  }
+  status_publisher_ = params.advertise<std_msgs::String>("status", 1, true);
+  frame_timer_ = node_handle_->createTimer(ros::Duration(1.0 / std::max(1.0, publish_rate)),
+                                           &RosSceneProvider::publishFrames, this);
+  status_timer_ = node_handle_->createTimer(ros::Duration(0.5), &RosSceneProvider::publishStatus, this);
+  spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
+  spinner_->start();
+  std::ostringstream topics;
+  for (const auto& topic : detection_topics) topics << " " << topic;
+  ROS_INFO_STREAM_NAMED("scene", "behavior scene: detections from" << topics.str() << ", cloud " << cloud_topic
+                                                                   << ", object types " << types_->knownTypesText()
+                                                                   << ", frames scene/<name> in " << world_frame_);
+}
+
+void RosSceneProvider::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
+  clouds_.push_back(cloud);
+  while (clouds_.size() > kCloudsKept) clouds_.pop_front();
+  processPending();
+}
+
+void RosSceneProvider::onDetections(const behavior_msgs::DetectionArray::ConstPtr& detections) {
+  pending_.push_back(detections);
+  processPending();
+}
+
+void RosSceneProvider::processPending() {
+  const ros::Time newest = clouds_.empty() ? ros::Time(0) : clouds_.back()->header.stamp;
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    const auto& detections = **it;
+    const sensor_msgs::PointCloud2* cloud = nullptr;
+    for (const auto& candidate : clouds_) {
+      if (candidate->header.stamp == detections.header.stamp) cloud = candidate.get();
+    }
+    bool done = cloud != nullptr && process(detections, *cloud);
+    if (!done && (newest - detections.header.stamp).toSec() > kPendingLimit) {
+      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "scene",
+                                     "dropped detections at "
+                                         << detections.header.stamp << ": "
+                                         << (cloud ? "tf2 cannot place the image" : "no cloud of that image"));
+      done = true;
+    }
+    it = done ? pending_.erase(it) : std::next(it);
+  }
+}
+
+bool RosSceneProvider::process(const behavior_msgs::DetectionArray& detections,
+                               const sensor_msgs::PointCloud2& cloud_message) {
+  geometry_msgs::TransformStamped camera;
+  try {
+    camera = tf_buffer_->lookupTransform(world_frame_, cloud_message.header.frame_id, cloud_message.header.stamp);
+  } catch (const tf2::TransformException&) {
+    return false;
+  }
+  const Eigen::Isometry3d camera_in_world = tf2::transformToEigen(camera);
+  OrganizedCloud cloud;
+  std::string error = decodeCloud(cloud_message, cloud);
+  std::vector<RawDetection> raws;
+  if (!error.empty()) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "scene", "cloud unusable: " << error);
+  } else {
+    for (const auto& detection : centroidDetections(detections, cloud, min_mask_points_)) {
+      if (!detection.reason.empty()) {
+        ROS_DEBUG_STREAM_NAMED("scene", "detection without centroid: " << detection.reason);
+        continue;
+      }
+      raws.push_back({detection.class_name, detection.confidence, camera_in_world * detection.centroid});
+    }
+  }
+  scene_->addDetections(detections.header.stamp.toSec(), raws, camera_in_world, ros::Time::now().toSec());
+  return true;
+}
+
+void RosSceneProvider::publishFrames(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  scene_->refresh(now.toSec());
+  const auto frames = scene_->frames();
+  std::map<std::string, Eigen::Isometry3d> own;  // object -> its own frame, parent of its parts
+  for (const auto& frame : frames) {
+    if (frame.part.empty()) own[frame.object] = frame.pose_in_world;
+  }
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  for (const auto& frame : frames) {
+    // Live frames carry the stamp of their perception, sent once; a frozen frame is asserted now.
+    const ros::Time stamp = frame.frozen ? now : ros::Time(frame.stamp);
+    const std::string id = sceneFrameId(frame.object, frame.part);
+    auto& last = published_[id];
+    if (stamp <= last) continue;
+    last = stamp;
+    geometry_msgs::TransformStamped transform;
+    if (frame.part.empty() || !own.count(frame.object)) {
+      transform = tf2::eigenToTransform(frame.pose_in_world);
+      transform.header.frame_id = world_frame_;
+    } else {
+      transform = tf2::eigenToTransform(own[frame.object].inverse() * frame.pose_in_world);
+      transform.header.frame_id = sceneFrameId(frame.object);
+    }
+    transform.header.stamp = stamp;
+    transform.child_frame_id = id;
+    transforms.push_back(transform);
+  }
+  if (!transforms.empty()) broadcaster_->sendTransform(transforms);
+}
+
+// A line per object and per persistent detection, for operators and tests: what the scene holds.
+void RosSceneProvider::publishStatus(const ros::TimerEvent&) {
+  const double now = ros::Time::now().toSec();
+  std::ostringstream text;
+  for (const auto& name : scene_->objectNames()) {
+    std::string reason;
+    text << "object " << name << ": " << (scene_->objectReady(name, now, reason) ? "ready" : reason) << "\n";
+  }
+  for (const auto& d : scene_->persistentDetections(now)) {
+    const auto& p = d.detection.position;
+    text << "detection #" << d.detection.id << " " << d.detection.class_name << (d.stable ? " stable" : " unstable")
+         << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ")\n";
+  }
+  std_msgs::String message;
+  message.data = text.str();
+  status_publisher_.publish(message);
+}
+
+}  // namespace scene_objects_plugins
+
+PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::RosSceneProvider, behavior_core::SceneProvider)
