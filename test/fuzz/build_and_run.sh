@@ -67,6 +67,8 @@ compile sync_messages_fuzzer "$core"/src/sync/*.cpp -lroscpp_serialization -lros
 scene=$ws/src/scene_objects_plugins
 scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry)
 mkdir -p "$out/scene_corpus"
+# Inputs that once crashed it run first, every time.
+cp "$ws"/test/fuzz/regressions/scene/* "$out/scene_corpus/" 2>/dev/null
 compile scene_fuzzer -I"$scene/include" $scene_sources -lroscpp_serialization -lrostime \
   && run scene_fuzzer "$out/scene_corpus" || status=1
 exit "$status"

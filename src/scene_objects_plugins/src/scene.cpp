@@ -111,11 +111,24 @@ std::vector<std::string> Scene::sourceObjectsLocked(const SceneObject& object) c
 }
 
 bool Scene::dependsOnLocked(const std::string& object, const std::string& on) const {
-  if (object == on) return true;
-  const Entry* entry = findLocked(object);
-  if (entry == nullptr) return false;
-  for (const auto& source : sourceObjectsLocked(*entry->object)) {
-    if (source != object && dependsOnLocked(source, on)) return true;
+  // Every name a frame refers to counts, also of objects not set up yet: an object may name one
+  // that comes later, and that one must not then derive from it. Visited once each, so a chain
+  // that loops (however it came about) ends.
+  std::set<std::string> visited;
+  std::vector<std::string> pending{object};
+  while (!pending.empty()) {
+    const std::string current = pending.back();
+    pending.pop_back();
+    if (current == on) return true;
+    if (!visited.insert(current).second) continue;
+    const Entry* entry = findLocked(current);
+    if (entry == nullptr) continue;
+    for (const auto& frame : entry->object->sourceFrames()) {
+      std::string name, part;
+      bool explicit_scene = false;
+      splitFrame(frame, name, part, explicit_scene);
+      if (name != current) pending.push_back(name);
+    }
   }
   return false;
 }
