@@ -1,7 +1,7 @@
 # The behavior scene's parameters (scene_objects_plugins/RosScene), loaded under ~scene by
 # behavior_core/launch/executor.launch when scene_plugin is set. Defaults are the paper's.
-detection_topics: [/head_camera/detections]  # add a topic per extra detector on the same camera
-cloud_topic: /head_camera/points             # organized, the detections' image size
+detection_topics: [/head_camera/detections, /head_camera/hsv_detections]  # one per detector on this camera
+cloud_topic: /head_camera/points  # organized, the detections' image size
 world_frame: world
 publish_rate: 20.0          # Hz: tf2 frames scene/<name> (each perception sent once)
 min_mask_points: 5          # depth points under a mask, at least, for a centroid

@@ -9,30 +9,35 @@ find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msg
                                         tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(PCL REQUIRED COMPONENTS common segmentation)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES scene_objects scene_objects_plugin_registry
+  LIBRARIES scene_objects scene_objects_plugin_registry scene_hsv_detector
   CATKIN_DEPENDS behavior_core behavior_msgs geometry_msgs pluginlib roscpp sensor_msgs std_msgs tf2_ros tf2_eigen
   DEPENDS EIGEN3
 )
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
 # The scene: persistent detections, mask centroids, object types, the scene and SceneAction.
 # Message types but no ros/ros.h; unit-tested without a master.
 add_library(scene_objects
+  src/approach_table.cpp
   src/composite_frame.cpp
   src/detected_object.cpp
+  src/door_object.cpp
   src/mask_points.cpp
   src/object_type_registry.cpp
   src/persistent_detections.cpp
+  src/plane_fit.cpp
   src/scene.cpp
   src/scene_action.cpp
   src/scene_object.cpp
 )
-target_link_libraries(scene_objects ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
 add_dependencies(scene_objects ${catkin_EXPORTED_TARGETS})
 
 # The plugins (object types, SceneAction). Nothing links it: pluginlib loads it, so its factories
@@ -48,18 +53,31 @@ target_link_libraries(scene_objects_plugin_registry scene_objects ${catkin_LIBRA
 add_library(scene_objects_ros src/ros/ros_scene_provider.cpp)
 target_link_libraries(scene_objects_ros scene_objects_plugin_registry ${catkin_LIBRARIES})
 
-install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros
+# The OpenCV color-ball detector (no ROS) and its node, publishing detections beside the simulator's.
+add_library(scene_hsv_detector src/hsv_ball_detector.cpp)
+target_link_libraries(scene_hsv_detector ${OpenCV_LIBS})
+add_executable(hsv_ball_detector src/ros/hsv_ball_detector_node.cpp)
+target_link_libraries(hsv_ball_detector scene_hsv_detector ${catkin_LIBRARIES})
+add_dependencies(hsv_ball_detector ${catkin_EXPORTED_TARGETS})
+add_executable(hsv_ball_detector_benchmark src/hsv_ball_detector_benchmark.cpp)
+target_link_libraries(hsv_ball_detector_benchmark scene_hsv_detector)
+
+install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros scene_hsv_detector
+                hsv_ball_detector hsv_ball_detector_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame scene scene_action)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object scene scene_action)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()
+  catkin_add_gtest(test_hsv_ball_detector test/test_hsv_ball_detector.cpp)
+  target_link_libraries(test_hsv_ball_detector scene_hsv_detector gtest_main)
   # Everything this package exports loads by name through pluginlib.
   catkin_add_gtest(test_scene_plugin_loading test/test_scene_plugin_loading.cpp)
   target_link_libraries(test_scene_plugin_loading scene_objects_plugin_registry ${catkin_LIBRARIES} gtest_main)
@@ -68,4 +86,8 @@ if(CATKIN_ENABLE_TESTING)
   # On the real simulator: the scene, fed by the camera, publishes scene/<ball> where the ball is.
   find_package(rostest REQUIRED)
   add_rostest(test/scene_ball_frame.test DEPENDENCIES scene_objects_plugins scene_objects_ros)
+  # The OpenCV color detector alone feeds the scene: frames on balls of the right color.
+  add_rostest(test/scene_color_balls.test DEPENDENCIES scene_objects_plugins scene_objects_ros hsv_ball_detector)
+  # From the cloud and the soles alone: the approach frame on the table's near edge.
+  add_rostest(test/scene_approach_table.test DEPENDENCIES scene_objects_plugins scene_objects_ros)
 endif()

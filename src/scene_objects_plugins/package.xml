@@ -21,6 +21,8 @@
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <depend>libpcl-all-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>

@@ -5,4 +5,10 @@
   <class name="CompositeFrame" type="scene_objects_plugins::CompositeFrameType" base_class_type="scene_objects_plugins::SceneObjectType">
     <description>A frame from two frames: approach (x from A toward B, short of B) or hybrid (position of A, orientation of B).</description>
   </class>
+  <class name="ApproachTable" type="scene_objects_plugins::ApproachTableType" base_class_type="scene_objects_plugins::SceneObjectType">
+    <description>A table's near edge from the point cloud and the feet (two capsules stepped forward): a frame on the floor squared to it.</description>
+  </class>
+  <class name="Door" type="scene_objects_plugins::DoorType" base_class_type="scene_objects_plugins::SceneObjectType">
+    <description>A door panel and its mechanism from their detections' depth points: the panel face by RANSAC (PCL), frames at the mechanism, the hinge and the panel, and the hinge side.</description>
+  </class>
 </library>

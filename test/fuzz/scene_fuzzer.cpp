@@ -20,8 +20,8 @@ using namespace scene_objects_plugins;
 
 namespace {
 
-const char* kTypes[] = {"DetectedObject", "CompositeFrame", "DoorPanel"};
-const char* kClasses[] = {"sports_ball", "cup", "door_lever", ""};
+const char* kTypes[] = {"DetectedObject", "CompositeFrame", "ApproachTable", "Door", "DoorPanel"};
+const char* kClasses[] = {"sports_ball", "cup", "door_lever", "door_panel", ""};
 const char* kNames[] = {"ball", "cup", "approach", "hybrid", "pelvis", "scene/ball", "ball/part", ""};
 
 std::string pick(FuzzedDataProvider& in, const char* const* options, std::size_t count) {
@@ -44,23 +44,43 @@ void fuzzScene(FuzzedDataProvider& in) {
       case 0: {  // a detection batch
         std::vector<RawDetection> batch(in.ConsumeIntegralInRange<int>(0, 4));
         for (auto& d : batch) {
-          d.class_name = pick(in, kClasses, 4);
+          d.class_name = pick(in, kClasses, 5);
           d.confidence = in.ConsumeFloatingPointInRange<double>(-1.0, 2.0);
           for (int i = 0; i < 3; ++i) d.position[i] = in.ConsumeFloatingPointInRange<double>(-100.0, 100.0);
+          if (in.ConsumeBool()) {  // its mask's points, for the objects fitted to points
+            auto points = std::make_shared<std::vector<Eigen::Vector3f>>();
+            for (int i = in.ConsumeIntegralInRange<int>(0, 300); i > 0; --i) {
+              points->emplace_back(in.ConsumeFloatingPointInRange<float>(-3.0f, 3.0f),
+                                   in.ConsumeFloatingPointInRange<float>(-3.0f, 3.0f),
+                                   in.ConsumeFloatingPointInRange<float>(-3.0f, 3.0f));
+            }
+            d.points = points;
+          }
         }
         Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
         camera.translation().z() = in.ConsumeFloatingPointInRange<double>(-10.0, 10.0);
+        if (in.ConsumeBool()) {  // the image's cloud, for the objects that read points
+          auto cloud = std::make_shared<WorldCloud>();
+          cloud->stamp = t;
+          cloud->viewpoint = camera.translation();
+          for (int i = in.ConsumeIntegralInRange<int>(0, 300); i > 0; --i) {
+            cloud->points.emplace_back(in.ConsumeFloatingPointInRange<float>(-1.0f, 3.0f),
+                                       in.ConsumeFloatingPointInRange<float>(-1.0f, 1.0f),
+                                       in.ConsumeFloatingPointInRange<float>(-1.0f, 2.0f));
+          }
+          scene.setCloud(cloud);
+        }
         for (int repeat = in.ConsumeIntegralInRange<int>(1, 5); repeat > 0; --repeat, t += 0.1) {
           scene.addDetections(t, batch, camera, t);
         }
         break;
       }
       case 1: {  // a setup with arbitrary JSON, or with fields built from known keys
-        std::string type = pick(in, kTypes, 3);
+        std::string type = pick(in, kTypes, 5);
         std::string name = in.ConsumeBool() ? pick(in, kNames, 8) : in.ConsumeRandomLengthString(12);
         std::string fields = in.ConsumeRandomLengthString(256);
         if (in.ConsumeBool()) {
-          nlohmann::ordered_json j = {{"detectionClass", pick(in, kClasses, 4)},
+          nlohmann::ordered_json j = {{"detectionClass", pick(in, kClasses, 5)},
                                       {"frameA", pick(in, kNames, 8)},
                                       {"frameB", pick(in, kNames, 8)},
                                       {"mode", in.ConsumeBool() ? "approach" : "hybrid"},
@@ -69,6 +89,12 @@ void fuzzScene(FuzzedDataProvider& in) {
                                       {"frozen", in.ConsumeBool()}};
           if (type == "DetectedObject") {
             for (const char* key : {"frameA", "frameB", "mode", "distance"}) j.erase(key);
+          } else if (type == "ApproachTable") {
+            j = {{"minPoints", in.ConsumeIntegralInRange<int>(-5, 50)},
+                 {"start", in.ConsumeFloatingPointInRange<double>(-1.0, 4.0)},
+                 {"range", in.ConsumeFloatingPointInRange<double>(-1.0, 6.0)},
+                 {"leftFoot", "pelvis"},
+                 {"rightFoot", in.ConsumeBool() ? "pelvis" : pick(in, kNames, 8)}};
           } else {
             for (const char* key : {"detectionClass", "rule"}) j.erase(key);
           }

@@ -9,7 +9,7 @@ catkin_package()
 # launch pieces: door_sweep (seeded sweeps of a behavior), its per-run monitor and launch file,
 # plot_balance.py (figures from the controller's /wbc/balance).
 catkin_install_python(PROGRAMS scripts/door_sweep scripts/sweep_monitor.py scripts/plot_balance.py
-  scripts/lever_frame_publisher.py scripts/object_frame_publisher.py
+  scripts/lever_frame_publisher.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -14,5 +14,6 @@
   <exec_depend>behavior_nodes_plugins</exec_depend>
   <exec_depend>humanoid_wbc</exec_depend>
   <exec_depend>bullet_sim</exec_depend>
+  <exec_depend>scene_objects_plugins</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -7,23 +7,15 @@ namespace scene_objects_plugins {
 
 using behavior_core::Unit;
 
-DetectedObject::DetectedObject() {
-  fields().declare("detectionClass", &detectionClass).describe("The detector's class, e.g. sports_ball.");
-  fields()
-      .declare("rule", &rule)
-      .oneOf({"nearest", "most_confident", "leftmost", "rightmost"})
-      .optional()
-      .describe("Which stable detection of the class: nearest the camera, most confident, or by bearing.");
-  fields()
-      .declare("depthOffset", &depthOffset, Unit::Meters)
-      .range(0.0, 1.0)
-      .optional()
-      .describe("Pushes the centroid this far along the line of sight (a ball: its radius).");
+const std::vector<std::string>& detectionRules() {
+  static const std::vector<std::string> rules{"nearest", "most_confident", "leftmost", "rightmost"};
+  return rules;
 }
 
-std::string DetectedObject::setup(const SceneView& view, double now) {
-  const auto candidates = view.detections().stable(now, detectionClass);
-  if (candidates.empty()) return "no stable " + detectionClass + " detection";
+std::string chooseDetection(const SceneView& view, const std::string& class_name, const std::string& rule, double now,
+                            std::uint64_t& id) {
+  const auto candidates = view.detections().stable(now, class_name);
+  if (candidates.empty()) return "no stable " + class_name + " detection";
   Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
   const bool has_camera = view.viewpoint(camera);
   if (rule != "most_confident" && !has_camera) return "no camera viewpoint yet to choose the " + rule + " detection";
@@ -45,8 +37,26 @@ std::string DetectedObject::setup(const SceneView& view, double now) {
       best_score = s;
     }
   }
-  detection_id_ = best->id;
+  id = best->id;
   return "";
+}
+
+DetectedObject::DetectedObject() {
+  fields().declare("detectionClass", &detectionClass).describe("The detector's class, e.g. sports_ball.");
+  fields()
+      .declare("rule", &rule)
+      .oneOf(detectionRules())
+      .optional()
+      .describe("Which stable detection of the class: nearest the camera, most confident, or by bearing.");
+  fields()
+      .declare("depthOffset", &depthOffset, Unit::Meters)
+      .range(0.0, 1.0)
+      .optional()
+      .describe("Pushes the centroid this far along the line of sight (a ball: its radius).");
+}
+
+std::string DetectedObject::setup(const SceneView& view, double now) {
+  return chooseDetection(view, detectionClass, rule, now, detection_id_);
 }
 
 std::string DetectedObject::refresh(const SceneView& view, double) {

@@ -124,7 +124,10 @@ std::vector<CentroidDetection> centroidDetections(const behavior_msgs::Detection
                    std::to_string(std::max<std::size_t>(min_points, 1)) + " needed)";
     }
     if (out.reason.empty() && !robustCentroid(points, out.centroid)) out.reason = "no depth under the mask";
-    if (!out.reason.empty()) out.reason = detection.class_name + ": " + out.reason;
+    if (!out.reason.empty())
+      out.reason = detection.class_name + ": " + out.reason;
+    else
+      out.mask_points = points;
     result.push_back(std::move(out));
   }
   return result;

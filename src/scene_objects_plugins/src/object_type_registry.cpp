@@ -1,7 +1,9 @@
 #include "scene_objects_plugins/object_type_registry.h"
 
+#include "scene_objects_plugins/approach_table.h"
 #include "scene_objects_plugins/composite_frame.h"
 #include "scene_objects_plugins/detected_object.h"
+#include "scene_objects_plugins/door_object.h"
 
 namespace scene_objects_plugins {
 
@@ -35,6 +37,8 @@ const SceneObjectTypeRegistry& builtinObjectTypes() {
     StaticSceneObjectTypeRegistry r;
     r.add<DetectedObject>("DetectedObject");
     r.add<CompositeFrame>("CompositeFrame");
+    r.add<ApproachTable>("ApproachTable");
+    r.add<DoorObject>("Door");
     return r;
   }();
   return registry;

@@ -60,6 +60,7 @@ void PersistentDetections::update(double stamp, const std::vector<RawDetection>&
     raw_used[r] = track_used[t] = true;
     auto& track = tracks_[t];
     track.position = alpha * raws[r]->position + (1.0 - alpha) * track.position;
+    if (raws[r]->points) track.points = raws[r]->points;
     add_sample(track, raws[r]->confidence);
   }
   for (std::size_t r = 0; r < raws.size(); ++r) {
@@ -68,6 +69,7 @@ void PersistentDetections::update(double stamp, const std::vector<RawDetection>&
     track.id = next_id_++;
     track.class_name = raws[r]->class_name;
     track.position = raws[r]->position;
+    track.points = raws[r]->points;
     track.first_seen = track.last_seen = stamp;
     add_sample(track, raws[r]->confidence);
     tracks_.push_back(std::move(track));

@@ -73,6 +73,7 @@ class Scene::View : public SceneView {
     stamp = now;
     return "";
   }
+  std::shared_ptr<const WorldCloud> cloud() const override { return scene_.cloud_; }
 
  private:
   const Scene& scene_;
@@ -156,6 +157,11 @@ void Scene::addDetections(double stamp, const std::vector<RawDetection>& detecti
     has_camera_ = true;
   }
   refreshLocked(now);
+}
+
+void Scene::setCloud(std::shared_ptr<const WorldCloud> cloud) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cloud_ = std::move(cloud);
 }
 
 void Scene::refresh(double now) {

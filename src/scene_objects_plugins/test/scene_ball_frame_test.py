@@ -3,8 +3,10 @@
 simulator's ground truth (read here, by the test, never by the scene). For each frame in ~frames
 ({frame: tolerance in m}) it takes ~samples publications (each a new perception stamp), measures
 the distance from each to the nearest ground-truth ball center, and requires the largest to be
-within the tolerance and every sample to be of the same ball. It also requires the composite
-scene/ball_approach to be published. Waits on conditions with a wall-clock ~timeout, never sleeps.
+within the tolerance and every sample to be of the same ball; with ~balls (a list per frame of the
+balls it may be on, e.g. those of one color) that ball must be one of them. It also requires the
+frames in ~also_published (default: the composite scene/ball_approach) to be published. Waits on
+conditions with a wall-clock ~timeout, never sleeps.
 """
 import math
 import sys
@@ -22,6 +24,8 @@ from tf2_msgs.msg import TFMessage
 class SceneBallFrame(unittest.TestCase):
     def setUp(self):
         self.frames = dict(zip(rospy.get_param("~frames", ["scene/ball"]), rospy.get_param("~tolerances", [0.03])))
+        self.allowed = dict(zip(self.frames, rospy.get_param("~balls", [[] for _ in self.frames])))
+        self.also_published = rospy.get_param("~also_published", ["scene/ball_approach"])
         self.samples = rospy.get_param("~samples", 30)
         self.timeout = rospy.get_param("~timeout", 180.0)
         self.cond = threading.Condition()
@@ -60,7 +64,8 @@ class SceneBallFrame(unittest.TestCase):
             self.cond.notify_all()
 
     def enough(self):
-        return all(len(e) >= self.samples for e in self.errors.values()) and "scene/ball_approach" in self.seen
+        return (all(len(e) >= self.samples for e in self.errors.values())
+                and all(frame in self.seen for frame in self.also_published))
 
     def test_ball_frames_match_ground_truth(self):
         deadline = time.monotonic() + self.timeout
@@ -81,6 +86,9 @@ class SceneBallFrame(unittest.TestCase):
                 print("%s: mean error %.4f m, max %.4f m (tolerance %.3f m), ball %s"
                       % (frame, sum(errors) / len(errors), max(errors), tolerance, ", ".join(names)))
                 self.assertEqual(len(names), 1, "%s jumped between balls: %s" % (frame, names))
+                if self.allowed[frame]:
+                    self.assertIn(names[0], self.allowed[frame], "%s is on %s, not one of %s"
+                                  % (frame, names[0], self.allowed[frame]))
                 self.assertLessEqual(max(errors), tolerance, "%s is %.3f m from %s" % (frame, max(errors), names[0]))
                 self.assertTrue(all(b > a for a, b in zip(stamps, stamps[1:])), "%s re-sent a stamp" % frame)
 

@@ -9,7 +9,7 @@ namespace scene_test {
 
 inline scene_objects_plugins::RawDetection raw(const std::string& cls, double confidence, double x, double y,
                                                double z = 0.8) {
-  return {cls, confidence, Eigen::Vector3d(x, y, z)};
+  return {cls, confidence, Eigen::Vector3d(x, y, z), nullptr};
 }
 
 // A camera at the origin, 1.5 m up, looking along world +x (optical z forward, x right, y down).

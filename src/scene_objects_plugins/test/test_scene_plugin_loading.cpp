@@ -16,9 +16,12 @@ TEST(PluginLoading, ObjectTypesLoadByNameAndMakeAWorkingScene) {
   EXPECT_TRUE(types.loadErrors().empty()) << types.loadErrors().front();
   ASSERT_NE(types.find("DetectedObject"), nullptr) << types.knownTypesText();
   ASSERT_NE(types.find("CompositeFrame"), nullptr) << types.knownTypesText();
+  ASSERT_NE(types.find("ApproachTable"), nullptr) << types.knownTypesText();
+  ASSERT_NE(types.find("Door"), nullptr) << types.knownTypesText();
   Scene scene(types);
   Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 5; ++i) scene.addDetections(0.1 * i, {{"cup", 0.9, Eigen::Vector3d(0, 0, 1)}}, camera, 0.1 * i);
+  for (int i = 0; i < 5; ++i)
+    scene.addDetections(0.1 * i, {{"cup", 0.9, Eigen::Vector3d(0, 0, 1), nullptr}}, camera, 0.1 * i);
   EXPECT_EQ(scene.setupObject("DetectedObject", "cup", R"({"detectionClass": "cup"})", 0.5), "");
   EXPECT_EQ(scene.setupObject("CompositeFrame", "near_cup",
                               R"({"mode": "approach", "frameA": "cup", "frameB": "cup", "distance": 0.2})", 0.5),

@@ -5,6 +5,10 @@ without a failed leaf, the robot up all the while, and the ball, held by ~hand f
 the end, has moved at least ~min_distance (m, on the floor plane) from where it lay. Ground truth
 is read here, by the test, never by the behavior.
 
+With ~frame (the behavior's perceived ball frame, e.g. scene/ball), its first ~frame_samples
+publications in the world frame, all before the grasp, must each lie within ~frame_tolerance (m)
+of the ball's center; the test prints their mean and largest error.
+
 ~ball (name in the world), ~hand ("right" or "left"), ~min_distance, ~timeout (s of wall time).
 """
 import math
@@ -14,6 +18,7 @@ import unittest
 import rospy
 import rostest
 from behavior_run_watch import BehaviorRunWatch
+from tf2_msgs.msg import TFMessage
 
 
 class BallCarry(unittest.TestCase):
@@ -25,6 +30,21 @@ class BallCarry(unittest.TestCase):
         self.dropped = False   # ... and let go before the end
         self.watch = BehaviorRunWatch()
         self.watch.object_callbacks.append(self.on_objects)
+        self.frame = rospy.get_param("~frame", "")
+        self.frame_samples = rospy.get_param("~frame_samples", 10)
+        self.frame_errors = []  # m, the perceived frame against the ball's center, before the grasp
+        if self.frame:
+            rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=50)
+
+    def on_tf(self, message):
+        with self.watch.lock:
+            state = self.watch.objects.get(self.ball)
+            if state is None or self.grasped or len(self.frame_errors) >= self.frame_samples:
+                return
+            for transform in message.transforms:
+                if transform.child_frame_id == self.frame and transform.header.frame_id == "world":
+                    t, p = transform.transform.translation, state.pose.position
+                    self.frame_errors.append(math.dist((t.x, t.y, t.z), (p.x, p.y, p.z)))
 
     def on_objects(self, objects):  # under the watch's lock
         state = objects.get(self.ball)
@@ -58,6 +78,17 @@ class BallCarry(unittest.TestCase):
             distance = self.carried()
         rospy.loginfo("ball carried %.3f m", distance)
         self.assertGreaterEqual(distance, minimum, "the ball moved %.2f m of %.2f" % (distance, minimum))
+        if self.frame:
+            self.check_perceived_frame()
+
+    def check_perceived_frame(self):
+        tolerance = rospy.get_param("~frame_tolerance", 0.02)
+        with self.watch.lock:
+            errors = list(self.frame_errors)
+        self.assertTrue(errors, "%s was never published in world before the grasp" % self.frame)
+        print("%s vs the center of %s over %d publications before the grasp: mean %.4f m, max %.4f m (tolerance %.3f m)"
+              % (self.frame, self.ball, len(errors), sum(errors) / len(errors), max(errors), tolerance))
+        self.assertLessEqual(max(errors), tolerance, "%s was %.3f m from %s" % (self.frame, max(errors), self.ball))
 
 
 if __name__ == "__main__":

@@ -12,6 +12,14 @@
 
 namespace scene_objects_plugins {
 
+// The stable detection of class_name that rule picks (nearest the camera, most confident, leftmost
+// or rightmost as the camera sees), shared by every object type that starts from a detection.
+// Returns "" and sets id, or the reason ("no stable sports_ball detection").
+std::string chooseDetection(const SceneView& view, const std::string& class_name, const std::string& rule, double now,
+                            std::uint64_t& id);
+// The rules chooseDetection knows, for field declarations.
+const std::vector<std::string>& detectionRules();
+
 class DetectedObject : public SceneObject {
  public:
   DetectedObject();

@@ -41,7 +41,8 @@ struct CentroidDetection {
   double confidence = 0.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   std::size_t points = 0;
-  std::string reason;  // empty when centroid holds
+  std::vector<Eigen::Vector3f> mask_points;  // the finite points under the mask, the cloud's frame
+  std::string reason;                        // empty when centroid holds
 };
 
 // Every detection of the array against the cloud of the same image. A detection with fewer than

@@ -34,7 +34,7 @@ class StaticSceneObjectTypeRegistry : public SceneObjectTypeRegistry {
   std::map<std::string, std::shared_ptr<const SceneObjectType>> types_;
 };
 
-// DetectedObject and CompositeFrame, by the names their plugins export.
+// DetectedObject, CompositeFrame, ApproachTable and Door, by the names their plugins export.
 const SceneObjectTypeRegistry& builtinObjectTypes();
 
 }  // namespace scene_objects_plugins

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,17 +24,22 @@ struct PersistentDetectionParams {
   double stable_confidence = 0.25;  // mean confidence over the history window, at least, to be stable
 };
 
+// The depth points under one detection's mask, in the world frame.
+using MaskPointsInWorld = std::shared_ptr<const std::vector<Eigen::Vector3f>>;
+
 // One detection in one image, its centroid already in the world frame.
 struct RawDetection {
   std::string class_name;
   double confidence = 0.0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  MaskPointsInWorld points;  // optional: for objects fitted to points (a door's panel plane)
 };
 
 struct PersistentDetection {
   std::uint64_t id = 0;  // unique for the tracker's lifetime, never reused
   std::string class_name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // filtered, world
+  MaskPointsInWorld points;                            // of its latest detection that had them
   double first_seen = 0.0;
   double last_seen = 0.0;
   struct Sample {

@@ -38,6 +38,9 @@ class Scene : public behavior_core::BehaviorScene {
   // optical frame) at stamp; then lost detections are pruned and live objects refreshed at now.
   void addDetections(double stamp, const std::vector<RawDetection>& detections,
                      const Eigen::Isometry3d& camera_in_world, double now);
+  // Perception: the cloud of the latest image in world, for the objects that read points. Call it
+  // before that image's addDetections, which refreshes the objects.
+  void setCloud(std::shared_ptr<const WorldCloud> cloud);
   // Prunes and refreshes live objects without new detections (composites of robot frames move).
   void refresh(double now);
 
@@ -84,6 +87,7 @@ class Scene : public behavior_core::BehaviorScene {
   PersistentDetections detections_;
   Eigen::Isometry3d camera_ = Eigen::Isometry3d::Identity();
   bool has_camera_ = false;
+  std::shared_ptr<const WorldCloud> cloud_;
   FrameLookup lookup_;
   std::vector<Entry> entries_;  // setup order
   std::unique_ptr<View> view_;

@@ -18,6 +18,7 @@
 #include <behavior_core/field.h>
 
 #include "scene_objects_plugins/persistent_detections.h"
+#include "scene_objects_plugins/world_cloud.h"
 
 namespace scene_objects_plugins {
 
@@ -40,6 +41,9 @@ class SceneView {
   // frames). Returns "" or the reason.
   virtual std::string lookupFrame(const std::string& frame, double now, Eigen::Isometry3d& pose,
                                   double& stamp) const = 0;
+  // The latest point cloud in world (objects that work on points alone: a table's edge); null
+  // before any.
+  virtual std::shared_ptr<const WorldCloud> cloud() const = 0;
 };
 
 class SceneObject {

@@ -125,12 +125,29 @@ bool RosSceneProvider::process(const behavior_msgs::DetectionArray& detections,
   if (!error.empty()) {
     ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "scene", "cloud unusable: " << error);
   } else {
+    // The whole cloud in world once per image (several detectors share an image), for the objects
+    // that read points; built here, on perception's thread, and handed over by pointer.
+    if (cloud_message.header.stamp != world_cloud_stamp_) {
+      world_cloud_stamp_ = cloud_message.header.stamp;
+      auto world_cloud = std::make_shared<WorldCloud>();
+      world_cloud->stamp = cloud_message.header.stamp.toSec();
+      world_cloud->viewpoint = camera_in_world.translation();
+      world_cloud->points.reserve(cloud.points.size());
+      const Eigen::Isometry3f to_world = camera_in_world.cast<float>();
+      for (const auto& p : cloud.points)
+        if (p.allFinite()) world_cloud->points.push_back(to_world * p);
+      scene_->setCloud(std::move(world_cloud));
+    }
     for (const auto& detection : centroidDetections(detections, cloud, min_mask_points_)) {
       if (!detection.reason.empty()) {
         ROS_DEBUG_STREAM_NAMED("scene", "detection without centroid: " << detection.reason);
         continue;
       }
-      raws.push_back({detection.class_name, detection.confidence, camera_in_world * detection.centroid});
+      auto points = std::make_shared<std::vector<Eigen::Vector3f>>();
+      points->reserve(detection.mask_points.size());
+      const Eigen::Isometry3f to_world = camera_in_world.cast<float>();
+      for (const auto& p : detection.mask_points) points->push_back(to_world * p);
+      raws.push_back({detection.class_name, detection.confidence, camera_in_world * detection.centroid, points});
     }
   }
   scene_->addDetections(detections.header.stamp.toSec(), raws, camera_in_world, ros::Time::now().toSec());

@@ -59,6 +59,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;        // the last few images'
   std::deque<behavior_msgs::DetectionArray::ConstPtr> pending_;  // waiting for their cloud or tf
   std::map<std::string, ros::Time> published_;                   // frame id -> last stamp sent
+  ros::Time world_cloud_stamp_;                                  // of the last cloud handed to the scene
   std::unique_ptr<ros::AsyncSpinner> spinner_;                   // last: stopped first
 };
 

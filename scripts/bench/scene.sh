@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# ./bench.sh scene: the perception front end's cost per camera frame (scene_objects_plugins).
+set -eo pipefail
+WS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+bench_bin=$(catkin_find --first-only scene_objects_plugins hsv_ball_detector_benchmark 2>/dev/null ||
+  echo "$WS_ROOT/devel/lib/scene_objects_plugins/hsv_ball_detector_benchmark")
+"$bench_bin" "${SCENE_BENCH_RUNS:-200}"

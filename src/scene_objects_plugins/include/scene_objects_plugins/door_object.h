@@ -1,0 +1,45 @@
+#pragma once
+// Door: a door panel and its mechanism (lever, knob or push bar) from two persistent detections
+// and the depth points under their masks (paper, "Door Panel Object"). At setup it takes the
+// mechanism detection by rule and the panel detection nearest to it, and follows both by id.
+// Each refresh fits the panel's approach face with RANSAC (PCL), squared to the vertical, then:
+//  - frame scene/<name> (the mechanism): on the face plane at the mechanism, x the face's normal
+//    toward the camera, z up. For a lever (`mechanismPoint: latch_end`) the origin is at the
+//    handle's latch-side end, where its spindle is (a lever points back toward the hinge from its
+//    spindle, so the centroid of its points lies several cm off the turning axis); `centroid`
+//    takes the points' median (a knob, a push bar).
+//  - part hinge: on the face plane at the mechanism's height, at the panel points' far edge on
+//    the hinge side (the side of the panel's centroid from the mechanism); part panel: the panel's
+//    centroid on the face plane. Both with the mechanism frame's axes.
+// hingeSide() says which side the hinge is on as the camera sees the door: "left" or "right".
+#include <cstdint>
+#include <string>
+
+#include "scene_objects_plugins/scene_object.h"
+
+namespace scene_objects_plugins {
+
+class DoorObject : public SceneObject {
+ public:
+  DoorObject();
+
+  std::string mechanismClass = "door_lever";  // door_lever | door_knob | push_bar
+  std::string panelClass = "door_panel";
+  std::string rule = "nearest";              // of the mechanisms: nearest | most_confident | leftmost | rightmost
+  std::string mechanismPoint = "latch_end";  // latch_end | centroid
+  double planeThreshold = 0.04;              // m: RANSAC inlier distance (stereo noise grows with depth)
+  int minPanelPoints = 200;
+
+  std::string setup(const SceneView& view, double now) override;
+  std::string refresh(const SceneView& view, double now) override;
+
+  const std::string& hingeSide() const { return hinge_side_; }
+  std::uint64_t mechanismId() const { return mechanism_id_; }
+  std::uint64_t panelId() const { return panel_id_; }
+
+ private:
+  std::uint64_t mechanism_id_ = 0, panel_id_ = 0;
+  std::string hinge_side_;
+};
+
+}  // namespace scene_objects_plugins

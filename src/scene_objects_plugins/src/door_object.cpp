@@ -1,0 +1,123 @@
+#include "scene_objects_plugins/door_object.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene_objects_plugins/detected_object.h"
+#include "scene_objects_plugins/plane_fit.h"
+
+namespace scene_objects_plugins {
+
+using behavior_core::Unit;
+
+namespace {
+constexpr double kLatchEndPercentile = 0.03;  // of the mechanism's points along the latch direction
+constexpr double kFarEdgePercentile = 0.99;   // of the panel's points along the hinge direction
+
+double percentile(std::vector<double> values, double fraction) {
+  const auto at = values.begin() + static_cast<std::ptrdiff_t>(fraction * (values.size() - 1));
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
+double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
+}  // namespace
+
+DoorObject::DoorObject() {
+  fields()
+      .declare("mechanismClass", &mechanismClass)
+      .optional()
+      .describe("The detector's class of the handle: door_lever, door_knob or push_bar.");
+  fields().declare("panelClass", &panelClass).optional().describe("The detector's class of the door panel.");
+  fields().declare("rule", &rule).oneOf(detectionRules()).optional().describe("Which stable mechanism detection.");
+  fields()
+      .declare("mechanismPoint", &mechanismPoint)
+      .oneOf({"latch_end", "centroid"})
+      .optional()
+      .describe("latch_end: a lever's spindle, at the handle's latch-side end; centroid: the points' median.");
+  fields()
+      .declare("planeThreshold", &planeThreshold, Unit::Meters)
+      .range(0.002, 0.5)
+      .optional()
+      .describe("RANSAC inlier distance of the panel plane.");
+  fields().declare("minPanelPoints", &minPanelPoints).range(3, 10000000).optional().describe("Panel points needed.");
+}
+
+std::string DoorObject::setup(const SceneView& view, double now) {
+  std::string error = chooseDetection(view, mechanismClass, rule, now, mechanism_id_);
+  if (!error.empty()) return error;
+  const PersistentDetection* mechanism = view.detections().find(mechanism_id_);
+  const PersistentDetection* panel = nullptr;
+  for (const auto* candidate : view.detections().stable(now, panelClass)) {
+    if (panel == nullptr ||
+        (candidate->position - mechanism->position).norm() < (panel->position - mechanism->position).norm())
+      panel = candidate;
+  }
+  if (panel == nullptr) return "no stable " + panelClass + " detection";
+  panel_id_ = panel->id;
+  return refresh(view, now);
+}
+
+std::string DoorObject::refresh(const SceneView& view, double) {
+  const PersistentDetection* mechanism = view.detections().find(mechanism_id_);
+  const PersistentDetection* panel = view.detections().find(panel_id_);
+  if (mechanism == nullptr)
+    return "its " + mechanismClass + " detection #" + std::to_string(mechanism_id_) + " is lost";
+  if (panel == nullptr) return "its " + panelClass + " detection #" + std::to_string(panel_id_) + " is lost";
+  if (!panel->points || !mechanism->points) return "its detections carry no depth points";
+  Eigen::Isometry3d camera;
+  if (!view.viewpoint(camera)) return "no camera viewpoint yet";
+  PlaneFit plane;
+  std::string error = fitPlane(*panel->points, planeThreshold, static_cast<std::size_t>(minPanelPoints), plane);
+  if (!error.empty()) return panelClass + ": " + error;
+  // A door hangs vertically: the face's normal level, toward the camera.
+  Eigen::Vector3d x(plane.normal.x(), plane.normal.y(), 0.0);
+  if (x.norm() < 0.3) return panelClass + ": the fitted plane is not upright";
+  x.normalize();
+  const Eigen::Vector3d to_camera = camera.translation() - panel->position;
+  if (x.dot(to_camera) < 0.0) x = -x;
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d y = z.cross(x);
+  // The face along the level normal: the median of the panel points' distance.
+  std::vector<double> along_x, along_y;
+  for (const auto& p : *panel->points) {
+    along_x.push_back(x.dot(p.cast<double>()));
+    along_y.push_back(y.dot(p.cast<double>()));
+  }
+  const double face = median(along_x);
+  const double panel_y = median(along_y);
+  std::vector<double> mech_y, mech_z;
+  for (const auto& p : *mechanism->points) {
+    mech_y.push_back(y.dot(p.cast<double>()));
+    mech_z.push_back(p.z());
+  }
+  const double mechanism_center_y = median(mech_y);
+  // The hinge is on the panel's side of the mechanism (a mechanism sits near the latch edge).
+  const double hinge_sign = panel_y >= mechanism_center_y ? 1.0 : -1.0;
+  const double mechanism_y = mechanismPoint == "centroid" ? mechanism_center_y
+                             : hinge_sign > 0.0           ? percentile(mech_y, kLatchEndPercentile)
+                                                          : percentile(mech_y, 1.0 - kLatchEndPercentile);
+  std::vector<double> toward_hinge;
+  for (double v : along_y) toward_hinge.push_back(hinge_sign * v);
+  const double hinge_y = hinge_sign * percentile(toward_hinge, kFarEdgePercentile);
+  const double height = median(mech_z);
+  // y = z cross x points to the camera's right as it looks at the face: the hinge on +y is on its right.
+  hinge_side_ = hinge_sign > 0.0 ? "right" : "left";
+  auto on_face = [&](double along_y, double at_height) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear().col(0) = x;
+    pose.linear().col(1) = y;
+    pose.linear().col(2) = z;
+    pose.translation() = face * x + along_y * y + at_height * z;
+    return pose;
+  };
+  std::vector<double> panel_z;
+  for (const auto& p : *panel->points) panel_z.push_back(p.z());
+  setFrames({{"", on_face(mechanism_y, height)},
+             {"hinge", on_face(hinge_y, height)},
+             {"panel", on_face(panel_y, median(panel_z))}},
+            std::min(mechanism->last_seen, panel->last_seen));
+  return "";
+}
+
+}  // namespace scene_objects_plugins
