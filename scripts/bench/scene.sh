@@ -5,3 +5,5 @@ WS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 bench_bin=$(catkin_find --first-only scene_objects_plugins hsv_ball_detector_benchmark 2>/dev/null ||
   echo "$WS_ROOT/devel/lib/scene_objects_plugins/hsv_ball_detector_benchmark")
 "$bench_bin" "${SCENE_BENCH_RUNS:-200}"
+# Points in a shape on an HD720 cloud (the shape-contains check), against PCL's CropBox.
+"$(dirname "$bench_bin")/shape_count_benchmark" "${SHAPE_BENCH_RUNS:-50}"

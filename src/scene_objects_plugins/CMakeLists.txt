@@ -10,7 +10,7 @@ find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msg
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-find_package(PCL REQUIRED COMPONENTS common segmentation)
+find_package(PCL REQUIRED COMPONENTS common segmentation filters)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -36,6 +36,7 @@ add_library(scene_objects
   src/scene.cpp
   src/scene_action.cpp
   src/scene_object.cpp
+  src/shape_count.cpp
 )
 target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
 add_dependencies(scene_objects ${catkin_EXPORTED_TARGETS})
@@ -61,9 +62,11 @@ target_link_libraries(hsv_ball_detector scene_hsv_detector ${catkin_LIBRARIES})
 add_dependencies(hsv_ball_detector ${catkin_EXPORTED_TARGETS})
 add_executable(hsv_ball_detector_benchmark src/hsv_ball_detector_benchmark.cpp)
 target_link_libraries(hsv_ball_detector_benchmark scene_hsv_detector)
+add_executable(shape_count_benchmark src/shape_count_benchmark.cpp)
+target_link_libraries(shape_count_benchmark scene_objects ${PCL_LIBRARIES})
 
 install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros scene_hsv_detector
-                hsv_ball_detector hsv_ball_detector_benchmark
+                hsv_ball_detector hsv_ball_detector_benchmark shape_count_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -72,7 +75,7 @@ install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CAT
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object scene scene_action)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count scene scene_action)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()
