@@ -4,8 +4,10 @@
 class_prefix: sports_ball     # detections are "<class_prefix>/<color>", e.g. sports_ball/yellow
 min_area_px: 12               # a 6.6 cm ball 2.5 m away covers about 30 px at 320x180
 max_area_px: 20000
-min_circularity: 0.7          # 4 pi area / perimeter^2: a disc about 0.9 when pixelated, a square 0.785
-min_circle_fill: 0.65         # area / enclosing circle's area: a disc about 1, a square 0.64
+min_circle_fill: 0.65         # area / enclosing circle's: a pixelated disc 0.66 (2 px radius) to 0.93; a rectangle 0.35
+min_box_fill: 0.6             # area / bounding box's: a disc 0.72-0.8, a turned square 0.5
+max_box_fill: 0.88            # an upright square or rectangle fills its box
+max_aspect: 1.4               # bounding box, long over short side: a half-hidden ball's is about 2
 opening_px: 1                 # speckle removal (morphological opening radius)
 colors:
   - {color: yellow, hue: [20, 32], saturation: [120, 255], value: [60, 255]}

@@ -11,11 +11,11 @@ using behavior_core::FieldKind;
 using behavior_core::Unit;
 
 namespace {
-constexpr double kEdgePercentile = 0.1;  // of the stopped capsule's points, by distance ahead
-// Points counted as the top: from 1 cm below the capsule points' median height (the front face's
+constexpr double kEdgePercentile = 0.05;  // of the stopped capsule's points, by distance ahead
+// Points counted as the top: from 5 mm below the capsule points' median height (the front face's
 // points, slid onto the top along their rays, would land short of the edge by their depth below it
 // times the ray's slope) to 5 cm above (the top's points lifted toward the camera by noise).
-constexpr double kTopBelow = 0.01;
+constexpr double kTopBelow = 0.005;
 constexpr double kTopAbove = 0.05;
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {

@@ -35,6 +35,8 @@ std::string validateConfig(const HsvBallDetectorConfig& config) {
       return where + ": value not a range within 0..255";
   }
   if (config.min_area_px < 1.0 || config.max_area_px < config.min_area_px) return "min_area_px/max_area_px not a range";
+  if (config.min_box_fill > config.max_box_fill) return "min_box_fill/max_box_fill not a range";
+  if (config.max_aspect < 1.0) return "max_aspect is below 1";
   if (config.opening_px < 0) return "opening_px is negative";
   return "";
 }
@@ -81,22 +83,23 @@ std::vector<ColorBall> detectColorBalls(const cv::Mat& image, bool bgr, const Hs
                        cv::noArray(), 0, -box.tl());
       const double area = cv::countNonZero(blob);
       if (area < config.min_area_px || area > config.max_area_px) continue;
-      // The contour runs through pixel centers: its perimeter is that of a disc half a pixel smaller.
-      const double perimeter = cv::arcLength(contour, true) + M_PI;
-      const double circularity = 4.0 * M_PI * area / (perimeter * perimeter);
       cv::Point2f center;
       float radius = 0.0f;
       cv::minEnclosingCircle(contour, center, radius);
-      const double circle = M_PI * (radius + 0.5) * (radius + 0.5);
-      const double fill = area / circle;
-      if (circularity < config.min_circularity || fill < config.min_circle_fill) continue;
+      // The contour runs through pixel centers: the blob reaches half a pixel further.
+      const double circle_fill = area / (M_PI * (radius + 0.5) * (radius + 0.5));
+      const double box_fill = area / box.area();
+      const double aspect = double(std::max(box.width, box.height)) / std::min(box.width, box.height);
+      if (circle_fill < config.min_circle_fill || box_fill < config.min_box_fill || box_fill > config.max_box_fill ||
+          aspect > config.max_aspect)
+        continue;
       ColorBall ball;
       ball.color = color.color;
       ball.class_name = config.class_prefix + "/" + color.color;
       ball.box = box;
       ball.mask = blob;
       ball.area_px = area;
-      ball.confidence = std::min(1.0, circularity) * std::min(1.0, fill);
+      ball.confidence = std::min(1.0, circle_fill);
       balls.push_back(std::move(ball));
     }
   }

@@ -82,6 +82,9 @@ TEST(HsvBallDetector, SquaresSpeckleAndGreyAreNotBalls) {
   cv::rectangle(image, {100, 20}, {200, 40}, kBlue, cv::FILLED);     // a long blue box
   cv::circle(image, {250, 150}, 1, kYellow, cv::FILLED);             // speckle
   cv::circle(image, {250, 60}, 12, rgb(0.6, 0.6, 0.6), cv::FILLED);  // a grey ball: no color
+  const std::vector<cv::Point> diamond{{260, 100}, {275, 115}, {260, 130}, {245, 115}};
+  cv::fillConvexPoly(image, diamond, kBlue);                                // a turned square
+  cv::ellipse(image, {160, 150}, {14, 7}, 0, 0, 360, kYellow, cv::FILLED);  // a ball half hidden
   EXPECT_TRUE(detect(image).empty());
 }
 
@@ -134,4 +137,7 @@ TEST(HsvBallDetector, BadConfigurationsNameTheProblem) {
   config = defaultHsvBallDetectorConfig();
   config.max_area_px = 1;
   EXPECT_EQ(validateConfig(config), "min_area_px/max_area_px not a range");
+  config = defaultHsvBallDetectorConfig();
+  config.max_aspect = 0.5;
+  EXPECT_EQ(validateConfig(config), "max_aspect is below 1");
 }

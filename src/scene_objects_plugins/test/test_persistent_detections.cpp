@@ -8,7 +8,7 @@ using namespace scene_objects_plugins;
 
 namespace {
 RawDetection raw(const std::string& cls, double confidence, double x, double y = 0.0, double z = 0.0) {
-  return {cls, confidence, Eigen::Vector3d(x, y, z)};
+  return {cls, confidence, Eigen::Vector3d(x, y, z), nullptr};
 }
 }  // namespace
 

@@ -1,8 +1,11 @@
 #pragma once
 // A real color detector beside the simulator's semantic stand-in: colored balls found by HSV
 // segmentation (one threshold range per color, hue wrapping through 0 for red), cleaned by a
-// morphological opening, their outer contours kept when round (circularity and the fill of their
-// enclosing circle) and large enough. Each ball becomes a detection of class
+// morphological opening, their outer contours kept when round and large enough. Round is judged
+// on pixels, where a small disc's staircase outline makes circularity (4 pi A / P^2) rate a square
+// above a disc: a disc fills most of its enclosing circle (a rectangle does not), about pi/4 of its
+// bounding box (a square or an upright rectangle fills all of it, a turned square half) and its box
+// is about square (a half-hidden ball's is not). Each ball becomes a detection of class
 // "<class_prefix>/<color>" with a box-sized mask, as a segmentation network reports it, so the scene
 // treats it like any other detector. OpenCV only, no ROS: the node wrapper converts messages.
 
@@ -27,8 +30,10 @@ struct HsvBallDetectorConfig {
   std::string class_prefix = "sports_ball";
   double min_area_px = 12.0;  // a 6 cm ball 2.5 m away covers ~30 px at 320x180
   double max_area_px = 1.0e6;
-  double min_circularity = 0.7;   // 4 pi area / perimeter^2: a disc ~0.9 (pixelated), a square 0.785
-  double min_circle_fill = 0.65;  // area / area of the enclosing circle: a disc ~1, a square 0.64
+  double min_circle_fill = 0.65;  // area / enclosing circle's: a pixelated disc 0.66 (r 2 px) to 0.93
+  double min_box_fill = 0.6;      // area / bounding box's: a disc about 0.72-0.8, a turned square 0.5
+  double max_box_fill = 0.88;     // an upright square or rectangle: 1
+  double max_aspect = 1.4;        // of the bounding box, long side over short
   int opening_px = 1;             // radius of the opening that removes speckle; 0: none
 };
 
@@ -45,7 +50,7 @@ struct ColorBall {
   std::string color;
   cv::Rect box;             // in the image
   cv::Mat mask;             // CV_8UC1, box-sized, 255 inside the ball's contour
-  double confidence = 0.0;  // the roundness: min(1, circularity) * min(1, circle fill)
+  double confidence = 0.0;  // the roundness: its enclosing circle's fill, at most 1
   double area_px = 0.0;
 };
 

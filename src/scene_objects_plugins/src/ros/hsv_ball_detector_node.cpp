@@ -2,7 +2,7 @@
 // simulator's semantic stand-in. Subscribes `image` (rgb8 or bgr8, e.g. /head_camera/color/image_raw),
 // publishes `detections` (behavior_msgs/DetectionArray, the image's header, class
 // "<class_prefix>/<color>"). Parameters (private): class_prefix, min_area_px, max_area_px,
-// min_circularity, min_circle_fill, opening_px, and colors: a list of
+// min_circle_fill, min_box_fill, max_box_fill, max_aspect, opening_px, and colors: a list of
 // {color: yellow, hue: [20, 32], saturation: [120, 255], value: [60, 255]} (OpenCV's HSV scale);
 // without it the simulator's named colors. A bad configuration stops the node with the reason.
 #include <ros/ros.h>
@@ -34,8 +34,10 @@ std::string readConfig(ros::NodeHandle& params, HsvBallDetectorConfig& config) {
   params.param("class_prefix", config.class_prefix, config.class_prefix);
   params.param("min_area_px", config.min_area_px, config.min_area_px);
   params.param("max_area_px", config.max_area_px, config.max_area_px);
-  params.param("min_circularity", config.min_circularity, config.min_circularity);
   params.param("min_circle_fill", config.min_circle_fill, config.min_circle_fill);
+  params.param("min_box_fill", config.min_box_fill, config.min_box_fill);
+  params.param("max_box_fill", config.max_box_fill, config.max_box_fill);
+  params.param("max_aspect", config.max_aspect, config.max_aspect);
   params.param("opening_px", config.opening_px, config.opening_px);
   XmlRpc::XmlRpcValue colors;
   if (params.getParam("colors", colors)) {
