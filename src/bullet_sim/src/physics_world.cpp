@@ -437,6 +437,7 @@ std::vector<ObjectState> PhysicsWorld::objectStates() const {
     ObjectState s;
     s.name = object.description.name;
     s.type = object.description.type;
+    s.parameters = object.description.numbers;
     if (object.door) {
       s.pose = object.door->pose();
       s.joints = {{"hinge", object.door->hingeAngle()}, {"lever", object.door->leverAngle()}};

@@ -11,8 +11,15 @@ namespace scene_objects_plugins {
 using behavior_core::Unit;
 
 namespace {
-constexpr double kLatchEndPercentile = 0.03;  // of the mechanism's points along the latch direction
-constexpr double kFarEdgePercentile = 0.99;   // of the panel's points along the hinge direction
+// A lever: a handle standing out from the face on its spindle, and the rose (the round plate on
+// the face behind it, centered on the spindle) reaching above it. Points this far out are the
+// handle's; the rose's top cap is what lies above the handle's top, nearer the face.
+constexpr double kHandleOut = 0.035;        // m from the face
+constexpr double kRoseOut = 0.03;           // m from the face, at most
+constexpr double kCapAboveHandle = 0.005;   // m above the handle's top
+constexpr double kExtentPercentile = 0.05;  // robust extremes of the handle's heights
+constexpr std::size_t kEnoughPoints = 5;
+constexpr double kFarEdgePercentile = 0.99;  // of the panel's points along the hinge direction
 
 double percentile(std::vector<double> values, double fraction) {
   const auto at = values.begin() + static_cast<std::ptrdiff_t>(fraction * (values.size() - 1));
@@ -32,9 +39,9 @@ DoorObject::DoorObject() {
   fields().declare("rule", &rule).oneOf(detectionRules()).optional().describe("Which stable mechanism detection.");
   fields()
       .declare("mechanismPoint", &mechanismPoint)
-      .oneOf({"latch_end", "centroid"})
+      .oneOf({"rose", "centroid"})
       .optional()
-      .describe("latch_end: a lever's spindle, at the handle's latch-side end; centroid: the points' median.");
+      .describe("rose: a lever's spindle, the center of the rose behind its handle; centroid: the points' median.");
   fields()
       .declare("planeThreshold", &planeThreshold, Unit::Meters)
       .range(0.002, 0.5)
@@ -94,13 +101,27 @@ std::string DoorObject::refresh(const SceneView& view, double) {
   const double mechanism_center_y = median(mech_y);
   // The hinge is on the panel's side of the mechanism (a mechanism sits near the latch edge).
   const double hinge_sign = panel_y >= mechanism_center_y ? 1.0 : -1.0;
-  const double mechanism_y = mechanismPoint == "centroid" ? mechanism_center_y
-                             : hinge_sign > 0.0           ? percentile(mech_y, kLatchEndPercentile)
-                                                          : percentile(mech_y, 1.0 - kLatchEndPercentile);
+  double mechanism_y = mechanism_center_y, height = median(mech_z);
+  if (mechanismPoint == "rose") {
+    // The spindle's height is the handle's middle: the middle of its extremes, not its median,
+    // since the camera sees the top of a handle more than its underside.
+    std::vector<double> handle_z;
+    for (std::size_t i = 0; i < mech_z.size(); ++i)
+      if (x.dot((*mechanism->points)[i].cast<double>()) - face >= kHandleOut) handle_z.push_back(mech_z[i]);
+    if (handle_z.size() >= kEnoughPoints) {
+      const double low = percentile(handle_z, kExtentPercentile), high = percentile(handle_z, 1.0 - kExtentPercentile);
+      height = 0.5 * (low + high);
+      // Along the face: the middle of the rose's top cap, which nothing in front hides.
+      std::vector<double> cap_y;
+      for (std::size_t i = 0; i < mech_z.size(); ++i)
+        if (mech_z[i] >= high + kCapAboveHandle && x.dot((*mechanism->points)[i].cast<double>()) - face <= kRoseOut)
+          cap_y.push_back(mech_y[i]);
+      if (cap_y.size() >= kEnoughPoints) mechanism_y = median(cap_y);
+    }
+  }
   std::vector<double> toward_hinge;
   for (double v : along_y) toward_hinge.push_back(hinge_sign * v);
   const double hinge_y = hinge_sign * percentile(toward_hinge, kFarEdgePercentile);
-  const double height = median(mech_z);
   // y = z cross x points to the camera's right as it looks at the face: the hinge on +y is on its right.
   hinge_side_ = hinge_sign > 0.0 ? "right" : "left";
   auto on_face = [&](double along_y, double at_height) {

@@ -15,8 +15,10 @@
 using namespace scene_objects_plugins;
 
 namespace {
-// A door in world: approach face at x = face_x facing -x (the camera at the origin looks along +x),
-// yawed by yaw about the spindle; hinge on the camera's right (world -y) when right_hinge.
+// A door in world, its lever as bullet_sim builds it (a 3 cm rose on the face, a spindle, a
+// 13 cm handle 5.5 cm out pointing to the hinge; the handle hides the rose behind it): approach face at x = face_x
+// facing -x (the camera at the origin looks along +x), yawed by yaw about the spindle; hinge on the camera's right
+// (world -y) when right_hinge.
 struct Door {
   double face_x = 1.3;
   double spindle_y = 0.3;  // world y of the spindle
@@ -52,6 +54,10 @@ DoorPoints doorPoints(const Door& d, double noise_m, unsigned seed = 3) {
   for (double along = -0.011; along <= 0.13 - 0.011; along += 0.004)  // the handle, 5.5 cm out
     for (double up = -0.011; up <= 0.011; up += 0.004) lever->push_back(at(0.055, along, up));
   for (double out = 0.0; out <= 0.055; out += 0.005) lever->push_back(at(out, 0.0, 0.0));  // spindle
+  for (double along = -0.03; along <= 0.03; along += 0.004)  // the rose, 3 cm in radius, on the face
+    for (double up = -0.03; up <= 0.03; up += 0.004)
+      if (along * along + up * up <= 0.03 * 0.03 && (std::abs(up) > 0.011 || along < -0.011))
+        lever->push_back(at(0.006, along, up));
   return {panel, lever, spindle, spindle + turn * Eigen::Vector3d(0, toward_hinge * (d.width - 0.075), 0)};
 }
 
@@ -117,8 +123,8 @@ TEST(DoorObject, CentroidMechanismPointSitsOnTheHandle) {
   Fixture f(Door{});
   f.feed(0.0, 1.5);
   ASSERT_EQ(f.scene.setupObject("Door", "door", R"({"mechanismPoint": "centroid"})", 1.5), "");
-  // The handle points 13 cm back toward the hinge: its median is several cm off the spindle.
-  EXPECT_GT((f.frame().pose_in_world.translation() - f.door.spindle).norm(), 0.03);
+  // The handle points 13 cm back toward the hinge: its points' median is off the spindle.
+  EXPECT_GT((f.frame().pose_in_world.translation() - f.door.spindle).norm(), 0.015);
 }
 
 TEST(DoorObject, ReasonsWhenItCannotBeSetUp) {

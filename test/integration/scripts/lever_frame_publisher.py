@@ -7,7 +7,10 @@ Frame `<door>_lever` (e.g. `door_lever`): origin on the panel's approach face at
 spindle, x toward the approach side (the panel's normal), z up, y = z cross x. The frame turns
 with the panel. Its x and z come from physical features, so a mirrored door has the mirrored
 frame and a mirrored behavior (poses reflected across this frame's x-z plane) opens it.
-Geometry follows bullet_sim's door model; parameters come from the world file (~world_file).
+Frame `<door>_hinge`: the same axes, origin on the hinge axis at the lever's height (where the
+perceived door's hinge frame will be): a pull turns the palm about its z.
+Geometry follows bullet_sim's door model, with the door's parameters as the simulator drew them
+for its seed (SimObjectState.parameter_*); the world file (~world_file) says which doors there are.
 """
 import math
 
@@ -22,11 +25,10 @@ DEFAULTS = {"width": 0.91, "thickness": 0.045, "frame_depth": 0.14, "lever.heigh
 LATCH_SIDE_INSET = 0.075  # m from the latch-side post to the spindle
 
 
-def parameter(door, key):
-    value = door
-    for part in key.split("."):
-        value = value.get(part) if isinstance(value, dict) else None
-    return float(value) if value is not None else DEFAULTS[key]
+def parameter(state, key):
+    """The door's parameter as the simulator drew it for this seed, else bullet_sim's default."""
+    drawn = dict(zip(state.parameter_name, state.parameter_value))
+    return float(drawn[key]) if key in drawn else DEFAULTS[key]
 
 
 def yaw_of(q):
@@ -48,18 +50,21 @@ class LeverFramePublisher:
             if door is None or door.get("opens", "pull") != "pull":
                 continue
             hinge_angle = dict(zip(state.joint_name, state.joint_position)).get("hinge", 0.0)
-            self.broadcaster.sendTransform(self.lever_transform(state, door, hinge_angle, message.header.stamp))
+            self.broadcaster.sendTransform([
+                self.door_transform(state, door, hinge_angle, message.header.stamp, "_lever", 0.0),
+                self.door_transform(state, door, hinge_angle, message.header.stamp, "_hinge", 1.0)])
 
-    def lever_transform(self, state, door, hinge_angle, stamp):
-        width = parameter(door, "width")
-        half_depth = parameter(door, "frame_depth") / 2.0
+    def door_transform(self, state, door, hinge_angle, stamp, suffix, at_hinge):
+        """The lever frame (at_hinge 0) or the same axes on the hinge axis (at_hinge 1)."""
+        width = parameter(state, "width")
+        half_depth = parameter(state, "frame_depth") / 2.0
         right = door.get("hinge_side", "right") == "right"
         side = 1.0 if right else -1.0
         opening_sign = 1.0 if right else -1.0  # a pull door's panel turns about +z (right) or -z (left)
         # In the door frame: hinge on the approach face, spindle across the panel from it.
         hinge_x, hinge_y = -half_depth, -side * width / 2.0
         theta = opening_sign * hinge_angle
-        reach = side * (width - LATCH_SIDE_INSET)
+        reach = (1.0 - at_hinge) * side * (width - LATCH_SIDE_INSET)
         lx = hinge_x - math.sin(theta) * reach
         ly = hinge_y + math.cos(theta) * reach
         lever_yaw = theta + math.pi  # x toward the approach side (-x of the door)
@@ -68,10 +73,10 @@ class LeverFramePublisher:
         t = TransformStamped()
         t.header.stamp = stamp
         t.header.frame_id = self.world_frame
-        t.child_frame_id = state.name + "_lever"
+        t.child_frame_id = state.name + suffix
         t.transform.translation.x = state.pose.position.x + c * lx - s * ly
         t.transform.translation.y = state.pose.position.y + s * lx + c * ly
-        t.transform.translation.z = state.pose.position.z + parameter(door, "lever.height")
+        t.transform.translation.z = state.pose.position.z + parameter(state, "lever.height")
         yaw = door_yaw + lever_yaw
         t.transform.rotation.z = math.sin(yaw / 2.0)
         t.transform.rotation.w = math.cos(yaw / 2.0)

@@ -3,7 +3,8 @@
 from the simulator's ground truth, read only by tests). Over ~samples new stamps of ~frame it looks
 up ~frame in ~truth_frame through tf2 and requires the position within ~position_tolerance and the
 rotation within ~angle_tolerance_deg; the hinge part must lie on the ~hinge_side (+y of the lever
-frame is the approaching robot's right) at ~hinge_distance from the spindle within ~hinge_tolerance.
+frame is the approaching robot's right) and within ~hinge_tolerance of the ground-truth hinge axis
+(~truth_hinge_frame, along the face).
 Waits on conditions with a wall-clock ~timeout, never sleeps.
 """
 import math
@@ -35,15 +36,15 @@ class DoorPerception(unittest.TestCase):
     def on_status(self, message):
         self.status = message.data
 
-    def lookup(self, frame):
+    def lookup(self, frame, truth=None):
         try:
-            return self.buffer.lookup_transform(self.truth, frame, rospy.Time(0))
+            return self.buffer.lookup_transform(truth or self.truth, frame, rospy.Time(0))
         except tf2_ros.TransformException:
             return None
 
     def test_door_frames_match_the_lever(self):
         deadline = time.monotonic() + self.timeout
-        errors, stamps, hinge = [], set(), None
+        errors, stamps, hinge, hinge_error = [], set(), None, None
         while len(errors) < self.samples and time.monotonic() < deadline and not rospy.is_shutdown():
             t = self.lookup(self.frame)
             if t is not None and t.header.stamp not in stamps:
@@ -52,6 +53,7 @@ class DoorPerception(unittest.TestCase):
                 errors.append((math.sqrt(p.x ** 2 + p.y ** 2 + p.z ** 2), p.x, p.y, p.z,
                                rotation_angle_deg(t.transform.rotation)))
                 hinge = self.lookup(self.frame + "/hinge") or hinge
+                hinge_error = self.lookup(self.frame + "/hinge", rospy.get_param("~truth_hinge_frame", "door_hinge"))
             rospy.rostime.wallsleep(0.05)  # polls tf2's buffer: the condition has no callback of its own
         self.assertGreaterEqual(len(errors), self.samples, "after %.0f s: %d samples of %s in %s; scene status:\n%s"
                                 % (self.timeout, len(errors), self.frame, self.truth, self.status))
@@ -67,8 +69,10 @@ class DoorPerception(unittest.TestCase):
         print("%s/hinge in %s: x %+.3f y %+.3f z %+.3f" % (self.frame, self.truth, h.x, h.y, h.z))
         side = "right" if h.y > 0 else "left"
         self.assertEqual(side, rospy.get_param("~hinge_side", "right"))
-        self.assertLessEqual(abs(abs(h.y) - rospy.get_param("~hinge_distance", 0.835)),
-                             rospy.get_param("~hinge_tolerance", 0.05))
+        self.assertIsNotNone(hinge_error, "no ground-truth hinge frame")
+        e = hinge_error.transform.translation
+        print("%s/hinge from the hinge axis: along the face %+.3f m, height %+.3f m" % (self.frame, e.y, e.z))
+        self.assertLessEqual(abs(e.y), rospy.get_param("~hinge_tolerance", 0.05))
 
 
 if __name__ == "__main__":

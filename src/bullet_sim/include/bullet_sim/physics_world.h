@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +33,8 @@ struct ObjectState {
   std::vector<std::pair<std::string, double>> joints;  // doors: hinge, lever
   bool latched = false;
   std::string held_by;  // the hand holding it (or, for a door, its lever), "" if none
+  // The description's numbers as the seed drew them (width, closer.stiffness, ...): for scoring.
+  std::map<std::string, double> parameters;
 };
 
 class PhysicsWorld {

@@ -26,6 +26,10 @@ void GroundTruthPublisher::publish(const PhysicsWorld& world, const ros::Time& s
     }
     o.latched = s.latched;
     o.held_by = s.held_by;
+    for (const auto& [name, value] : s.parameters) {
+      o.parameter_name.push_back(name);
+      o.parameter_value.push_back(value);
+    }
     msg.objects.push_back(o);
   }
   pub_.publish(msg);

@@ -4,10 +4,12 @@
 // mechanism detection by rule and the panel detection nearest to it, and follows both by id.
 // Each refresh fits the panel's approach face with RANSAC (PCL), squared to the vertical, then:
 //  - frame scene/<name> (the mechanism): on the face plane at the mechanism, x the face's normal
-//    toward the camera, z up. For a lever (`mechanismPoint: latch_end`) the origin is at the
-//    handle's latch-side end, where its spindle is (a lever points back toward the hinge from its
-//    spindle, so the centroid of its points lies several cm off the turning axis); `centroid`
-//    takes the points' median (a knob, a push bar).
+//    toward the camera, z up. For a lever (`mechanismPoint: rose`) the origin is its spindle: at
+//    the height of the handle's middle (the middle of its extremes: a camera above sees its top
+//    more than its underside) and, along the face, at the middle of the rose's top cap (the round
+//    plate behind the handle, centered on the spindle, above the handle). A lever points back
+//    toward the hinge from its spindle, so the centroid of its points lies off the turning axis;
+//    `centroid` takes the points' median (a knob, a push bar).
 //  - part hinge: on the face plane at the mechanism's height, at the panel points' far edge on
 //    the hinge side (the side of the panel's centroid from the mechanism); part panel: the panel's
 //    centroid on the face plane. Both with the mechanism frame's axes.
@@ -25,9 +27,9 @@ class DoorObject : public SceneObject {
 
   std::string mechanismClass = "door_lever";  // door_lever | door_knob | push_bar
   std::string panelClass = "door_panel";
-  std::string rule = "nearest";              // of the mechanisms: nearest | most_confident | leftmost | rightmost
-  std::string mechanismPoint = "latch_end";  // latch_end | centroid
-  double planeThreshold = 0.04;              // m: RANSAC inlier distance (stereo noise grows with depth)
+  std::string rule = "nearest";         // of the mechanisms: nearest | most_confident | leftmost | rightmost
+  std::string mechanismPoint = "rose";  // rose | centroid
+  double planeThreshold = 0.04;         // m: RANSAC inlier distance (stereo noise grows with depth)
   int minPanelPoints = 200;
 
   std::string setup(const SceneView& view, double now) override;
