@@ -1,8 +1,8 @@
 <!-- One run of door_sweep (rosrun integration_tests door_sweep): the door tests' pieces
      (simulator + whole-body controller, the executor running the behavior automatically) with a
      seed, and sweep_monitor.py, which writes the outcome to result_file and ends the launch.
-     task: door (test-only lever frames from the world file) or carry (the camera on, the OpenCV
-     color detector and the behavior scene: perceived frames). -->
+     The camera is on and the executor hosts the behavior scene: the behaviors run on perceived
+     frames. task: door or carry (which adds the OpenCV color detector). -->
 <launch>
   <arg name="world"/>
   <arg name="behavior"/>
@@ -26,19 +26,16 @@
   <include file="$(find humanoid_wbc)/launch/robot.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
-    <arg name="camera" value="$(eval task == 'carry')"/>
+    <arg name="camera" value="true"/>
     <arg name="headless" value="true"/>
     <arg name="overrides" value="$(arg wbc_overrides)"/>
   </include>
-  <node if="$(eval task == 'door')" name="lever_frames" pkg="integration_tests" type="lever_frame_publisher.py">
-    <param name="world_file" value="$(arg config_dir)/worlds/$(arg world).yaml"/>
-  </node>
   <include if="$(eval task == 'carry')" file="$(find scene_objects_plugins)/launch/hsv_ball_detector.launch"/>
   <include file="$(find behavior_core)/launch/executor.launch">
     <arg name="behavior" value="$(arg behavior)"/>
     <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
     <arg name="auto" value="true"/>
-    <arg name="scene_plugin" value="$(eval 'scene_objects_plugins/RosScene' if task == 'carry' else '')"/>
+    <arg name="scene_plugin" value="scene_objects_plugins/RosScene"/>
   </include>
   <node name="sweep_monitor" pkg="integration_tests" type="sweep_monitor.py" required="true" output="screen">
     <param name="task" value="$(arg task)"/>

@@ -1,5 +1,6 @@
-<!-- Shared by the door tests: simulator + whole-body controller, the test-only lever frames,
-     the executor running the behavior automatically, and the test. Included with arguments. -->
+<!-- Shared by the door tests: simulator (head camera on) + whole-body controller, the executor
+     hosting the behavior scene and running the behavior automatically (its door frame is
+     perceived: scene/door), and the test. Included with arguments. -->
 <launch>
   <arg name="world"/>
   <arg name="behavior"/>
@@ -10,16 +11,14 @@
   <include file="$(find humanoid_wbc)/launch/robot.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
-    <arg name="camera" value="false"/>
+    <arg name="camera" value="true"/>
     <arg name="headless" value="true"/>
   </include>
-  <node name="lever_frames" pkg="integration_tests" type="lever_frame_publisher.py">
-    <param name="world_file" value="$(arg config_dir)/worlds/$(arg world).yaml"/>
-  </node>
   <include file="$(find behavior_core)/launch/executor.launch">
     <arg name="behavior" value="$(arg behavior)"/>
     <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
     <arg name="auto" value="true"/>
+    <arg name="scene_plugin" value="scene_objects_plugins/RosScene"/>
   </include>
   <test test-name="$(arg test_name)" pkg="integration_tests" type="door_opening_test.py" time-limit="300">
     <param name="door" value="door"/>
