@@ -35,6 +35,8 @@ add_library(scene_objects
   src/plane_fit.cpp
   src/scene.cpp
   src/scene_action.cpp
+  src/scene_shape_count.cpp
+  src/shape_contains_condition.cpp
   src/scene_object.cpp
   src/shape_count.cpp
 )
@@ -75,7 +77,7 @@ install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CAT
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count scene scene_action)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count shape_contains_condition scene scene_action)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()

@@ -2,6 +2,9 @@
   <class name="SceneAction" type="scene_objects_plugins::SceneActionType" base_class_type="behavior_core::NodeType">
     <description>Set up, freeze, unfreeze or delete a behavior scene object, or clear the scene.</description>
   </class>
+  <class name="ShapeContainsCondition" type="scene_objects_plugins::ShapeContainsConditionType" base_class_type="behavior_core::NodeType">
+    <description>Succeeds when the camera's points inside a sphere, capsule or box posed in a frame are within a count (and mean HSV) range.</description>
+  </class>
 </library>
 <library path="lib/libscene_objects_ros">
   <class name="scene_objects_plugins/RosScene" type="scene_objects_plugins::RosSceneProvider" base_class_type="behavior_core::SceneProvider">

@@ -60,7 +60,7 @@ void fuzzScene(FuzzedDataProvider& in) {
         Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
         camera.translation().z() = in.ConsumeFloatingPointInRange<double>(-10.0, 10.0);
         if (in.ConsumeBool()) {  // the image's cloud, for the objects that read points
-          auto cloud = std::make_shared<WorldCloud>();
+          auto cloud = std::make_shared<ImageCloud>();
           cloud->stamp = t;
           cloud->viewpoint = camera.translation();
           for (int i = in.ConsumeIntegralInRange<int>(0, 300); i > 0; --i) {

@@ -54,6 +54,23 @@ std::string decodeCloud(const sensor_msgs::PointCloud2& message, OrganizedCloud&
       for (int i = 0; i < 3; ++i) std::memcpy(&out[i], point + offsets[i], sizeof(float));
     }
   }
+  cloud.rgb.clear();
+  for (const auto& field : message.fields) {
+    if (field.name != "rgb" || field.count < 1 || std::uint64_t(field.offset) + 4 > message.point_step) continue;
+    if (field.datatype != sensor_msgs::PointField::FLOAT32 && field.datatype != sensor_msgs::PointField::UINT32)
+      continue;
+    cloud.rgb.resize(3 * width * height);
+    for (std::uint64_t v = 0; v < height; ++v) {
+      const std::uint8_t* row = message.data.data() + v * message.row_step;
+      for (std::uint64_t u = 0; u < width; ++u) {
+        std::uint32_t packed;
+        std::memcpy(&packed, row + u * message.point_step + field.offset, 4);
+        std::uint8_t* out = &cloud.rgb[3 * (v * width + u)];
+        out[0] = (packed >> 16) & 0xff, out[1] = (packed >> 8) & 0xff, out[2] = packed & 0xff;
+      }
+    }
+    break;
+  }
   return "";
 }
 

@@ -7,6 +7,7 @@
 #include "scene_objects_plugins/detected_object.h"
 #include "scene_objects_plugins/door_object.h"
 #include "scene_objects_plugins/scene_action.h"
+#include "scene_objects_plugins/shape_contains_condition.h"
 
 namespace scene_objects_plugins {
 using DetectedObjectType = SceneObjectTypeOf<DetectedObject>;
@@ -20,3 +21,4 @@ PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::CompositeFrameType, scene_objects_
 PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::ApproachTableType, scene_objects_plugins::SceneObjectType)
 PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::DoorType, scene_objects_plugins::SceneObjectType)
 PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::SceneActionType, behavior_core::NodeType)
+PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::ShapeContainsConditionType, behavior_core::NodeType)

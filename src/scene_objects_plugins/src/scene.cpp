@@ -73,7 +73,7 @@ class Scene::View : public SceneView {
     stamp = now;
     return "";
   }
-  std::shared_ptr<const WorldCloud> cloud() const override { return scene_.cloud_; }
+  std::shared_ptr<const ImageCloud> cloud() const override { return scene_.cloud_; }
 
  private:
   const Scene& scene_;
@@ -159,7 +159,7 @@ void Scene::addDetections(double stamp, const std::vector<RawDetection>& detecti
   refreshLocked(now);
 }
 
-void Scene::setCloud(std::shared_ptr<const WorldCloud> cloud) {
+void Scene::setCloud(std::shared_ptr<const ImageCloud> cloud) {
   std::lock_guard<std::mutex> lock(mutex_);
   cloud_ = std::move(cloud);
 }

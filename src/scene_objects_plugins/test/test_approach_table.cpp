@@ -25,8 +25,8 @@ struct Table {
 
 // Points of the table's top and front face in world, each pushed along its camera ray by noise of
 // sigma * distance^2 (stereo's growth with depth).
-std::shared_ptr<WorldCloud> tableCloud(const Table& t, double sigma_at_1m, unsigned seed = 1) {
-  auto cloud = std::make_shared<WorldCloud>();
+std::shared_ptr<ImageCloud> tableCloud(const Table& t, double sigma_at_1m, unsigned seed = 1) {
+  auto cloud = std::make_shared<ImageCloud>();
   cloud->stamp = 1.0;
   cloud->viewpoint = kCamera;
   std::mt19937 random(seed);

@@ -1,17 +1,9 @@
 // SceneAction through the real tree executor, with a scene injected in its RobotContext as the
 // executor node does: setup (once, or retried until a detection is stable), freeze, unfreeze,
 // delete, clear; failures carry the scene's reason; a process without a scene says so.
-#include <filesystem>
-
 #include <gtest/gtest.h>
 
-#include <behavior_core/behavior_files.h>
-#include <behavior_core/behavior_tree.h>
-#include <behavior_core/node_type_registry.h>
-#include <behavior_core/offline_robot.h>
-#include <behavior_core/tree_executor.h>
-
-#include "scene_objects_plugins/scene_action.h"
+#include "scene_tree_run.h"
 #include "scene_test_support.h"
 
 using namespace behavior_core;
@@ -21,57 +13,8 @@ using scene_test::raw;
 
 namespace {
 
-class Root : public ControlDefinition {};
-
-const StaticNodeTypeRegistry& types() {
-  static StaticNodeTypeRegistry registry = [] {
-    StaticNodeTypeRegistry r;
-    r.add<Root, ControlExecutor>("Sequence");
-    r.add<scene_objects_plugins::SceneActionDefinition, scene_objects_plugins::SceneActionExecutor>("SceneAction");
-    return r;
-  }();
-  return registry;
-}
-
-// The leaf's last message of its own (the tree executor adds "failed" after it).
-std::string lastLog(const NodeState& leaf) {
-  std::string text;
-  for (const auto& entry : leaf.log.entries()) {
-    if (entry.text != "failed" && entry.text.rfind("started", 0) != 0) text = entry.text;
-  }
-  return text;
-}
-
-// A tree of scene actions run to its end (or its first failure) against a scene.
-class SceneActionRun {
- public:
-  SceneActionRun(BehaviorScene& scene, const std::string& leaves_json) : context_{link_, scene, table_, log_} {
-    BehaviorFiles files(std::filesystem::temp_directory_path(), types());
-    auto loaded = files.parse(R"({"type": "Sequence", "name": "Root", "children": [)" + leaves_json + "]}", "inline");
-    EXPECT_TRUE(loaded.ok()) << formatProblems(loaded.problems);
-    tree_ = std::make_unique<BehaviorTree>(loaded.root, makeExecutorFactory(types(), context_));
-    executor_ = std::make_unique<TreeExecutor>(*tree_);
-    tree_->controls().automaticExecution = true;
-  }
-  // Ticks at 10 Hz from `from` while automatic execution is on, at most until `to`; calls between(t) each tick.
-  double run(double from, double to, const std::function<void(double)>& between = {}) {
-    double t = from;
-    for (; t <= to && tree_->controls().automaticExecution; t += 0.1) {
-      if (between) between(t);
-      executor_->tick(t);
-    }
-    return t;
-  }
-  const NodeState& leaf(int index) const { return *tree_->leaves()[index]; }
-
- private:
-  OfflineRobotLink link_;
-  MirrorTable table_;
-  DiscardingLogSink log_;
-  RobotContext context_;
-  std::unique_ptr<BehaviorTree> tree_;
-  std::unique_ptr<TreeExecutor> executor_;
-};
+using SceneActionRun = scene_test::SceneTreeRun;
+using scene_test::lastLog;
 
 const char* kSetupBall = R"({"type": "SceneAction", "name": "Setup ball", "operation": "setup",
   "objectName": "ball", "objectType": "DetectedObject", "objectFields": "{\"detectionClass\": \"sports_ball\"}"})";

@@ -7,10 +7,29 @@
 // Object definitions cross this interface as JSON text, so behavior_core knows no object type.
 // Times are seconds on the executor's clock (ExecutionContext::now()).
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace behavior_core {
+
+// A shape posed in a frame (a scene object's, a hand's), for counting the camera's depth points
+// inside it: the semantic-free check of the paper's reactive behaviors.
+struct ShapeQuery {
+  std::string shape = "sphere";  // sphere | capsule (its segment along the pose's z) | box
+  std::string frame;             // the pose's parent frame
+  double x = 0.0, y = 0.0, z = 0.0, roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0;
+  double radius = 0.1, length = 0.0;                // sphere, capsule
+  double size_x = 0.2, size_y = 0.2, size_z = 0.2;  // box, full extents
+  double max_age = 1.0;                             // s: an older cloud is refused as stale
+};
+
+struct ShapeQueryResult {
+  std::size_t points = 0;
+  bool has_color = false;                           // the cloud carried colors and points > 0
+  double hue = 0.0, saturation = 0.0, value = 0.0;  // mean color, OpenCV's HSV scale (hue 0..179)
+  double stamp = 0.0;                               // of the cloud counted
+};
 
 class BehaviorScene {
  public:
@@ -29,6 +48,12 @@ class BehaviorScene {
   virtual std::string setObjectFrozen(const std::string& name, bool frozen, double now) = 0;
   virtual std::string deleteObject(const std::string& name) = 0;
   virtual std::string clearObjects() = 0;
+
+  // The latest camera cloud's points inside the query's shape. Returns "" or why it cannot count
+  // (no perception, no cloud yet, a stale one, an unknown frame); a scene without a camera says so.
+  virtual std::string countPointsInShape(const ShapeQuery&, double, ShapeQueryResult&) const {
+    return "cannot count points in a shape: this scene has no camera";
+  }
 };
 
 // A scene with no objects: every reference to one and every scene action is refused with that reason.
@@ -47,6 +72,9 @@ class EmptyScene : public BehaviorScene {
   }
   std::string deleteObject(const std::string& name) override { return "no object '" + name + "'" + kNoPerception; }
   std::string clearObjects() override { return ""; }  // already clear
+  std::string countPointsInShape(const ShapeQuery&, double, ShapeQueryResult&) const override {
+    return std::string("cannot count points in a shape") + kNoPerception;
+  }
 
  private:
   static constexpr const char* kNoPerception = " (this process runs no perception)";

@@ -21,9 +21,11 @@ struct OrganizedCloud {
   std::uint32_t width = 0;
   std::uint32_t height = 0;
   std::vector<Eigen::Vector3f> points;
+  std::vector<std::uint8_t> rgb;  // r, g, b per point when the cloud has an rgb field, else empty
 };
 
-// Reads the float32 x, y, z fields of an organized cloud (height > 1). Returns "" or the reason.
+// Reads the float32 x, y, z fields of an organized cloud (height > 1), and its rgb field (PCL's
+// packing: 0x00RRGGBB in 4 bytes) when there is one. Returns "" or the reason.
 std::string decodeCloud(const sensor_msgs::PointCloud2& message, OrganizedCloud& cloud);
 
 // The finite points of cloud under the detection's mask. The cloud must be the image's size

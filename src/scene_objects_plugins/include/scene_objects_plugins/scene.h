@@ -40,7 +40,7 @@ class Scene : public behavior_core::BehaviorScene {
                      const Eigen::Isometry3d& camera_in_world, double now);
   // Perception: the cloud of the latest image in world, for the objects that read points. Call it
   // before that image's addDetections, which refreshes the objects.
-  void setCloud(std::shared_ptr<const WorldCloud> cloud);
+  void setCloud(std::shared_ptr<const ImageCloud> cloud);
   // Prunes and refreshes live objects without new detections (composites of robot frames move).
   void refresh(double now);
 
@@ -69,6 +69,9 @@ class Scene : public behavior_core::BehaviorScene {
   std::string setObjectFrozen(const std::string& name, bool frozen, double now) override;
   std::string deleteObject(const std::string& name) override;
   std::string clearObjects() override;
+  // The latest image cloud's points in the query's shape (scene_shape_count.cpp).
+  std::string countPointsInShape(const behavior_core::ShapeQuery& query, double now,
+                                 behavior_core::ShapeQueryResult& result) const override;
 
  private:
   class View;
@@ -87,7 +90,7 @@ class Scene : public behavior_core::BehaviorScene {
   PersistentDetections detections_;
   Eigen::Isometry3d camera_ = Eigen::Isometry3d::Identity();
   bool has_camera_ = false;
-  std::shared_ptr<const WorldCloud> cloud_;
+  std::shared_ptr<const ImageCloud> cloud_;
   FrameLookup lookup_;
   std::vector<Entry> entries_;  // setup order
   std::unique_ptr<View> view_;

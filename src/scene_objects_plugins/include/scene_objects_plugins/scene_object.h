@@ -18,7 +18,7 @@
 #include <behavior_core/field.h>
 
 #include "scene_objects_plugins/persistent_detections.h"
-#include "scene_objects_plugins/world_cloud.h"
+#include "scene_objects_plugins/image_cloud.h"
 
 namespace scene_objects_plugins {
 
@@ -43,7 +43,7 @@ class SceneView {
                                   double& stamp) const = 0;
   // The latest point cloud in world (objects that work on points alone: a table's edge); null
   // before any.
-  virtual std::shared_ptr<const WorldCloud> cloud() const = 0;
+  virtual std::shared_ptr<const ImageCloud> cloud() const = 0;
 };
 
 class SceneObject {

@@ -63,6 +63,9 @@ void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node
     }
   });
   subscribers_.push_back(node_handle_->subscribe(cloud_topic, 2, &RosSceneProvider::onCloud, this));
+  const std::string camera_info_topic =
+      params.param<std::string>("camera_info_topic", "/head_camera/color/camera_info");
+  subscribers_.push_back(node_handle_->subscribe(camera_info_topic, 1, &RosSceneProvider::onCameraInfo, this));
   for (const auto& topic : detection_topics) {
     subscribers_.push_back(node_handle_->subscribe(topic, 10, &RosSceneProvider::onDetections, this));
   }
@@ -83,6 +86,10 @@ void RosSceneProvider::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) 
   clouds_.push_back(cloud);
   while (clouds_.size() > kCloudsKept) clouds_.pop_front();
   processPending();
+}
+
+void RosSceneProvider::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) {
+  intrinsics_ = {info->K[0], info->K[4], info->K[2], info->K[5]};
 }
 
 void RosSceneProvider::onDetections(const behavior_msgs::DetectionArray::ConstPtr& detections) {
@@ -129,10 +136,13 @@ bool RosSceneProvider::process(const behavior_msgs::DetectionArray& detections,
     // that read points; built here, on perception's thread, and handed over by pointer.
     if (cloud_message.header.stamp != world_cloud_stamp_) {
       world_cloud_stamp_ = cloud_message.header.stamp;
-      auto world_cloud = std::make_shared<WorldCloud>();
+      auto world_cloud = std::make_shared<ImageCloud>();
       world_cloud->stamp = cloud_message.header.stamp.toSec();
       world_cloud->viewpoint = camera_in_world.translation();
       world_cloud->points.reserve(cloud.points.size());
+      world_cloud->organized = cloud;  // for the shape-contains count, in the camera's frame
+      world_cloud->camera_in_world = camera_in_world;
+      world_cloud->intrinsics = intrinsics_;
       const Eigen::Isometry3f to_world = camera_in_world.cast<float>();
       for (const auto& p : cloud.points)
         if (p.allFinite()) world_cloud->points.push_back(to_world * p);

@@ -16,6 +16,7 @@
 #include <behavior_msgs/DetectionArray.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -35,6 +36,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
 
  private:
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info);
   void onDetections(const behavior_msgs::DetectionArray::ConstPtr& detections);
   // Pairs waiting detections with their image's cloud; drops those whose cloud never came.
   void processPending();
@@ -59,8 +61,10 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;        // the last few images'
   std::deque<behavior_msgs::DetectionArray::ConstPtr> pending_;  // waiting for their cloud or tf
   std::map<std::string, ros::Time> published_;                   // frame id -> last stamp sent
-  ros::Time world_cloud_stamp_;                                  // of the last cloud handed to the scene
-  std::unique_ptr<ros::AsyncSpinner> spinner_;                   // last: stopped first
+  ros::Time world_cloud_stamp_;
+  PinholeIntrinsics intrinsics_;  // from camera_info; fx 0 until it arrives                                  // of the
+                                  // last cloud handed to the scene
+  std::unique_ptr<ros::AsyncSpinner> spinner_;  // last: stopped first
 };
 
 }  // namespace scene_objects_plugins
