@@ -159,6 +159,11 @@ void Scene::addDetections(double stamp, const std::vector<RawDetection>& detecti
   refreshLocked(now);
 }
 
+std::string Scene::lookupFrameLocked(const std::string& frame, double now, Eigen::Isometry3d& pose) const {
+  double stamp = 0.0;
+  return view_->lookupFrame(frame, now, pose, stamp);
+}
+
 void Scene::setCloud(std::shared_ptr<const ImageCloud> cloud) {
   std::lock_guard<std::mutex> lock(mutex_);
   cloud_ = std::move(cloud);

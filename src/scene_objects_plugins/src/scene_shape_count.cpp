@@ -39,8 +39,7 @@ std::string Scene::countPointsInShape(const behavior_core::ShapeQuery& query, do
   {
     std::lock_guard<std::mutex> lock(mutex_);
     cloud = cloud_;
-    double stamp = 0.0;
-    const std::string error = view_->lookupFrame(query.frame, now, frame, stamp);
+    const std::string error = lookupFrameLocked(query.frame, now, frame);
     if (!error.empty()) return "the shape's frame '" + query.frame + "': " + error;
   }
   if (!cloud || cloud->organized.points.empty()) return "no camera cloud yet";
@@ -51,8 +50,8 @@ std::string Scene::countPointsInShape(const behavior_core::ShapeQuery& query, do
   shape.pose = cloud->camera_in_world.inverse() * frame * poseOf(query);
   const auto& organized = cloud->organized;
   const bool colors = organized.rgb.size() == 3 * organized.points.size();
-  const ShapeCount count =
-      countPointsInShape(organized, colors ? organized.rgb.data() : nullptr, cloud->intrinsics, shape);
+  const ShapeCount count = scene_objects_plugins::countPointsInShape(organized, colors ? organized.rgb.data() : nullptr,
+                                                                     cloud->intrinsics, shape);
   result = {};
   result.points = count.points;
   result.stamp = cloud->stamp;

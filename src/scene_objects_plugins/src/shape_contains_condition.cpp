@@ -12,7 +12,11 @@ using behavior_core::LogLevel;
 using behavior_core::Unit;
 
 ShapeContainsConditionDefinition::ShapeContainsConditionDefinition() {
-  fields().declare("shape", &shape).oneOf({"sphere", "capsule", "box"}).describe("The volume whose points count.");
+  fields()
+      .declare("shape", &shape)
+      .oneOf({"sphere", "capsule", "box"})
+      .optional()
+      .describe("The volume whose points count.");
   fields().declare("parentFrame", &parentFrame).as(FieldKind::FrameName).describe("The frame the shape is posed in.");
   for (auto [name, member] : {std::pair<const char*, double*>{"x", &x}, {"y", &y}, {"z", &z}})
     fields().declare(name, member, Unit::Meters).range(-10.0, 10.0).optional().describe("The shape's center.");

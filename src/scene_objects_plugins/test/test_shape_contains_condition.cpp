@@ -47,9 +47,10 @@ Scene& sceneWithFrames(Scene& scene) {
   return scene;
 }
 
-std::string sphereAt(double x, double z, const std::string& extra = "") {
+std::string sphereAt(double x, double z, const std::string& extra = "", int min_points = 50) {
   return R"({"type": "ShapeContainsCondition", "name": "Red ahead", "shape": "sphere", "parentFrame": "pelvis", "x": )" +
-         std::to_string(x) + R"(, "z": )" + std::to_string(z) + R"(, "radius": 0.15, "minPoints": 50)" + extra + "}";
+         std::to_string(x) + R"(, "z": )" + std::to_string(z) + R"(, "radius": 0.15, "minPoints": )" +
+         std::to_string(min_points) + extra + "}";
 }
 const char* kAfter = R"({"type": "SceneAction", "name": "After", "operation": "clear"})";
 }  // namespace
@@ -67,7 +68,7 @@ TEST(ShapeContainsCondition, SucceedsWithTheCountAndColorInItsLog) {
 
 TEST(ShapeContainsCondition, FailsOnCountOrColorAndHaltsTheSequence) {
   for (const std::string& leaf : {sphereAt(1.0, 0.5),                                   // empty space
-                                  sphereAt(2.0, 0.5, R"(, "maxPoints": 10)"),           // too many
+                                  sphereAt(2.0, 0.5, R"(, "maxPoints": 10)", 0),        // too many
                                   sphereAt(2.0, 0.5, R"(, "minHsv": [100, 0, 0])")}) {  // not blue
     Scene scene(scene_objects_plugins::builtinObjectTypes());
     sceneWithFrames(scene).setCloud(wallCloud(0.0));

@@ -84,6 +84,8 @@ class Scene : public behavior_core::BehaviorScene {
   std::vector<std::string> sourceObjectsLocked(const SceneObject& object) const;
   bool dependsOnLocked(const std::string& object, const std::string& on) const;
   void refreshLocked(double now);
+  // A frame as objects see it (SceneView::lookupFrame), for the scene's own queries.
+  std::string lookupFrameLocked(const std::string& frame, double now, Eigen::Isometry3d& pose) const;
 
   const SceneObjectTypeRegistry& types_;
   mutable std::mutex mutex_;
