@@ -47,21 +47,27 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("BENCH shape_count_cloud_points value=%zu\n", cloud.points.size());
-  CountShape sphere, capsule, box;
-  sphere.kind = CountShape::Kind::Sphere;
+  auto surfaceAt = [&](int u, int v) { return cloud.points[v * width + u].cast<double>(); };
+  CountShape sphere, capsule, box, everything;
+  sphere.kind = CountShape::Kind::Sphere;  // at a hand, on the near surface
   sphere.radius = 0.12;
-  sphere.pose.translation() = Eigen::Vector3d(0.2, 0.3, 1.4);
-  capsule.kind = CountShape::Kind::Capsule;
+  sphere.pose.translation() = surfaceAt(800, 500);
+  capsule.kind = CountShape::Kind::Capsule;  // upright on the wall, as the table search's
   capsule.radius = 0.05;
   capsule.length = 0.75;
-  capsule.pose.translation() = Eigen::Vector3d(-0.3, 0.2, 1.2);
+  capsule.pose.translation() = surfaceAt(400, 200);
   capsule.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   box.kind = CountShape::Kind::Box;
   box.size = Eigen::Vector3d(0.9, 1.5, 0.6);  // a doorway's volume
   box.pose.translation() = Eigen::Vector3d(0.0, -0.2, 2.8);
+  everything.kind = CountShape::Kind::Box;  // the worst case: the shape covers the whole view
+  everything.size = Eigen::Vector3d(20.0, 20.0, 5.9);
+  everything.pose.translation() = Eigen::Vector3d(0.0, 0.0, 3.0);
   std::size_t n = 0;
-  for (const auto& [name, shape] :
-       {std::pair<const char*, CountShape>{"sphere", sphere}, {"capsule", capsule}, {"box", box}}) {
+  for (const auto& [name, shape] : {std::pair<const char*, CountShape>{"sphere", sphere},
+                                    {"capsule", capsule},
+                                    {"box", box},
+                                    {"box_whole_view", everything}}) {
     const double ms = medianMs(runs, [&] { n = countPointsInShape(cloud, nullptr, camera, shape).points; });
     std::printf("BENCH shape_contains_ms shape=%s points=%zu cloud=1280x720 value=%.3f\n", name, n, ms);
   }
