@@ -28,7 +28,12 @@ ws_install_deps() {
 # Builds the workspace (Release with assertions kept, tests included) and sources devel/setup.bash.
 ws_build() {
   local jobs=${WS_JOBS:-$(nproc)}
-  (cd "$WS_ROOT" && catkin_make -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON -j"$jobs" "$@") || return 1
+  # catkin_make keeps an --only-pkg-with-deps whitelist in the CMake cache; a plain build clears it,
+  # so ./test.sh after a partial build still builds (and tests) every package.
+  local whitelist=(-DCATKIN_WHITELIST_PACKAGES=)
+  case " $* " in *" --only-pkg-with-deps "*) whitelist=() ;; esac
+  (cd "$WS_ROOT" && catkin_make -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON "${whitelist[@]}" -j"$jobs" "$@") ||
+    return 1
   ws_source
 }
 
