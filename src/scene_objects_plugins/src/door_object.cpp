@@ -72,6 +72,8 @@ std::string DoorObject::refresh(const SceneView& view, double) {
     return "its " + mechanismClass + " detection #" + std::to_string(mechanism_id_) + " is lost";
   if (panel == nullptr) return "its " + panelClass + " detection #" + std::to_string(panel_id_) + " is lost";
   if (!panel->points || !mechanism->points) return "its detections carry no depth points";
+  // The scene refreshes at its publish rate as well as per image: fit only points not fitted yet.
+  if (hasFrames() && panel->points == fitted_panel_ && mechanism->points == fitted_mechanism_) return "";
   Eigen::Isometry3d camera;
   if (!view.viewpoint(camera)) return "no camera viewpoint yet";
   PlaneFit plane;
@@ -138,6 +140,8 @@ std::string DoorObject::refresh(const SceneView& view, double) {
              {"hinge", on_face(hinge_y, height)},
              {"panel", on_face(panel_y, median(panel_z))}},
             std::min(mechanism->last_seen, panel->last_seen));
+  fitted_panel_ = panel->points;
+  fitted_mechanism_ = mechanism->points;
   return "";
 }
 

@@ -42,6 +42,7 @@ class DoorObject : public SceneObject {
  private:
   std::uint64_t mechanism_id_ = 0, panel_id_ = 0;
   std::string hinge_side_;
+  MaskPointsInWorld fitted_panel_, fitted_mechanism_;  // the points the frames come from
 };
 
 }  // namespace scene_objects_plugins
