@@ -26,6 +26,7 @@ add_library(bullet_sim
   src/robot_model.cpp
   src/door.cpp
   src/physics_world.cpp
+  src/contact_report.cpp
   src/grasp_manager.cpp
   src/camera_config.cpp
   src/rasterizer.cpp
@@ -71,6 +72,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_robot_model.cpp
     test/test_camera.cpp
     test/test_grasp.cpp
+    test/test_contacts.cpp
     test/test_main.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   if(TARGET test_bullet_sim_core)

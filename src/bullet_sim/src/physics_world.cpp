@@ -1,6 +1,7 @@
 #include "bullet_sim/physics_world.h"
 
 #include "bullet_helpers.h"
+#include "contact_report.h"
 #include "grasp_manager.h"
 #include "bullet_sim/door.h"
 #include "bullet_sim/rigid_object.h"
@@ -525,6 +526,23 @@ bool PhysicsWorld::setDoorAngles(const std::string& name, double hinge, double l
   }
   object->door->setAngles(hinge, lever);
   return true;
+}
+
+std::vector<BodyContact> PhysicsWorld::contacts() const {
+  const Impl& w = *impl_;
+  auto name_of = [&w](const btCollisionObject* object) -> std::string {
+    if (object == w.floor.get()) return "floor";
+    if (const auto* link = btMultiBodyLinkCollider::upcast(object)) {
+      if (w.robot && link->m_multiBody == w.robot->multiBody()) return "robot/" + w.robot->linkName(link->m_link);
+      for (const auto& o : w.objects)
+        if (o.door && o.door->multiBody() == link->m_multiBody)
+          return o.description.name + (link->m_link < 0 ? "/frame" : link->m_link == 0 ? "/panel" : "/lever");
+    }
+    for (const auto& o : w.objects)
+      if (o.body.get() == object) return o.description.name;
+    return "unnamed";
+  };
+  return collectContacts(w.dispatcher, w.dt, name_of);
 }
 
 void PhysicsWorld::collectRenderItems(std::vector<RenderItem>& out) const {

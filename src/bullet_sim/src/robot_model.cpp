@@ -227,6 +227,12 @@ bool RobotModel::linkIndex(const std::string& link, int& index) const {
   return true;
 }
 
+std::string RobotModel::linkName(int index) const {
+  for (const auto& [name, link] : link_index_)
+    if (link == index) return name;
+  return "";
+}
+
 int RobotModel::jointIndex(const std::string& name) const {
   auto it = joint_index_.find(name);
   return it == joint_index_.end() ? -1 : it->second;

@@ -13,6 +13,7 @@
   <arg name="result_file"/>
   <arg name="progress_file" default=""/>
   <arg name="balance_log" default=""/>
+  <arg name="joint_log" default=""/>
   <arg name="timeout" default="240.0"/>
   <arg name="min_open_deg" default="30.0"/>
   <arg name="settle" default="3.0"/>
@@ -44,6 +45,7 @@
     <param name="result_file" value="$(arg result_file)"/>
     <param name="progress_file" value="$(arg progress_file)"/>
     <param name="balance_log" value="$(arg balance_log)"/>
+    <param name="joint_log" value="$(arg joint_log)"/>
     <param name="timeout" value="$(arg timeout)"/>
     <param name="min_open_deg" value="$(arg min_open_deg)"/>
     <param name="settle" value="$(arg settle)"/>

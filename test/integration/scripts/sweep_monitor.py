@@ -6,25 +6,33 @@ the pelvis while a named leaf executes, and writes the outcome as JSON to ~resul
 
 Outcome: finished (the behavior ran to its end), max_open_deg (door), carried_m / held (carry),
 fall (the controller's reason, or the ground-truth pelvis below MIN_PELVIS_HEIGHT), failed_leaf
-and its reason (the leaf's last warning or error log), sim_s, wall_s, push (what was applied).
+and its reason (the leaf's last warning or error log), sim_s, wall_s, push (what was applied),
+door_contacts (doors: every body that touched the panel or lever, or a robot link that touched the
+door's frame, from /sim/ground_truth/contacts: the largest force, the door angle and the leaf when
+the contact first passed CONTACT_NEWTONS).
 
 Parameters: ~task (door | carry), ~door, ~ball, ~hand, ~min_open_deg, ~min_distance, ~timeout
 (s of wall time), ~settle (s of sim time watched after the behavior finished, for a late fall),
 ~push_newtons, ~push_duration, ~push_leaf, ~push_delay (s of sim time after the leaf starts),
 ~push_direction ([x, y, z] in the world), ~balance_log (CSV of /wbc/balance, empty: none),
+~joint_log (CSV of the ~hand arm's joints from /joint_states at 50 Hz, empty: none),
 ~progress_file (one line per event, appended; empty: stdout).
 """
 import json
 import math
 import threading
 import time
+import xml.etree.ElementTree as ElementTree
 
 import rospy
-from behavior_msgs.msg import CommandStatus, SimObjectStateArray, TreeSnapshot
+from behavior_msgs.msg import CommandStatus, SimContactArray, SimObjectStateArray, TreeSnapshot
 from behavior_msgs.srv import SimApplyWrench, SimApplyWrenchRequest
+from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 MIN_PELVIS_HEIGHT = 0.6  # m above the floor, as the integration tests' watch
+AT_LIMIT_RAD = math.radians(3.0)  # a joint this close to its URDF limit is reported at it
+CONTACT_NEWTONS = 5.0  # a door contact counts from this force on (grazes and rests below it)
 
 
 class SweepMonitor:
@@ -59,6 +67,14 @@ class SweepMonitor:
         self.grasped = self.dropped = self.held = False
         self.push = None
         self.balance_log = None
+        self.joint_limits = self.urdf_limits()
+        self.joints_now = {}
+        self.joint_log, self.joint_log_next = None, 0.0
+        path = rospy.get_param("~joint_log", "")
+        if path:
+            self.joint_log = open(path, "w")
+        self.joints_at_failure = None  # joint -> "lower"/"upper" when the first leaf failed
+        self.door_contacts = {}  # "a | b" -> {max_n, first_deg, first_leaf, first_s}
         path = rospy.get_param("~balance_log", "")
         if path:
             self.balance_log = open(path, "w")
@@ -66,6 +82,9 @@ class SweepMonitor:
         rospy.Subscriber("/behavior_executor/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
         rospy.Subscriber("/wbc/command_status", CommandStatus, self.on_status, queue_size=100)
+        rospy.Subscriber("/joint_states", JointState, self.on_joints, queue_size=5)
+        if self.task == "door":
+            rospy.Subscriber("/sim/ground_truth/contacts", SimContactArray, self.on_contacts, queue_size=5)
 
     def say(self, text):
         line = "[%7.2f s] %s" % (rospy.get_time(), text)
@@ -117,6 +136,63 @@ class SweepMonitor:
                     self.grasped = self.grasped or held
                     self.held = held
 
+    @staticmethod
+    def urdf_limits():
+        try:
+            root = ElementTree.fromstring(rospy.get_param("/robot_description", "<robot/>"))
+        except ElementTree.ParseError:
+            return {}
+        limits = {}
+        for joint in root.iter("joint"):
+            limit = joint.find("limit")
+            if joint.get("type") == "revolute" and limit is not None:
+                limits[joint.get("name")] = (float(limit.get("lower", 0)), float(limit.get("upper", 0)))
+        return limits
+
+    def on_joints(self, message):
+        with self.lock:
+            self.joints_now = dict(zip(message.name, message.position))
+            now = rospy.get_time()
+            if self.joint_log and now >= self.joint_log_next:
+                self.joint_log_next = now + 0.02
+                arm = [n for n in message.name if n.startswith(self.hand + "_") and
+                       any(part in n for part in ("shoulder", "elbow", "wrist"))]
+                if self.joint_log.tell() == 0:
+                    self.joint_log.write("time,leaf,hinge_deg," + ",".join(arm) + "\n")
+                self.joint_log.write("%.3f,%s,%.2f,%s\n" % (now, "|".join(sorted(self.executing)), self.hinge_deg,
+                                                            ",".join("%.4f" % self.joints_now[n] for n in arm)))
+
+    def joints_at_limits(self):  # under the lock
+        at = {}
+        for name, q in self.joints_now.items():
+            lower, upper = self.joint_limits.get(name, (-1e9, 1e9))
+            if q <= lower + AT_LIMIT_RAD:
+                at[name] = "lower"
+            elif q >= upper - AT_LIMIT_RAD:
+                at[name] = "upper"
+        return at
+
+    def on_contacts(self, message):
+        door = self.door + "/"
+        with self.lock:
+            for c in message.contacts:
+                names = (c.body_a, c.body_b)
+                moving = [n for n in names if n in (door + "panel", door + "lever")]
+                robot_on_frame = door + "frame" in names and any(n.startswith("robot/") for n in names)
+                if not (moving or robot_on_frame) or all(n.startswith(door) for n in names) or \
+                        c.normal_force < CONTACT_NEWTONS:
+                    continue
+                key = " | ".join(names)
+                entry = self.door_contacts.get(key)
+                if entry is None:
+                    entry = self.door_contacts[key] = {
+                        "max_n": 0.0, "first_deg": self.hinge_deg, "first_s": rospy.get_time(),
+                        "first_leaf": "|".join(sorted(self.executing)) or None}
+                    self.say("contact %s: %.0f N at door %.1f deg" % (key, c.normal_force, self.hinge_deg))
+                if c.normal_force > entry["max_n"]:
+                    entry.update(max_n=c.normal_force, max_deg=self.hinge_deg,
+                                 max_at=[c.position.x, c.position.y, c.position.z])
+
     def on_tree(self, snapshot):
         with self.lock:
             for payload in snapshot.full_payloads:  # only what changed: names accumulate
@@ -125,13 +201,16 @@ class SweepMonitor:
                 except ValueError:
                     pass
                 for entry in payload.log:
-                    if entry.level >= entry.WARN:
+                    # The tree's own closing "failed" says less than the reason logged before it.
+                    generic = entry.text.startswith("failed") and payload.id in self.logs
+                    if entry.level >= entry.WARN and not generic:
                         self.logs[payload.id] = entry.text
             executing = set()
             for node_id, bits in zip(snapshot.ids, snapshot.status_bits):
                 name = self.names.get(node_id, "#%d" % node_id)
                 if bits & TreeSnapshot.STATUS_FAILED and self.failed_leaf is None:
                     self.failed_leaf = (node_id, name)
+                    self.joints_at_failure = self.joints_at_limits()
                     self.say("leaf '%s' failed" % name)
                 if bits & TreeSnapshot.STATUS_EXECUTING and not snapshot.child_counts[snapshot.ids.index(node_id)]:
                     executing.add(name)
@@ -206,16 +285,19 @@ class SweepMonitor:
             elif self.failed_leaf is not None:
                 result["failed_leaf"] = self.failed_leaf[1]
                 result["failed_reason"] = self.logs.get(self.failed_leaf[0]) or self.last_failed_status
+                result["joints_at_limits"] = self.joints_at_failure
             if self.task == "door":
                 result["max_open_deg"] = self.max_open_deg
+                result["door_contacts"] = self.door_contacts
                 result["success"] = result["finished"] and not self.fall and self.max_open_deg >= self.min_open_deg
             else:
                 held = self.held
                 result.update(carried_m=self.carried(), grasped=self.grasped, dropped=self.dropped, held=held)
                 result["success"] = (result["finished"] and not self.fall and self.grasped and not self.dropped and
                                      held and self.carried() >= self.min_distance)
-        if self.balance_log:
-            self.balance_log.close()
+        for log in (self.balance_log, self.joint_log):
+            if log:
+                log.close()
         with open(self.result_file, "w") as f:
             json.dump(result, f)
         self.say("done: %s" % outcome)

@@ -37,6 +37,15 @@ struct ObjectState {
   std::map<std::string, double> parameters;
 };
 
+// Two bodies touching after the last step, summed over the pair's contact points. Names as for
+// applyWrench, plus "<door>/frame" (posts, header, stops, wall) and "floor".
+struct BodyContact {
+  std::string body_a, body_b;                       // body_a < body_b
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world; weighted by each point's force
+  double normal_force = 0.0;                        // N, summed over the points
+  int points = 0;
+};
+
 class PhysicsWorld {
  public:
   PhysicsWorld(const WorldDescription& world, const RobotConfig& robot, double dt = 0.001);
@@ -75,6 +84,8 @@ class PhysicsWorld {
   bool removeObject(const std::string& name, std::string* error);
   // Doors only: put the panel and lever at these angles (rad), at rest.
   bool setDoorAngles(const std::string& name, double hinge, double lever, std::string* error);
+  // What touches what, one entry per pair (diagnostics and scoring: what stops a door, say).
+  std::vector<BodyContact> contacts() const;
 
   // For the camera and detector.
   void collectRenderItems(std::vector<RenderItem>& out) const;

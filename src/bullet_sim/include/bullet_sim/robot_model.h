@@ -59,6 +59,8 @@ class RobotModel {
   // Multibody link index (-1 = base) of a simulated URDF link; false for frames and unknown names.
   bool linkIndex(const std::string& link, int& index) const;
   Eigen::Isometry3d linkComPose(int link) const;  // Bullet's link frame (at the COM)
+  // The URDF name of a multibody link index (-1 = base); "" if out of range.
+  std::string linkName(int index) const;
 
  private:
   struct Frame {

@@ -1,14 +1,17 @@
 #include "ground_truth_publisher.h"
 
+#include <behavior_msgs/SimContactArray.h>
 #include <behavior_msgs/SimObjectStateArray.h>
 #include <tf2_eigen/tf2_eigen.h>
 
 namespace bullet_sim {
 GroundTruthPublisher::GroundTruthPublisher(ros::NodeHandle& nh, const std::string& world_frame)
     : pub_(nh.advertise<behavior_msgs::SimObjectStateArray>("sim/ground_truth/objects", 5)),
+      contacts_pub_(nh.advertise<behavior_msgs::SimContactArray>("sim/ground_truth/contacts", 5)),
       world_frame_(world_frame) {}
 
 void GroundTruthPublisher::publish(const PhysicsWorld& world, const ros::Time& stamp) {
+  publishContacts(world, stamp);
   if (pub_.getNumSubscribers() == 0) return;
   behavior_msgs::SimObjectStateArray msg;
   msg.header.stamp = stamp;
@@ -33,5 +36,22 @@ void GroundTruthPublisher::publish(const PhysicsWorld& world, const ros::Time& s
     msg.objects.push_back(o);
   }
   pub_.publish(msg);
+}
+
+void GroundTruthPublisher::publishContacts(const PhysicsWorld& world, const ros::Time& stamp) {
+  if (contacts_pub_.getNumSubscribers() == 0) return;
+  behavior_msgs::SimContactArray msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = world_frame_;
+  for (const auto& c : world.contacts()) {
+    behavior_msgs::SimContact contact;
+    contact.body_a = c.body_a;
+    contact.body_b = c.body_b;
+    contact.position = tf2::toMsg(c.point);
+    contact.normal_force = c.normal_force;
+    contact.points = static_cast<uint32_t>(c.points);
+    msg.contacts.push_back(contact);
+  }
+  contacts_pub_.publish(msg);
 }
 }  // namespace bullet_sim

@@ -1,5 +1,6 @@
 // Publishes /sim/ground_truth/objects (behavior_msgs/SimObjectStateArray): every object's true
-// pose, velocity and joint angles. For tests and scoring only; behaviors must perceive instead.
+// pose, velocity and joint angles, and /sim/ground_truth/contacts (behavior_msgs/SimContactArray):
+// what touches what. For tests, scoring and diagnostics only; behaviors must perceive instead.
 #pragma once
 
 #include "bullet_sim/physics_world.h"
@@ -13,7 +14,9 @@ class GroundTruthPublisher {
   void publish(const PhysicsWorld& world, const ros::Time& stamp);
 
  private:
-  ros::Publisher pub_;
+  void publishContacts(const PhysicsWorld& world, const ros::Time& stamp);
+
+  ros::Publisher pub_, contacts_pub_;
   std::string world_frame_;
 };
 }  // namespace bullet_sim
