@@ -82,7 +82,8 @@ class SweepMonitor:
         rospy.Subscriber("/behavior_executor/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
         rospy.Subscriber("/wbc/command_status", CommandStatus, self.on_status, queue_size=100)
-        rospy.Subscriber("/joint_states", JointState, self.on_joints, queue_size=5)
+        if self.joint_log:  # 500 Hz into Python: only when asked for (failures read one message)
+            rospy.Subscriber("/joint_states", JointState, self.on_joints, queue_size=5)
         if self.task == "door":
             rospy.Subscriber("/sim/ground_truth/contacts", SimContactArray, self.on_contacts, queue_size=5)
 
@@ -162,9 +163,13 @@ class SweepMonitor:
                 self.joint_log.write("%.3f,%s,%.2f,%s\n" % (now, "|".join(sorted(self.executing)), self.hinge_deg,
                                                             ",".join("%.4f" % self.joints_now[n] for n in arm)))
 
-    def joints_at_limits(self):  # under the lock
+    def joints_at_limits(self):
+        try:
+            joints = rospy.wait_for_message("/joint_states", JointState, 1.0)
+        except rospy.ROSException:
+            return None
         at = {}
-        for name, q in self.joints_now.items():
+        for name, q in zip(joints.name, joints.position):
             lower, upper = self.joint_limits.get(name, (-1e9, 1e9))
             if q <= lower + AT_LIMIT_RAD:
                 at[name] = "lower"
@@ -210,7 +215,6 @@ class SweepMonitor:
                 name = self.names.get(node_id, "#%d" % node_id)
                 if bits & TreeSnapshot.STATUS_FAILED and self.failed_leaf is None:
                     self.failed_leaf = (node_id, name)
-                    self.joints_at_failure = self.joints_at_limits()
                     self.say("leaf '%s' failed" % name)
                 if bits & TreeSnapshot.STATUS_EXECUTING and not snapshot.child_counts[snapshot.ids.index(node_id)]:
                     executing.add(name)
@@ -256,6 +260,10 @@ class SweepMonitor:
         outcome = "timeout"
         while not rospy.is_shutdown():
             self.maybe_push()
+            with self.lock:
+                read_joints = self.failed_leaf is not None and self.joints_at_failure is None
+            if read_joints:  # outside the lock: the callbacks go on meanwhile
+                self.joints_at_failure = self.joints_at_limits() or {}
             with self.lock:
                 if self.fall is not None:
                     outcome = "fell"
