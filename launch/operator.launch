@@ -6,6 +6,9 @@
   <arg name="behavior" default="examples/DoorLike.json"/>
   <arg name="rviz_config" default="$(dirname)/../config/rviz/operator.rviz"/>
   <arg name="robot_description" default="true"/>
+  <!-- The first-person overlay (camera image with the scene drawn on it) for rviz's Image display.
+       It reads the camera's full image stream: over a thin link, run it on the robot instead. -->
+  <arg name="overlay" default="true"/>
 
   <param if="$(arg robot_description)" name="robot_description" textfile="$(dirname)/../config/robots/humanoid.urdf"/>
 
@@ -13,6 +16,8 @@
     <arg name="behavior" value="$(arg behavior)"/>
     <arg name="behaviors_dir" value="$(dirname)/../config/behaviors"/>
   </include>
+
+  <include if="$(arg overlay)" file="$(find scene_objects_plugins)/launch/scene_overlay.launch"/>
 
   <node pkg="rviz" type="rviz" name="operator_rviz" args="-d $(arg rviz_config)" required="false" output="screen"/>
 </launch>

@@ -67,8 +67,19 @@ target_link_libraries(hsv_ball_detector_benchmark scene_hsv_detector)
 add_executable(shape_count_benchmark src/shape_count_benchmark.cpp)
 target_link_libraries(shape_count_benchmark scene_objects ${PCL_LIBRARIES})
 
+# The operator's first-person overlay (OpenCV, no ROS) and its node.
+add_library(scene_overlay src/scene_overlay.cpp)
+target_link_libraries(scene_overlay ${OpenCV_LIBS})
+add_executable(scene_overlay_node src/ros/scene_overlay_node.cpp)
+set_target_properties(scene_overlay_node PROPERTIES OUTPUT_NAME scene_overlay)
+target_link_libraries(scene_overlay_node scene_overlay ${catkin_LIBRARIES})
+add_dependencies(scene_overlay_node ${catkin_EXPORTED_TARGETS})
+add_executable(scene_overlay_benchmark src/scene_overlay_benchmark.cpp)
+target_link_libraries(scene_overlay_benchmark scene_overlay)
+
 install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros scene_hsv_detector
-                hsv_ball_detector hsv_ball_detector_benchmark shape_count_benchmark
+                hsv_ball_detector hsv_ball_detector_benchmark shape_count_benchmark scene_overlay scene_overlay_node
+                scene_overlay_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -83,10 +94,14 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   catkin_add_gtest(test_hsv_ball_detector test/test_hsv_ball_detector.cpp)
   target_link_libraries(test_hsv_ball_detector scene_hsv_detector gtest_main)
+  catkin_add_gtest(test_scene_overlay test/test_scene_overlay.cpp)
+  target_link_libraries(test_scene_overlay scene_overlay gtest_main)
   # Everything this package exports loads by name through pluginlib.
   catkin_add_gtest(test_scene_plugin_loading test/test_scene_plugin_loading.cpp)
   target_link_libraries(test_scene_plugin_loading scene_objects_plugin_registry ${catkin_LIBRARIES} gtest_main)
   add_dependencies(test_scene_plugin_loading scene_objects_plugins scene_objects_ros)
+  target_compile_definitions(test_scene_plugin_loading PRIVATE
+    OBJECT_TYPES_XML="${CMAKE_CURRENT_SOURCE_DIR}/scene_object_types.xml")
 
   # On the real simulator: the scene, fed by the camera, publishes scene/<ball> where the ball is.
   find_package(rostest REQUIRED)

@@ -1,9 +1,6 @@
 #include "scene_objects_plugins/object_type_registry.h"
 
-#include "scene_objects_plugins/approach_table.h"
-#include "scene_objects_plugins/composite_frame.h"
-#include "scene_objects_plugins/detected_object.h"
-#include "scene_objects_plugins/door_object.h"
+#include "scene_objects_plugins/object_type_list.h"
 
 namespace scene_objects_plugins {
 
@@ -35,10 +32,9 @@ std::vector<std::string> StaticSceneObjectTypeRegistry::typeNames() const {
 const SceneObjectTypeRegistry& builtinObjectTypes() {
   static const StaticSceneObjectTypeRegistry registry = [] {
     StaticSceneObjectTypeRegistry r;
-    r.add<DetectedObject>("DetectedObject");
-    r.add<CompositeFrame>("CompositeFrame");
-    r.add<ApproachTable>("ApproachTable");
-    r.add<DoorObject>("Door");
+#define ADD_OBJECT_TYPE(JsonName, ObjectClass) r.add<ObjectClass>(#JsonName);
+    SCENE_OBJECTS_PLUGINS_OBJECT_TYPES(ADD_OBJECT_TYPE)
+#undef ADD_OBJECT_TYPE
     return r;
   }();
   return registry;

@@ -217,16 +217,36 @@ bool Scene::objectReady(const std::string& name, double now, std::string& reason
     reason = "no scene object '" + name + "'";
     return false;
   }
-  const SceneObject& object = *entry->object;
+  return readyLocked(*entry, now, reason);
+}
+
+bool Scene::readyLocked(const Entry& entry, double now, std::string& reason) const {
+  const SceneObject& object = *entry.object;
   if (!object.hasFrames()) {
-    reason = "scene object '" + name + "' has no frame yet";
+    reason = "scene object '" + object.name + "' has no frame yet";
     return false;
   }
   const double age = now - object.stamp();
   if (object.frozen || age <= object.timeout) return true;
-  reason = "scene object '" + name + "' is stale for " + seconds(age) + " (timeout " + seconds(object.timeout) + ")";
-  if (!entry->refresh_error.empty()) reason += ": " + entry->refresh_error;
+  reason =
+      "scene object '" + object.name + "' is stale for " + seconds(age) + " (timeout " + seconds(object.timeout) + ")";
+  if (!entry.refresh_error.empty()) reason += ": " + entry.refresh_error;
   return false;
+}
+
+std::vector<Scene::ObjectStatus> Scene::objectStatuses(double now) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<ObjectStatus> statuses;
+  for (const auto& entry : entries_) {
+    ObjectStatus status;
+    status.name = entry.object->name;
+    status.type = entry.object->typeName();
+    status.frozen = entry.object->frozen;
+    status.stamp = entry.object->hasFrames() ? entry.object->stamp() : 0.0;
+    status.ready = readyLocked(entry, now, status.reason);
+    statuses.push_back(status);
+  }
+  return statuses;
 }
 
 std::string Scene::setupObject(const std::string& type, const std::string& name, const std::string& fields_json,

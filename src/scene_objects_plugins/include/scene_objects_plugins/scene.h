@@ -58,6 +58,16 @@ class Scene : public behavior_core::BehaviorScene {
     bool stable;
   };
   std::vector<Detection> persistentDetections(double now) const;
+  const PersistentDetectionParams& detectionParams() const { return detections_.params(); }
+  struct ObjectStatus {
+    std::string name, type;
+    bool frozen = false;
+    bool ready = false;
+    std::string reason;  // why it is not ready ("" when ready)
+    double stamp = 0.0;  // of the perception its frames come from (0: none yet)
+  };
+  // Every object in setup order, ready as objectReady() says: for operators' views.
+  std::vector<ObjectStatus> objectStatuses(double now) const;
   // The objects' definitions: a JSON array of {"type", "name", fields...}.
   std::string objectDefinitions() const;
 
@@ -83,6 +93,7 @@ class Scene : public behavior_core::BehaviorScene {
   const Entry* findLocked(const std::string& name) const;
   std::vector<std::string> sourceObjectsLocked(const SceneObject& object) const;
   bool dependsOnLocked(const std::string& object, const std::string& on) const;
+  bool readyLocked(const Entry& entry, double now, std::string& reason) const;
   void refreshLocked(double now);
   // A frame as objects see it (SceneView::lookupFrame), for the scene's own queries.
   std::string lookupFrameLocked(const std::string& frame, double now, Eigen::Isometry3d& pose) const;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <geometry_msgs/TransformStamped.h>
+#include <behavior_msgs/SceneState.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/String.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -70,6 +71,7 @@ void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node
     subscribers_.push_back(node_handle_->subscribe(topic, 10, &RosSceneProvider::onDetections, this));
   }
   status_publisher_ = params.advertise<std_msgs::String>("status", 1, true);
+  state_publisher_ = params.advertise<behavior_msgs::SceneState>("state", 1, true);
   frame_timer_ = node_handle_->createTimer(ros::Duration(1.0 / std::max(1.0, publish_rate)),
                                            &RosSceneProvider::publishFrames, this);
   status_timer_ = node_handle_->createTimer(ros::Duration(0.5), &RosSceneProvider::publishStatus, this);
@@ -211,6 +213,39 @@ void RosSceneProvider::publishStatus(const ros::TimerEvent&) {
   std_msgs::String message;
   message.data = text.str();
   status_publisher_.publish(message);
+  publishState(now);
+}
+
+// The same, structured, for the operator's views (scene overlay, scene panel).
+void RosSceneProvider::publishState(double now) {
+  behavior_msgs::SceneState state;
+  state.header.stamp = ros::Time(now);
+  state.header.frame_id = world_frame_;
+  for (const auto& d : scene_->persistentDetections(now)) {
+    behavior_msgs::SceneDetection detection;
+    detection.id = d.detection.id;
+    detection.class_name = d.detection.class_name;
+    detection.stable = d.stable;
+    const double window = scene_->detectionParams().history_window;
+    detection.confidence = static_cast<float>(d.detection.meanConfidence(now, window));
+    detection.frequency = static_cast<float>(d.detection.frequency(now, window));
+    detection.age = now - d.detection.first_seen;
+    detection.last_seen_age = now - d.detection.last_seen;
+    detection.position = tf2::toMsg(d.detection.position);
+    state.detections.push_back(detection);
+  }
+  for (const auto& o : scene_->objectStatuses(now)) {
+    behavior_msgs::SceneObjectStatus object;
+    object.name = o.name;
+    object.type = o.type;
+    object.frame_id = sceneFrameId(o.name);
+    object.frozen = o.frozen;
+    object.ready = o.ready;
+    object.reason = o.reason;
+    object.age = o.stamp > 0.0 ? now - o.stamp : -1.0;
+    state.objects.push_back(object);
+  }
+  state_publisher_.publish(state);
 }
 
 }  // namespace scene_objects_plugins

@@ -44,6 +44,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   bool process(const behavior_msgs::DetectionArray& detections, const sensor_msgs::PointCloud2& cloud);
   void publishFrames(const ros::TimerEvent&);
   void publishStatus(const ros::TimerEvent&);
+  void publishState(double now);
 
   // Declared first: the object types' code lives in the libraries it loaded.
   std::unique_ptr<PluginSceneObjectTypeRegistry> types_;
@@ -56,15 +57,14 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   std::vector<ros::Subscriber> subscribers_;
-  ros::Publisher status_publisher_;
+  ros::Publisher status_publisher_, state_publisher_;
   ros::Timer frame_timer_, status_timer_;
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;        // the last few images'
   std::deque<behavior_msgs::DetectionArray::ConstPtr> pending_;  // waiting for their cloud or tf
   std::map<std::string, ros::Time> published_;                   // frame id -> last stamp sent
-  ros::Time world_cloud_stamp_;
-  PinholeIntrinsics intrinsics_;  // from camera_info; fx 0 until it arrives                                  // of the
-                                  // last cloud handed to the scene
-  std::unique_ptr<ros::AsyncSpinner> spinner_;  // last: stopped first
+  ros::Time world_cloud_stamp_;                                  // of the last cloud handed to the scene
+  PinholeIntrinsics intrinsics_;                                 // from camera_info; fx 0 until it arrives
+  std::unique_ptr<ros::AsyncSpinner> spinner_;                   // last: stopped first
 };
 
 }  // namespace scene_objects_plugins

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Rostest: the operator's views of the behavior scene on the real simulator. The scene's state
+(<executor>/scene/state, behavior_msgs/SceneState) must list each object in ~objects ready with
+its type and frame, and a stable persistent detection of each class in ~stable_classes; the
+overlay (~overlay_topic) must come for camera images with the image's size and stamp, bgr8, and
+tint at least ~min_tinted of the pixels under every detection's mask of that image, while leaving
+the image's pixels away from every box, projected detection and frame as they were. Waits on
+conditions with a wall-clock ~timeout, never sleeps.
+"""
+import sys
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from behavior_msgs.msg import DetectionArray, SceneState
+from sensor_msgs.msg import Image
+
+
+class SceneOverlay(unittest.TestCase):
+    def setUp(self):
+        self.objects = rospy.get_param("~objects")  # {name: type}
+        self.stable_classes = rospy.get_param("~stable_classes", [])
+        self.min_tinted = rospy.get_param("~min_tinted", 0.8)
+        self.timeout = rospy.get_param("~timeout", 120.0)
+        self.cond = threading.Condition()
+        self.state = None
+        self.images, self.overlays, self.detections = {}, {}, {}  # stamp -> message(s)
+        rospy.Subscriber(rospy.get_param("~state_topic", "/behavior_executor/scene/state"), SceneState,
+                         self.on_state, queue_size=2)
+        rospy.Subscriber("/head_camera/color/image_raw", Image, self.keep(self.images), queue_size=5)
+        rospy.Subscriber(rospy.get_param("~overlay_topic", "/head_camera/overlay"), Image, self.keep(self.overlays),
+                         queue_size=5)
+        for topic in rospy.get_param("~detection_topics", ["/head_camera/detections"]):
+            rospy.Subscriber(topic, DetectionArray, self.on_detections, queue_size=10)
+
+    def keep(self, into):
+        def store(message):
+            with self.cond:
+                into[message.header.stamp] = message
+                while len(into) > 30:
+                    del into[min(into)]
+                self.cond.notify_all()
+        return store
+
+    def on_state(self, message):
+        with self.cond:
+            self.state = message
+            self.cond.notify_all()
+
+    def on_detections(self, message):
+        with self.cond:
+            self.detections.setdefault(message.header.stamp, []).extend(message.detections)
+            self.cond.notify_all()
+
+    def wait_for(self, what, condition):
+        deadline = time.monotonic() + self.timeout
+        with self.cond:
+            while not condition():
+                left = deadline - time.monotonic()
+                if left <= 0 or rospy.is_shutdown():
+                    self.fail("timed out after %.0f s waiting for %s" % (self.timeout, what))
+                self.cond.wait(min(left, 0.5))
+
+    def objects_ready(self):
+        if self.state is None:
+            return False
+        ready = {o.name: o for o in self.state.objects if o.ready}
+        stable = {d.class_name for d in self.state.detections if d.stable}
+        return all(name in ready for name in self.objects) and all(c in stable for c in self.stable_classes)
+
+    def test_state_lists_the_objects_and_the_overlay_draws_the_detections(self):
+        self.wait_for("objects %s ready and stable %s in the scene state" % (list(self.objects), self.stable_classes),
+                      self.objects_ready)
+        with self.cond:
+            by_name = {o.name: o for o in self.state.objects}
+            for name, kind in self.objects.items():
+                self.assertEqual(by_name[name].type, kind)
+                self.assertEqual(by_name[name].frame_id, "scene/" + name)
+                self.assertGreaterEqual(by_name[name].age, 0.0)
+            ids = [d.id for d in self.state.detections]
+            self.assertEqual(len(ids), len(set(ids)), "persistent detection ids repeat")
+
+        def matched():  # an image, its overlay and detections with masks, same stamp
+            return any(s in self.images and any(d.mask.data for d in self.detections.get(s, []))
+                       for s in self.overlays)
+        self.wait_for("an overlay of an image with detections", matched)
+        with self.cond:
+            stamp = max(s for s in self.overlays if s in self.images and
+                        any(d.mask.data for d in self.detections.get(s, [])))
+            image, overlay, detections = self.images[stamp], self.overlays[stamp], self.detections[stamp]
+        self.assertEqual((overlay.width, overlay.height), (image.width, image.height))
+        self.assertEqual(overlay.encoding, "bgr8")
+        rgb = image.encoding == "rgb8"
+
+        def pixel(message, x, y, swap):
+            i = y * message.step + 3 * x
+            p = message.data[i:i + 3]
+            return (p[2], p[1], p[0]) if swap else tuple(p)
+        boxes = []
+        for d in detections:
+            box = d.box
+            boxes.append((box.x_offset, box.y_offset, box.width, box.height))
+            if not d.mask.data:
+                continue
+            under = tinted = 0
+            for my in range(2, box.height - 2):  # inside the box outline
+                for mx in range(2, box.width - 2):
+                    if not d.mask.data[my * d.mask.step + mx]:
+                        continue
+                    x, y = box.x_offset + mx, box.y_offset + my
+                    if x >= image.width or y >= image.height:
+                        continue
+                    under += 1
+                    tinted += pixel(overlay, x, y, False) != pixel(image, x, y, rgb)
+            if under:
+                self.assertGreaterEqual(tinted / under, self.min_tinted,
+                                        "%s: %d of %d mask pixels tinted" % (d.class_name, tinted, under))
+        # The image's bottom row, away from the boxes (labels sit above them): as it came.
+        y = image.height - 1
+        untouched = [x for x in range(image.width)
+                     if not any(bx - 2 <= x <= bx + bw + 2 and by - 2 <= y <= by + bh + 14 for bx, by, bw, bh in boxes)]
+        changed = [x for x in untouched if pixel(overlay, x, y, False) != pixel(image, x, y, rgb)]
+        self.assertLess(len(changed), max(3, len(untouched) // 10),
+                        "%d of %d bottom-row pixels away from the boxes changed" % (len(changed), len(untouched)))
+
+
+if __name__ == "__main__":
+    rospy.init_node("scene_overlay_test")
+    rostest.rosrun("scene_objects_plugins", "scene_overlay", SceneOverlay, sys.argv)
