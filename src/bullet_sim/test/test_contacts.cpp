@@ -64,15 +64,7 @@ TEST(Contacts, ACratePushedIntoAClosedPullDoorPressesThePanel) {
 TEST(Contacts, AStandingRobotStandsOnItsFeetAndNamesItsLinks) {
   const RobotConfig config = loadRobotConfig(test::configPath("robots/humanoid.yaml"));
   PhysicsWorld sim(WorldDescription{}, config);
-  std::vector<double> position, kp, kd;
-  for (const auto& name : sim.jointNames()) {
-    const JointTarget t = config.holdTarget(name);
-    position.push_back(t.position);
-    kp.push_back(t.kp);
-    kd.push_back(t.kd);
-  }
-  std::string error;
-  ASSERT_TRUE(sim.servos().command(sim.jointNames(), position, {}, {}, kp, kd, &error)) << error;
+  ASSERT_EQ(test::holdHome(sim, config), "");
   stepFor(sim, 1.0);
   const auto contacts = sim.contacts();
   ASSERT_EQ(contacts.size(), 2u);

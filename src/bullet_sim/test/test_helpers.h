@@ -2,6 +2,7 @@
 #pragma once
 
 #include "bullet_sim/physics_world.h"
+#include "bullet_sim/robot_config.h"
 #include "bullet_sim/world_description.h"
 
 #include <functional>
@@ -28,6 +29,20 @@ inline bool stepUntil(PhysicsWorld& sim, double seconds, const std::function<boo
 
 inline void stepFor(PhysicsWorld& sim, double seconds) {
   stepUntil(sim, seconds, [] { return false; });
+}
+
+// Commands every joint to hold its home position with the config's hold gains; "" or the error.
+inline std::string holdHome(PhysicsWorld& sim, const RobotConfig& config) {
+  std::vector<double> position, kp, kd;
+  for (const auto& name : sim.jointNames()) {
+    const JointTarget t = config.holdTarget(name);
+    position.push_back(t.position);
+    kp.push_back(t.kp);
+    kd.push_back(t.kd);
+  }
+  std::string error;
+  if (sim.servos().command(sim.jointNames(), position, {}, {}, kp, kd, &error)) return "";
+  return error.empty() ? "the servos refused the hold command" : error;
 }
 
 inline ObjectState state(const PhysicsWorld& sim, const std::string& name) {

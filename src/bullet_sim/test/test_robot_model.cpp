@@ -10,18 +10,6 @@ using test::stepFor;
 namespace {
 RobotConfig robot() { return loadRobotConfig(test::configPath("robots/humanoid.yaml")); }
 
-void holdHome(PhysicsWorld& sim, const RobotConfig& config) {
-  std::vector<double> position, kp, kd;
-  for (const auto& name : sim.jointNames()) {
-    const JointTarget t = config.holdTarget(name);
-    position.push_back(t.position);
-    kp.push_back(t.kp);
-    kd.push_back(t.kd);
-  }
-  std::string error;
-  ASSERT_TRUE(sim.servos().command(sim.jointNames(), position, {}, {}, kp, kd, &error)) << error;
-}
-
 double soleHeight(const PhysicsWorld& sim, const std::string& frame) {
   Eigen::Isometry3d pose;
   EXPECT_TRUE(sim.framePose(frame, pose));
@@ -60,7 +48,7 @@ TEST(RobotModel, StartsWithSolesOnTheFloorAtTheWorldStartPose) {
 TEST(RobotModel, StandsUnderJointHold) {
   const RobotConfig config = robot();
   PhysicsWorld sim(WorldDescription{}, config);
-  holdHome(sim, config);
+  ASSERT_EQ(test::holdHome(sim, config), "");
   const double z0 = sim.basePose().translation().z();
   stepFor(sim, 3.0);
   EXPECT_NEAR(sim.basePose().translation().z(), z0, 0.03);
