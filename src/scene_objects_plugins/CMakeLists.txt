@@ -35,6 +35,7 @@ add_library(scene_objects
   src/plane_fit.cpp
   src/scene.cpp
   src/scene_action.cpp
+  src/scene_image_update.cpp
   src/scene_shape_count.cpp
   src/shape_contains_condition.cpp
   src/scene_object.cpp
@@ -66,6 +67,9 @@ add_executable(hsv_ball_detector_benchmark src/hsv_ball_detector_benchmark.cpp)
 target_link_libraries(hsv_ball_detector_benchmark scene_hsv_detector)
 add_executable(shape_count_benchmark src/shape_count_benchmark.cpp)
 target_link_libraries(shape_count_benchmark scene_objects ${PCL_LIBRARIES})
+add_executable(scene_benchmark src/scene_benchmark.cpp)
+target_include_directories(scene_benchmark PRIVATE test)  # the synthetic door image the tests use too
+target_link_libraries(scene_benchmark scene_objects)
 
 # The operator's first-person overlay (OpenCV, no ROS) and its node.
 add_library(scene_overlay src/scene_overlay.cpp)
@@ -79,7 +83,7 @@ target_link_libraries(scene_overlay_benchmark scene_overlay)
 
 install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros scene_hsv_detector
                 hsv_ball_detector hsv_ball_detector_benchmark shape_count_benchmark scene_overlay scene_overlay_node
-                scene_overlay_benchmark
+                scene_overlay_benchmark scene_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -88,7 +92,7 @@ install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CAT
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count shape_contains_condition scene scene_action)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count shape_contains_condition scene scene_action scene_image_update)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()

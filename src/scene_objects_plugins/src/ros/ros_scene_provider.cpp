@@ -1,5 +1,7 @@
 #include "ros_scene_provider.h"
 
+#include <pthread.h>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -9,11 +11,18 @@
 #include <std_msgs/String.h>
 #include <tf2_eigen/tf2_eigen.h>
 
-#include "scene_objects_plugins/mask_points.h"
+#include "scene_objects_plugins/scene_image_update.h"
 
 namespace scene_objects_plugins {
 
 namespace {
+struct NameThreadCallback : ros::CallbackInterface {
+  CallResult call() override {
+    pthread_setname_np(pthread_self(), "scene");
+    return Success;
+  }
+};
+
 constexpr std::size_t kCloudsKept = 10;  // 1 s of a 10 Hz camera: detections come 80 ms after their image
 constexpr double kPendingLimit = 1.0;    // s a detection array waits for its cloud and tf2
 }  // namespace
@@ -75,6 +84,9 @@ void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node
   frame_timer_ = node_handle_->createTimer(ros::Duration(1.0 / std::max(1.0, publish_rate)),
                                            &RosSceneProvider::publishFrames, this);
   status_timer_ = node_handle_->createTimer(ros::Duration(0.5), &RosSceneProvider::publishStatus, this);
+  // The perception thread carries a name, so its share of a core can be read from /proc
+  // (task/<tid>/comm is "scene"; scripts/bench/scene_cpu_share.py).
+  queue_.addCallback(boost::make_shared<NameThreadCallback>());
   spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
   spinner_->start();
   std::ostringstream topics;
@@ -127,42 +139,23 @@ bool RosSceneProvider::process(const behavior_msgs::DetectionArray& detections,
   } catch (const tf2::TransformException&) {
     return false;
   }
-  const Eigen::Isometry3d camera_in_world = tf2::transformToEigen(camera);
-  OrganizedCloud cloud;
-  std::string error = decodeCloud(cloud_message, cloud);
-  std::vector<RawDetection> raws;
-  if (!error.empty()) {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "scene", "cloud unusable: " << error);
+  SceneImageInput input;
+  input.detections = &detections;
+  input.cloud = &cloud_message;
+  input.camera_in_world = tf2::transformToEigen(camera);
+  input.intrinsics = intrinsics_;
+  // Several detectors share an image: its cloud goes to world once.
+  input.new_cloud = cloud_message.header.stamp != world_cloud_stamp_;
+  input.min_mask_points = min_mask_points_;
+  input.now = ros::Time::now().toSec();
+  const SceneImageResult result = updateSceneFromImage(*scene_, input);
+  if (!result.cloud_error.empty()) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, "scene", "cloud unusable: " << result.cloud_error);
   } else {
-    // The whole cloud in world once per image (several detectors share an image), for the objects
-    // that read points; built here, on perception's thread, and handed over by pointer.
-    if (cloud_message.header.stamp != world_cloud_stamp_) {
-      world_cloud_stamp_ = cloud_message.header.stamp;
-      auto world_cloud = std::make_shared<ImageCloud>();
-      world_cloud->stamp = cloud_message.header.stamp.toSec();
-      world_cloud->viewpoint = camera_in_world.translation();
-      world_cloud->points.reserve(cloud.points.size());
-      world_cloud->organized = cloud;  // for the shape-contains count, in the camera's frame
-      world_cloud->camera_in_world = camera_in_world;
-      world_cloud->intrinsics = intrinsics_;
-      const Eigen::Isometry3f to_world = camera_in_world.cast<float>();
-      for (const auto& p : cloud.points)
-        if (p.allFinite()) world_cloud->points.push_back(to_world * p);
-      scene_->setCloud(std::move(world_cloud));
-    }
-    for (const auto& detection : centroidDetections(detections, cloud, min_mask_points_)) {
-      if (!detection.reason.empty()) {
-        ROS_DEBUG_STREAM_NAMED("scene", "detection without centroid: " << detection.reason);
-        continue;
-      }
-      auto points = std::make_shared<std::vector<Eigen::Vector3f>>();
-      points->reserve(detection.mask_points.size());
-      const Eigen::Isometry3f to_world = camera_in_world.cast<float>();
-      for (const auto& p : detection.mask_points) points->push_back(to_world * p);
-      raws.push_back({detection.class_name, detection.confidence, camera_in_world * detection.centroid, points});
-    }
+    world_cloud_stamp_ = cloud_message.header.stamp;
   }
-  scene_->addDetections(detections.header.stamp.toSec(), raws, camera_in_world, ros::Time::now().toSec());
+  if (result.without_centroid > 0)
+    ROS_DEBUG_STREAM_NAMED("scene", result.without_centroid << " detections without centroid: " << result.first_reason);
   return true;
 }
 

@@ -1,0 +1,115 @@
+// The behavior scene's per-frame costs on a synthetic door image (no ROS master; the image of
+// test/synthetic_door_image.h: a panel and its lever 1.3 m ahead, seen as the door behaviors look
+// at the lever).
+//   BENCH scene_update_ms resolution=WxH objects=door value=<median>   one image into the scene:
+//     cloud decoded and put in world, mask points and centroids, persistent detections, the Door
+//     refitted on the new points (scene_image_update.h, as the ROS provider calls it)
+//   BENCH door_fit_ms resolution=WxH value=<median>                     setting up a Door (RANSAC)
+//   BENCH persistent_detections_update_us detections=50 value=<median>  one batch into the tracker
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scene_objects_plugins/object_type_registry.h"
+#include "scene_objects_plugins/scene_image_update.h"
+#include "synthetic_door_image.h"
+
+namespace {
+using namespace scene_objects_plugins;
+using Clock = std::chrono::steady_clock;
+using scene_test::DoorImage;
+using scene_test::doorImage;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+SceneImageInput inputAt(DoorImage& image, double stamp) {
+  image.detections.header.stamp.fromSec(stamp);
+  image.cloud.header.stamp.fromSec(stamp);
+  SceneImageInput input;
+  input.detections = &image.detections;
+  input.cloud = &image.cloud;
+  input.camera_in_world = image.camera_in_world;
+  input.intrinsics = image.intrinsics;
+  input.now = stamp + 0.05;
+  return input;
+}
+
+constexpr char kDoorFields[] = R"({"mechanismClass": "door_lever", "panelClass": "door_panel"})";
+
+bool benchScene(int width, int height, int runs) {
+  DoorImage image = doorImage(width, height);
+  Scene scene(builtinObjectTypes());
+  double stamp = 100.0;
+  for (int i = 0; i < 15; ++i, stamp += 0.1) updateSceneFromImage(scene, inputAt(image, stamp));  // stable
+  const std::string error = scene.setupObject("Door", "door", kDoorFields, stamp);
+  if (!error.empty()) {
+    std::fprintf(stderr, "scene_benchmark: %dx%d: %s\n", width, height, error.c_str());
+    return false;
+  }
+  std::vector<double> update_ms, fit_ms;
+  for (int i = 0; i < runs; ++i, stamp += 0.1) {
+    const auto start = Clock::now();
+    const SceneImageResult result = updateSceneFromImage(scene, inputAt(image, stamp));
+    update_ms.push_back(msSince(start));
+    if (!result.cloud_error.empty() || result.detections != 2) {
+      std::fprintf(stderr, "scene_benchmark: %dx%d: %zu detections, %s %s\n", width, height, result.detections,
+                   result.cloud_error.c_str(), result.first_reason.c_str());
+      return false;
+    }
+  }
+  for (int i = 0; i < std::max(5, runs / 5); ++i) {
+    const auto start = Clock::now();
+    const std::string fit = scene.setupObject("Door", "door_again", kDoorFields, stamp);
+    fit_ms.push_back(msSince(start));
+    scene.deleteObject("door_again");
+    if (!fit.empty()) return false;
+  }
+  std::printf("BENCH scene_update_ms resolution=%dx%d objects=door value=%.3f\n", width, height, median(update_ms));
+  std::printf("BENCH door_fit_ms resolution=%dx%d value=%.3f\n", width, height, median(fit_ms));
+  return true;
+}
+
+void benchTracker(int runs) {
+  PersistentDetections tracker;
+  std::mt19937 random(11);
+  std::normal_distribution<double> jitter(0.0, 0.01);
+  const char* classes[] = {"sports_ball/yellow", "sports_ball/blue", "cup", "bottle", "person"};
+  std::vector<RawDetection> batch;
+  for (int i = 0; i < 50; ++i)
+    batch.push_back(
+        {classes[i % 5], 0.8, Eigen::Vector3d(1.0 + 0.6 * (i / 10), -1.5 + 0.6 * (i % 10) / 2.0, 0.8), nullptr});
+  std::vector<double> us;
+  double stamp = 0.0;
+  for (int i = 0; i < runs; ++i, stamp += 0.1) {
+    std::vector<RawDetection> noisy = batch;
+    for (auto& d : noisy) d.position += Eigen::Vector3d(jitter(random), jitter(random), jitter(random));
+    const auto start = Clock::now();
+    tracker.update(stamp, noisy);
+    tracker.prune(stamp);
+    us.push_back(1000.0 * msSince(start));
+  }
+  std::printf("BENCH persistent_detections_update_us detections=50 tracks=%zu value=%.1f\n", tracker.all().size(),
+              median(us));
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int runs = argc > 1 ? std::stoi(argv[1]) : 50;
+  bool ok = benchScene(320, 180, runs);
+  ok = benchScene(1280, 720, std::max(10, runs / 5)) && ok;
+  benchTracker(runs * 20);
+  return ok ? 0 : 1;
+}
