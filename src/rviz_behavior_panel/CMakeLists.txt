@@ -33,8 +33,11 @@ add_library(rviz_behavior_panel_models
   src/unsaved_changes.cpp
   src/subtree_json.cpp
   include/rviz_behavior_panel/unsaved_changes.h
+  include/rviz_behavior_panel/scene_panel_widget.h
+  src/scene_panel_widget.cpp
 )
 target_link_libraries(rviz_behavior_panel_models Qt5::Widgets nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
+add_dependencies(rviz_behavior_panel_models ${catkin_EXPORTED_TARGETS})  # the scene panel's messages
 
 # The 3D authoring scene from the nodes' fields: markers and gizmo math. No Qt, no rviz, no ROS node.
 add_library(rviz_behavior_panel_scene
@@ -76,6 +79,8 @@ add_dependencies(rviz_behavior_panel_widgets ${catkin_EXPORTED_TARGETS})
 add_library(rviz_behavior_panel
   include/rviz_behavior_panel/behavior_panel.h
   src/behavior_panel.cpp
+  include/rviz_behavior_panel/scene_panel.h
+  src/scene_panel.cpp
   src/plugin_export.cpp
 )
 target_link_libraries(rviz_behavior_panel rviz_behavior_panel_widgets ${catkin_LIBRARIES})
@@ -96,6 +101,10 @@ if(CATKIN_ENABLE_TESTING)
   find_package(Qt5 REQUIRED COMPONENTS Test)
   target_link_libraries(test_panel_models rviz_behavior_panel_models Qt5::Test)
   target_compile_definitions(test_panel_models PRIVATE BEHAVIORS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/behaviors")
+
+  # The scene panel's tables and edit requests, offscreen, no master.
+  catkin_add_gtest(test_scene_panel_widget test/test_scene_panel_widget.cpp)
+  target_link_libraries(test_scene_panel_widget rviz_behavior_panel_models Qt5::Test)
 
   # The panel widget's keyboard routing, offscreen, no master.
   catkin_add_gtest(test_panel_shortcuts test/test_panel_shortcuts.cpp)

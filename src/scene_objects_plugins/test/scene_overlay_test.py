@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Rostest: the operator's views of the behavior scene on the real simulator. The scene's state
+"""Rostest: the operator's views of the behavior scene and their edits, on the real simulator. The scene's state
 (<executor>/scene/state, behavior_msgs/SceneState) must list each object in ~objects ready with
 its type and frame, and a stable persistent detection of each class in ~stable_classes; the
 overlay (~overlay_topic) must come for camera images with the image's size and stamp, bgr8, and
 tint at least ~min_tinted of the pixels under every detection's mask of that image, while leaving
 the image's pixels away from every box, projected detection and frame as they were. Waits on
-conditions with a wall-clock ~timeout, never sleeps.
+conditions with a wall-clock ~timeout, never sleeps. Operators' edits (<executor>/scene/edit):
+freeze and unfreeze show in the state, a setup and delete of a new object too; an unknown type,
+fields that are not JSON, an unknown operation and deleting a missing object are refused with the
+reason and change nothing.
 """
 import sys
 import threading
@@ -15,6 +18,7 @@ import unittest
 import rospy
 import rostest
 from behavior_msgs.msg import DetectionArray, SceneState
+from behavior_msgs.srv import EditScene, EditSceneRequest
 from sensor_msgs.msg import Image
 
 
@@ -27,8 +31,10 @@ class SceneOverlay(unittest.TestCase):
         self.cond = threading.Condition()
         self.state = None
         self.images, self.overlays, self.detections = {}, {}, {}  # stamp -> message(s)
-        rospy.Subscriber(rospy.get_param("~state_topic", "/behavior_executor/scene/state"), SceneState,
-                         self.on_state, queue_size=2)
+        executor = rospy.get_param("~executor", "/behavior_executor")
+        rospy.Subscriber(executor + "/scene/state", SceneState, self.on_state, queue_size=2)
+        rospy.wait_for_service(executor + "/scene/edit", self.timeout)
+        self.edit_service = rospy.ServiceProxy(executor + "/scene/edit", EditScene)
         rospy.Subscriber("/head_camera/color/image_raw", Image, self.keep(self.images), queue_size=5)
         rospy.Subscriber(rospy.get_param("~overlay_topic", "/head_camera/overlay"), Image, self.keep(self.overlays),
                          queue_size=5)
@@ -69,6 +75,38 @@ class SceneOverlay(unittest.TestCase):
         ready = {o.name: o for o in self.state.objects if o.ready}
         stable = {d.class_name for d in self.state.detections if d.stable}
         return all(name in ready for name in self.objects) and all(c in stable for c in self.stable_classes)
+
+    def edit(self, operation, name="", kind="", fields=""):
+        return self.edit_service(EditSceneRequest(operation=operation, object_name=name, object_type=kind,
+                                                  fields_json=fields))
+
+    def object_named(self, name):  # under the lock
+        return next((o for o in self.state.objects if o.name == name), None) if self.state else None
+
+    def test_operator_edits_are_validated_and_seen(self):
+        self.wait_for("objects %s ready" % list(self.objects), self.objects_ready)
+        reply = self.edit("freeze", "yellow_ball")
+        self.assertTrue(reply.success, reply.message)
+        self.wait_for("yellow_ball frozen", lambda: self.object_named("yellow_ball").frozen)
+        self.assertTrue(self.edit("unfreeze", "yellow_ball").success)
+        self.wait_for("yellow_ball live again", lambda: not self.object_named("yellow_ball").frozen)
+        reply = self.edit("setup", "any_yellow", "DetectedObject", '{"detectionClass": "sports_ball/yellow"}')
+        self.assertTrue(reply.success, reply.message)
+        self.wait_for("any_yellow in the state", lambda: self.object_named("any_yellow") is not None)
+        self.assertTrue(self.edit("delete", "any_yellow").success)
+        self.wait_for("any_yellow gone", lambda: self.object_named("any_yellow") is None)
+        for request, says in ((("setup", "x", "NoSuchType", "{}"), "unknown scene object type 'NoSuchType'"),
+                              (("setup", "y", "DetectedObject", "{not json"), "not a JSON object"),
+                              (("delete", "nothing"), "nothing"),
+                              (("explode", "yellow_ball"), "unknown scene edit 'explode'")):
+            with self.cond:
+                before = [(o.name, o.type, o.frozen) for o in self.state.objects]
+            reply = self.edit(*request)
+            self.assertFalse(reply.success, request)
+            self.assertIn(says, reply.message)
+            with self.cond:
+                after = [(o.name, o.type, o.frozen) for o in self.state.objects]
+            self.assertEqual(after, before, "a refused %s changed the scene" % (request,))
 
     def test_state_lists_the_objects_and_the_overlay_draws_the_detections(self):
         self.wait_for("objects %s ready and stable %s in the scene state" % (list(self.objects), self.stable_classes),

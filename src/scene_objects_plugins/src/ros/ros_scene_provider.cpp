@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <geometry_msgs/TransformStamped.h>
+#include <behavior_msgs/EditScene.h>
 #include <behavior_msgs/SceneState.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/String.h>
@@ -32,6 +33,7 @@ RosSceneProvider::~RosSceneProvider() {
   for (auto& subscriber : subscribers_) subscriber.shutdown();
   frame_timer_.stop();
   status_timer_.stop();
+  edit_server_.shutdown();
 }
 
 behavior_core::BehaviorScene& RosSceneProvider::scene() {
@@ -81,6 +83,10 @@ void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node
   }
   status_publisher_ = params.advertise<std_msgs::String>("status", 1, true);
   state_publisher_ = params.advertise<behavior_msgs::SceneState>("state", 1, true);
+  // Operators' edits are served on the scene's thread, beside perception, never on the tick's.
+  ros::NodeHandle edits("~" + name);
+  edits.setCallbackQueue(&queue_);
+  edit_server_ = edits.advertiseService("edit", &RosSceneProvider::onEdit, this);
   frame_timer_ = node_handle_->createTimer(ros::Duration(1.0 / std::max(1.0, publish_rate)),
                                            &RosSceneProvider::publishFrames, this);
   status_timer_ = node_handle_->createTimer(ros::Duration(0.5), &RosSceneProvider::publishStatus, this);
@@ -207,6 +213,31 @@ void RosSceneProvider::publishStatus(const ros::TimerEvent&) {
   message.data = text.str();
   status_publisher_.publish(message);
   publishState(now);
+}
+
+bool RosSceneProvider::onEdit(behavior_msgs::EditScene::Request& request, behavior_msgs::EditScene::Response& reply) {
+  const double now = ros::Time::now().toSec();
+  const std::string& name = request.object_name;
+  std::string error;
+  if (request.operation == "setup")
+    error = scene_->setupObject(request.object_type, name, request.fields_json, now);
+  else if (request.operation == "freeze" || request.operation == "unfreeze")
+    error = scene_->setObjectFrozen(name, request.operation == "freeze", now);
+  else if (request.operation == "delete")
+    error = scene_->deleteObject(name);
+  else if (request.operation == "clear")
+    error = scene_->clearObjects();
+  else
+    error = "unknown scene edit '" + request.operation + "' (known: setup, freeze, unfreeze, delete, clear)";
+  reply.success = error.empty();
+  reply.message = error.empty() ? request.operation + (name.empty() ? "" : " '" + name + "'") + ": done" : error;
+  if (error.empty()) {
+    ROS_INFO_STREAM_NAMED("scene", "operator edit: " << reply.message);
+    publishState(now);  // operators see the result at once, not at the next status period
+  } else {
+    ROS_WARN_STREAM_NAMED("scene", "operator edit refused: " << error);
+  }
+  return true;
 }
 
 // The same, structured, for the operator's views (scene overlay, scene panel).

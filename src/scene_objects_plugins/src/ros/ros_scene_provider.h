@@ -14,6 +14,7 @@
 
 #include <behavior_core/scene_provider.h>
 #include <behavior_msgs/DetectionArray.h>
+#include <behavior_msgs/EditScene.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -45,6 +46,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   void publishFrames(const ros::TimerEvent&);
   void publishStatus(const ros::TimerEvent&);
   void publishState(double now);
+  bool onEdit(behavior_msgs::EditScene::Request& request, behavior_msgs::EditScene::Response& reply);
 
   // Declared first: the object types' code lives in the libraries it loaded.
   std::unique_ptr<PluginSceneObjectTypeRegistry> types_;
@@ -58,6 +60,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   std::vector<ros::Subscriber> subscribers_;
   ros::Publisher status_publisher_, state_publisher_;
+  ros::ServiceServer edit_server_;
   ros::Timer frame_timer_, status_timer_;
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;        // the last few images'
   std::deque<behavior_msgs::DetectionArray::ConstPtr> pending_;  // waiting for their cloud or tf
