@@ -35,26 +35,13 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
-SceneImageInput inputAt(DoorImage& image, double stamp) {
-  image.detections.header.stamp.fromSec(stamp);
-  image.cloud.header.stamp.fromSec(stamp);
-  SceneImageInput input;
-  input.detections = &image.detections;
-  input.cloud = &image.cloud;
-  input.camera_in_world = image.camera_in_world;
-  input.intrinsics = image.intrinsics;
-  input.now = stamp + 0.05;
-  return input;
-}
-
-constexpr char kDoorFields[] = R"({"mechanismClass": "door_lever", "panelClass": "door_panel"})";
-
 bool benchScene(int width, int height, int runs) {
   DoorImage image = doorImage(width, height);
   Scene scene(builtinObjectTypes());
   double stamp = 100.0;
-  for (int i = 0; i < 15; ++i, stamp += 0.1) updateSceneFromImage(scene, inputAt(image, stamp));  // stable
-  const std::string error = scene.setupObject("Door", "door", kDoorFields, stamp);
+  for (int i = 0; i < 15; ++i, stamp += 0.1)
+    updateSceneFromImage(scene, scene_test::imageInput(image, stamp));  // stable
+  const std::string error = scene.setupObject("Door", "door", scene_test::kDoorImageFields, stamp);
   if (!error.empty()) {
     std::fprintf(stderr, "scene_benchmark: %dx%d: %s\n", width, height, error.c_str());
     return false;
@@ -62,7 +49,7 @@ bool benchScene(int width, int height, int runs) {
   std::vector<double> update_ms, fit_ms;
   for (int i = 0; i < runs; ++i, stamp += 0.1) {
     const auto start = Clock::now();
-    const SceneImageResult result = updateSceneFromImage(scene, inputAt(image, stamp));
+    const SceneImageResult result = updateSceneFromImage(scene, scene_test::imageInput(image, stamp));
     update_ms.push_back(msSince(start));
     if (!result.cloud_error.empty() || result.detections != 2) {
       std::fprintf(stderr, "scene_benchmark: %dx%d: %zu detections, %s %s\n", width, height, result.detections,
@@ -72,7 +59,7 @@ bool benchScene(int width, int height, int runs) {
   }
   for (int i = 0; i < std::max(5, runs / 5); ++i) {
     const auto start = Clock::now();
-    const std::string fit = scene.setupObject("Door", "door_again", kDoorFields, stamp);
+    const std::string fit = scene.setupObject("Door", "door_again", scene_test::kDoorImageFields, stamp);
     fit_ms.push_back(msSince(start));
     scene.deleteObject("door_again");
     if (!fit.empty()) return false;

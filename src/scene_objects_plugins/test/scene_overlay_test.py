@@ -3,13 +3,17 @@
 (<executor>/scene/state, behavior_msgs/SceneState) must list each object in ~objects ready with
 its type and frame, and a stable persistent detection of each class in ~stable_classes; the
 overlay (~overlay_topic) must come for camera images with the image's size and stamp, bgr8, and
-tint at least ~min_tinted of the pixels under every detection's mask of that image, while leaving
-the image's pixels away from every box, projected detection and frame as they were. Waits on
+tint at least ~min_tinted of the pixels under every detection's mask of that image, draw each
+object's frame where tf2 and the camera's intrinsics project it (its x axis in pure red next to
+the projected origin), and leave the image's pixels away from every box as they were. The overlay
+is saved as a test artifact (~artifact, default test_results/scene_objects_plugins/scene_overlay.png)
+for a person to look at. Waits on
 conditions with a wall-clock ~timeout, never sleeps. Operators' edits (<executor>/scene/edit):
 freeze and unfreeze show in the state, a setup and delete of a new object too; an unknown type,
 fields that are not JSON, an unknown operation and deleting a missing object are refused with the
 reason and change nothing.
 """
+import os
 import sys
 import threading
 import time
@@ -19,7 +23,8 @@ import rospy
 import rostest
 from behavior_msgs.msg import DetectionArray, SceneState
 from behavior_msgs.srv import EditScene, EditSceneRequest
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import CameraInfo, Image
+import tf2_ros
 
 
 class SceneOverlay(unittest.TestCase):
@@ -38,6 +43,10 @@ class SceneOverlay(unittest.TestCase):
         rospy.Subscriber("/head_camera/color/image_raw", Image, self.keep(self.images), queue_size=5)
         rospy.Subscriber(rospy.get_param("~overlay_topic", "/head_camera/overlay"), Image, self.keep(self.overlays),
                          queue_size=5)
+        self.camera_info = None
+        rospy.Subscriber("/head_camera/color/camera_info", CameraInfo, self.on_camera_info, queue_size=1)
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         for topic in rospy.get_param("~detection_topics", ["/head_camera/detections"]):
             rospy.Subscriber(topic, DetectionArray, self.on_detections, queue_size=10)
 
@@ -54,6 +63,10 @@ class SceneOverlay(unittest.TestCase):
         with self.cond:
             self.state = message
             self.cond.notify_all()
+
+    def on_camera_info(self, message):
+        with self.cond:
+            self.camera_info = message
 
     def on_detections(self, message):
         with self.cond:
@@ -155,6 +168,19 @@ class SceneOverlay(unittest.TestCase):
             if under:
                 self.assertGreaterEqual(tinted / under, self.min_tinted,
                                         "%s: %d of %d mask pixels tinted" % (d.class_name, tinted, under))
+        self.save_artifact(overlay)
+        # Each object's frame: pure red (its x axis, BGR) within 12 px of where its origin projects.
+        with self.cond:
+            k = self.camera_info.K if self.camera_info else None
+        self.assertIsNotNone(k, "no camera_info")
+        for name in self.objects:
+            t = self.tf_buffer.lookup_transform(image.header.frame_id, "scene/" + name, rospy.Time(0),
+                                                rospy.Duration(5.0)).transform.translation
+            self.assertGreater(t.z, 0.1, "%s is not in front of the camera" % name)
+            u, v = int(round(k[2] + k[0] * t.x / t.z)), int(round(k[5] + k[4] * t.y / t.z))
+            red = [(x, y) for y in range(max(0, v - 12), min(image.height, v + 13))
+                   for x in range(max(0, u - 12), min(image.width, u + 13)) if pixel(overlay, x, y, False) == (0, 0, 255)]
+            self.assertGreaterEqual(len(red), 2, "no frame axes drawn for %s near pixel (%d, %d)" % (name, u, v))
         # The image's bottom row, away from the boxes (labels sit above them): as it came.
         y = image.height - 1
         untouched = [x for x in range(image.width)
@@ -162,6 +188,21 @@ class SceneOverlay(unittest.TestCase):
         changed = [x for x in untouched if pixel(overlay, x, y, False) != pixel(image, x, y, rgb)]
         self.assertLess(len(changed), max(3, len(untouched) // 10),
                         "%d of %d bottom-row pixels away from the boxes changed" % (len(changed), len(untouched)))
+
+
+    def save_artifact(self, overlay):
+        path = rospy.get_param("~artifact", os.path.join(os.environ.get("ROS_HOME", os.path.expanduser("~/.ros")),
+                                                         "test_results", "scene_objects_plugins", "scene_overlay.png"))
+        try:
+            import cv2
+            import numpy
+        except ImportError:  # python3-opencv is in config/debian-packages.txt; without it, no picture
+            rospy.logwarn("scene_overlay_test: no cv2, overlay not saved")
+            return
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        rows = numpy.frombuffer(bytes(overlay.data), numpy.uint8).reshape(overlay.height, overlay.step)
+        cv2.imwrite(path, rows[:, :overlay.width * 3].reshape(overlay.height, overlay.width, 3))
+        rospy.loginfo("scene_overlay_test: overlay saved to %s", path)
 
 
 if __name__ == "__main__":

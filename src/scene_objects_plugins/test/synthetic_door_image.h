@@ -17,7 +17,7 @@
 #include <behavior_msgs/DetectionArray.h>
 #include <sensor_msgs/PointCloud2.h>
 
-#include "scene_objects_plugins/shape_count.h"
+#include "scene_objects_plugins/scene_image_update.h"
 
 namespace scene_test {
 
@@ -143,5 +143,20 @@ inline DoorImage doorImage(int width, int height) {
 }
 
 const Eigen::Vector3d kDoorImageSpindle(1.3, 0.3, 1.0);  // world
+// A Door scene object's fields for this image's detector classes.
+constexpr char kDoorImageFields[] = R"({"mechanismClass": "door_lever", "panelClass": "door_panel"})";
+
+// The image as perception hands it to the scene, stamped (the image is restamped in place).
+inline scene_objects_plugins::SceneImageInput imageInput(DoorImage& image, double stamp) {
+  image.detections.header.stamp.fromSec(stamp);
+  image.cloud.header.stamp.fromSec(stamp);
+  scene_objects_plugins::SceneImageInput input;
+  input.detections = &image.detections;
+  input.cloud = &image.cloud;
+  input.camera_in_world = image.camera_in_world;
+  input.intrinsics = image.intrinsics;
+  input.now = stamp;
+  return input;
+}
 
 }  // namespace scene_test

@@ -10,36 +10,20 @@
 
 using namespace scene_objects_plugins;
 
-namespace {
-SceneImageInput inputAt(scene_test::DoorImage& image, double stamp) {
-  image.detections.header.stamp.fromSec(stamp);
-  image.cloud.header.stamp.fromSec(stamp);
-  SceneImageInput input;
-  input.detections = &image.detections;
-  input.cloud = &image.cloud;
-  input.camera_in_world = image.camera_in_world;
-  input.intrinsics = image.intrinsics;
-  input.now = stamp;
-  return input;
-}
-
-constexpr char kDoorFields[] = R"({"mechanismClass": "door_lever", "panelClass": "door_panel"})";
-}  // namespace
-
 TEST(SceneImageUpdate, ADoorImageSetsUpADoorOnTheSpindle) {
   scene_test::DoorImage image = scene_test::doorImage(320, 180);
   ASSERT_EQ(image.detections.detections.size(), 2u);
   Scene scene(builtinObjectTypes());
   double stamp = 10.0;
   for (int i = 0; i < 15; ++i, stamp += 0.1) {
-    const SceneImageResult result = updateSceneFromImage(scene, inputAt(image, stamp));
+    const SceneImageResult result = updateSceneFromImage(scene, scene_test::imageInput(image, stamp));
     ASSERT_EQ(result.cloud_error, "");
     ASSERT_EQ(result.detections, 2u) << result.first_reason;
   }
   const auto detections = scene.persistentDetections(stamp);
   ASSERT_EQ(detections.size(), 2u);
   for (const auto& d : detections) EXPECT_TRUE(d.stable) << d.detection.class_name;
-  ASSERT_EQ(scene.setupObject("Door", "door", kDoorFields, stamp), "");
+  ASSERT_EQ(scene.setupObject("Door", "door", scene_test::kDoorImageFields, stamp), "");
   for (const auto& frame : scene.frames())
     if (frame.object == "door" && frame.part.empty())
       EXPECT_LT((frame.pose_in_world.translation() - scene_test::kDoorImageSpindle).norm(), 0.02);
@@ -60,12 +44,12 @@ TEST(SceneImageUpdate, AnUnorganizedCloudAndAWrongMaskAreNamed) {
   flat.cloud.width *= flat.cloud.height;
   flat.cloud.height = 1;
   flat.cloud.row_step = flat.cloud.width * flat.cloud.point_step;
-  SceneImageResult result = updateSceneFromImage(scene, inputAt(flat, 1.0));
+  SceneImageResult result = updateSceneFromImage(scene, scene_test::imageInput(flat, 1.0));
   EXPECT_NE(result.cloud_error.find("organized"), std::string::npos) << result.cloud_error;
   EXPECT_EQ(result.detections, 0u);
   EXPECT_TRUE(scene.persistentDetections(1.0).empty());
   image.detections.detections[0].mask.width += 1;  // no longer the box's size
-  result = updateSceneFromImage(scene, inputAt(image, 1.1));
+  result = updateSceneFromImage(scene, scene_test::imageInput(image, 1.1));
   EXPECT_EQ(result.cloud_error, "");
   EXPECT_EQ(result.detections, 1u);
   EXPECT_EQ(result.without_centroid, 1u);
