@@ -4,7 +4,7 @@
 # through `rosrun integration_tests door_sweep` (one private ROS master per seed, headless,
 # lockstep): a door run succeeds when the behavior finishes with no failed leaf, the robot stays
 # up (also 3 s after the end), and the door opened at least 30 deg; a carry run when
-# ball_carry.test would pass. About 25 s of wall time per door seed and 60 s per carry seed on
+# ball_carry.test would pass. About 45 s of wall time per door seed and 60 s per carry seed on
 # 2 cores. DOOR_BENCH_KEEP=DIR keeps every run's logs and results there.
 set -eo pipefail
 N=${DOOR_BENCH_SEEDS:-20}
