@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -10,15 +13,25 @@ namespace scene_objects_plugins {
 namespace {
 constexpr double kMinDepth = 0.05;  // m: nearer points are not drawn (the projection blows up)
 
-void drawLabel(cv::Mat& image, const std::string& text, cv::Point at, const cv::Scalar& color) {
-  const double scale = std::max(0.3, image.cols / 1280.0);
+// Small plain text on a black strip whose bottom-left corner is at `corner` (kept inside the
+// image): at the camera's 320x180 the labels are ~7 px high. A label that would cover one already
+// drawn is left out (`drawn` holds their strips), so the most important ones, drawn first, stay
+// readable where small objects crowd.
+void drawLabel(cv::Mat& image, const std::string& text, cv::Point corner, const cv::Scalar& color,
+               std::vector<cv::Rect>& drawn) {
+  const double scale = std::max(0.6, image.cols / 640.0);
   int baseline = 0;
-  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
-  at.x = std::clamp(at.x, 0, std::max(0, image.cols - size.width));
-  at.y = std::clamp(at.y, size.height + 1, std::max(size.height + 1, image.rows - baseline));
-  cv::rectangle(image, at + cv::Point(0, baseline), at + cv::Point(size.width, -size.height - 1), cv::Scalar::all(0),
-                cv::FILLED);
-  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, color, 1, cv::LINE_AA);
+  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_PLAIN, scale, 1, &baseline);
+  const int height = size.height + baseline + 1;
+  corner.x = std::clamp(corner.x, 0, std::max(0, image.cols - size.width));
+  corner.y = std::clamp(corner.y, height - 1, std::max(height - 1, image.rows - 1));
+  const cv::Rect strip(corner.x, corner.y - height + 1, size.width, height);
+  for (const auto& other : drawn)
+    if ((strip & other).area() > 0) return;
+  drawn.push_back(strip);
+  cv::rectangle(image, strip, cv::Scalar::all(0), cv::FILLED);
+  cv::putText(image, text, cv::Point(corner.x, corner.y - baseline), cv::FONT_HERSHEY_PLAIN, scale, color, 1,
+              cv::LINE_8);
 }
 
 void tintMask(const OverlayDetection& detection, const cv::Scalar& color, double tint, cv::Mat& image) {
@@ -59,34 +72,47 @@ bool projectToPixel(const PinholeIntrinsics& camera, const Eigen::Vector3d& poin
 
 void drawSceneOverlay(const OverlayContent& content, cv::Mat& image) {
   if (image.empty() || image.type() != CV_8UC3) return;
+  // Shapes first, labels last in order of importance: object names, track ids, detection classes.
   for (const auto& detection : content.detections) {
     const cv::Scalar color = classColor(detection.class_name);
     tintMask(detection, color, content.tint, image);
     cv::rectangle(image, detection.box, color, 1);
-    char confidence[16];
-    std::snprintf(confidence, sizeof(confidence), " %.2f", detection.confidence);
-    drawLabel(image, detection.class_name + confidence, detection.box.tl() - cv::Point(0, 2), color);
   }
-  const int radius = std::max(3, image.cols / 80);
+  const int radius = std::max(2, image.cols / 160);  // small: the mask under it stays visible
+  std::vector<std::pair<cv::Point2d, const OverlayTrack*>> tracks;
   for (const auto& track : content.tracks) {
     cv::Point2d pixel;
     if (!projectToPixel(content.camera, track.position_in_camera, pixel)) continue;
     const cv::Scalar color = track.stable ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 160, 255);
     cv::circle(image, pixel, radius, color, track.stable ? cv::FILLED : 2, cv::LINE_AA);
-    drawLabel(image, track.label, cv::Point(static_cast<int>(pixel.x) + radius + 2, static_cast<int>(pixel.y)), color);
+    tracks.emplace_back(pixel, &track);
   }
+  std::vector<std::pair<cv::Point2d, const OverlayFrame*>> frames;
+  const cv::Scalar axis_colors[3] = {cv::Scalar(0, 0, 255), cv::Scalar(0, 255, 0), cv::Scalar(255, 0, 0)};
   for (const auto& frame : content.frames) {
     cv::Point2d origin;
     if (!projectToPixel(content.camera, frame.pose_in_camera.translation(), origin)) continue;
-    const cv::Scalar axis_colors[3] = {cv::Scalar(0, 0, 255), cv::Scalar(0, 255, 0), cv::Scalar(255, 0, 0)};
     for (int axis = 0; axis < 3; ++axis) {
       cv::Point2d tip;
       const Eigen::Vector3d end = frame.pose_in_camera * (content.axis_length * Eigen::Vector3d::Unit(axis));
       if (projectToPixel(content.camera, end, tip)) cv::line(image, origin, tip, axis_colors[axis], 2, cv::LINE_AA);
     }
-    const std::string label = frame.name + (frame.frozen ? " (frozen)" : "") + (frame.ready ? "" : " (stale)");
+    frames.emplace_back(origin, &frame);
+  }
+  std::vector<cv::Rect> labels;
+  for (const auto& [origin, frame] : frames) {
+    const std::string label = frame->name + (frame->frozen ? " (frozen)" : "") + (frame->ready ? "" : " (stale)");
     drawLabel(image, label, cv::Point(static_cast<int>(origin.x) + 4, static_cast<int>(origin.y) + 12),
-              frame.ready ? cv::Scalar::all(255) : cv::Scalar(0, 0, 255));
+              frame->ready ? cv::Scalar::all(255) : cv::Scalar(0, 0, 255), labels);
+  }
+  for (const auto& [pixel, track] : tracks)
+    drawLabel(image, track->label, cv::Point(static_cast<int>(pixel.x) + radius + 2, static_cast<int>(pixel.y)),
+              track->stable ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 160, 255), labels);
+  for (const auto& detection : content.detections) {
+    char confidence[16];
+    std::snprintf(confidence, sizeof(confidence), " %.2f", detection.confidence);
+    drawLabel(image, detection.class_name + confidence, detection.box.tl() - cv::Point(0, 1),
+              classColor(detection.class_name), labels);  // above its box
   }
 }
 

@@ -36,7 +36,7 @@ OverlayContent doorScene(int width, int height) {
   for (int i = 0; i < 6; ++i) mask(i % 2 ? "sports_ball/blue" : "sports_ball/yellow", {20 + 12 * i, 140, 10, 10}, true);
   for (int i = 0; i < 8; ++i) {
     scene_objects_plugins::OverlayTrack track;
-    track.label = "#" + std::to_string(i) + " sports_ball/yellow";
+    track.label = "#" + std::to_string(i);
     track.position_in_camera = {-0.5 + 0.12 * i, 0.3, 1.5};
     track.stable = i % 3 != 0;
     content.tracks.push_back(track);

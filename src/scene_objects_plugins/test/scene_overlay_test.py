@@ -4,8 +4,8 @@
 its type and frame, and a stable persistent detection of each class in ~stable_classes; the
 overlay (~overlay_topic) must come for camera images with the image's size and stamp, bgr8, and
 tint at least ~min_tinted of the pixels under every detection's mask of that image, draw each
-object's frame where tf2 and the camera's intrinsics project it (its x axis in pure red next to
-the projected origin), and leave the image's pixels away from every box as they were. The overlay
+object's frame where tf2 and the camera's intrinsics project it (its axes in pure red, green or
+blue next to the projected origin), and leave the image's pixels away from every box as they were. The overlay
 is saved as a test artifact (~artifact, default test_results/scene_objects_plugins/scene_overlay.png)
 for a person to look at. Waits on
 conditions with a wall-clock ~timeout, never sleeps. Operators' edits (<executor>/scene/edit):
@@ -169,7 +169,8 @@ class SceneOverlay(unittest.TestCase):
                 self.assertGreaterEqual(tinted / under, self.min_tinted,
                                         "%s: %d of %d mask pixels tinted" % (d.class_name, tinted, under))
         self.save_artifact(overlay)
-        # Each object's frame: pure red (its x axis, BGR) within 12 px of where its origin projects.
+        # Each object's frame: its axes' pure red, green or blue within 12 px of where its origin projects
+        # (one axis may point at the camera and project to a dot).
         with self.cond:
             k = self.camera_info.K if self.camera_info else None
         self.assertIsNotNone(k, "no camera_info")
@@ -179,7 +180,7 @@ class SceneOverlay(unittest.TestCase):
             self.assertGreater(t.z, 0.1, "%s is not in front of the camera" % name)
             u, v = int(round(k[2] + k[0] * t.x / t.z)), int(round(k[5] + k[4] * t.y / t.z))
             red = [(x, y) for y in range(max(0, v - 12), min(image.height, v + 13))
-                   for x in range(max(0, u - 12), min(image.width, u + 13)) if pixel(overlay, x, y, False) == (0, 0, 255)]
+                   for x in range(max(0, u - 12), min(image.width, u + 13)) if pixel(overlay, x, y, False) in ((0, 0, 255), (0, 255, 0), (255, 0, 0))]
             self.assertGreaterEqual(len(red), 2, "no frame axes drawn for %s near pixel (%d, %d)" % (name, u, v))
         # The image's bottom row, away from the boxes (labels sit above them): as it came.
         y = image.height - 1
@@ -193,15 +194,14 @@ class SceneOverlay(unittest.TestCase):
     def save_artifact(self, overlay):
         path = rospy.get_param("~artifact", os.path.join(os.environ.get("ROS_HOME", os.path.expanduser("~/.ros")),
                                                          "test_results", "scene_objects_plugins", "scene_overlay.png"))
-        try:
-            import cv2
-            import numpy
-        except ImportError:  # python3-opencv is in config/debian-packages.txt; without it, no picture
-            rospy.logwarn("scene_overlay_test: no cv2, overlay not saved")
-            return
+        import matplotlib  # python3-matplotlib (config/debian-packages.txt)
+        matplotlib.use("Agg")
+        import matplotlib.image
+        import numpy
         os.makedirs(os.path.dirname(path), exist_ok=True)
         rows = numpy.frombuffer(bytes(overlay.data), numpy.uint8).reshape(overlay.height, overlay.step)
-        cv2.imwrite(path, rows[:, :overlay.width * 3].reshape(overlay.height, overlay.width, 3))
+        bgr = rows[:, :overlay.width * 3].reshape(overlay.height, overlay.width, 3)
+        matplotlib.image.imsave(path, numpy.ascontiguousarray(bgr[:, :, ::-1]))
         rospy.loginfo("scene_overlay_test: overlay saved to %s", path)
 
 

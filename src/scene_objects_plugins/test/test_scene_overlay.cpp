@@ -66,7 +66,7 @@ TEST(SceneOverlay, DrawsTracksAndFramesWhereTheyProjectAndSkipsThoseBehind) {
   OverlayContent content;
   content.camera = kCamera;
   OverlayTrack track;
-  track.label = "#1 door_lever";
+  track.label = "#1";
   track.position_in_camera = {-0.4, 0.0, 1.0};  // pixel (80, 90)
   track.stable = true;
   content.tracks.push_back(track);

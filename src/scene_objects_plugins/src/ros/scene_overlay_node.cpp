@@ -140,7 +140,7 @@ class SceneOverlayNode {
     if (!state_ || !lookup(camera_frame, world_frame_, pending.image->header.stamp, world_in_camera)) return content;
     for (const auto& d : state_->detections) {
       OverlayTrack track;
-      track.label = "#" + std::to_string(d.id) + " " + d.class_name;
+      track.label = "#" + std::to_string(d.id);
       Eigen::Vector3d position;
       tf2::fromMsg(d.position, position);
       track.position_in_camera = world_in_camera * position;
