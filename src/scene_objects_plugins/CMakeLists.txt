@@ -74,6 +74,7 @@ target_link_libraries(scene_benchmark scene_objects)
 # The operator's first-person overlay (OpenCV, no ROS) and its node.
 add_library(scene_overlay src/scene_overlay.cpp)
 target_link_libraries(scene_overlay ${OpenCV_LIBS})
+add_dependencies(scene_overlay ${catkin_EXPORTED_TARGETS})  # shape_count.h reaches the message headers
 add_executable(scene_overlay_node src/ros/scene_overlay_node.cpp)
 set_target_properties(scene_overlay_node PROPERTIES OUTPUT_NAME scene_overlay)
 target_link_libraries(scene_overlay_node scene_overlay ${catkin_LIBRARIES})
