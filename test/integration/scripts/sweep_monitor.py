@@ -68,7 +68,6 @@ class SweepMonitor:
         self.push = None
         self.balance_log = None
         self.joint_limits = self.urdf_limits()
-        self.joints_now = {}
         self.joint_log, self.joint_log_next = None, 0.0
         path = rospy.get_param("~joint_log", "")
         if path:
@@ -152,16 +151,16 @@ class SweepMonitor:
 
     def on_joints(self, message):
         with self.lock:
-            self.joints_now = dict(zip(message.name, message.position))
             now = rospy.get_time()
-            if self.joint_log and now >= self.joint_log_next:
+            if now >= self.joint_log_next:
+                positions = dict(zip(message.name, message.position))
                 self.joint_log_next = now + 0.02
                 arm = [n for n in message.name if n.startswith(self.hand + "_") and
                        any(part in n for part in ("shoulder", "elbow", "wrist"))]
                 if self.joint_log.tell() == 0:
                     self.joint_log.write("time,leaf,hinge_deg," + ",".join(arm) + "\n")
                 self.joint_log.write("%.3f,%s,%.2f,%s\n" % (now, "|".join(sorted(self.executing)), self.hinge_deg,
-                                                            ",".join("%.4f" % self.joints_now[n] for n in arm)))
+                                                            ",".join("%.4f" % positions[n] for n in arm)))
 
     def joints_at_limits(self):
         try:

@@ -245,12 +245,12 @@ void RosSceneProvider::publishState(double now) {
   behavior_msgs::SceneState state;
   state.header.stamp = ros::Time(now);
   state.header.frame_id = world_frame_;
+  const double window = scene_->detectionParams().history_window;
   for (const auto& d : scene_->persistentDetections(now)) {
     behavior_msgs::SceneDetection detection;
     detection.id = d.detection.id;
     detection.class_name = d.detection.class_name;
     detection.stable = d.stable;
-    const double window = scene_->detectionParams().history_window;
     detection.confidence = static_cast<float>(d.detection.meanConfidence(now, window));
     detection.frequency = static_cast<float>(d.detection.frequency(now, window));
     detection.age = now - d.detection.first_seen;

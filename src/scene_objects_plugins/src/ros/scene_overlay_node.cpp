@@ -6,8 +6,8 @@
 // Parameters (private): image_topic, camera_info_topic, detection_topics (list), scene_state_topic,
 // world_frame, max_wait (s), axis_length (m), tint (0..1).
 #include <deque>
-#include <map>
 #include <set>
+#include <utility>
 
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -44,9 +44,11 @@ class SceneOverlayNode {
     std::vector<std::string> topics{"/head_camera/detections"};
     params.param("detection_topics", topics, topics);
     for (const auto& topic : topics) {
+      const std::string resolved = ros::names::resolve(topic);
       subscribers_.push_back(nh.subscribe<behavior_msgs::DetectionArray>(
-          topic, 10, [this, topic](const behavior_msgs::DetectionArray::ConstPtr& d) { onDetections(topic, d); }));
-      topics_.insert(subscribers_.back().getTopic());
+          resolved, 10,
+          [this, resolved](const behavior_msgs::DetectionArray::ConstPtr& d) { onDetections(resolved, d); }));
+      topics_.insert(resolved);
     }
     subscribers_.push_back(nh.subscribe(params.param<std::string>("image_topic", "/head_camera/color/image_raw"), 2,
                                         &SceneOverlayNode::onImage, this));
@@ -57,7 +59,7 @@ class SceneOverlayNode {
         nh.subscribe(params.param<std::string>("scene_state_topic", "/behavior_executor/scene/state"), 1,
                      &SceneOverlayNode::onSceneState, this));
     publisher_ = nh.advertise<sensor_msgs::Image>("overlay", 2);
-    flush_timer_ = nh.createWallTimer(ros::WallDuration(0.05), [this](const ros::WallTimerEvent&) { flush(false); });
+    flush_timer_ = nh.createWallTimer(ros::WallDuration(0.05), [this](const ros::WallTimerEvent&) { flush(); });
   }
 
  private:
@@ -71,27 +73,28 @@ class SceneOverlayNode {
     while (pending_.size() > 10) publishFront();
   }
 
+  // topic: the resolved name it came on.
   void onDetections(const std::string& topic, const behavior_msgs::DetectionArray::ConstPtr& detections) {
     for (auto& pending : pending_) {
       if (pending.image->header.stamp != detections->header.stamp) continue;
       pending.detections.push_back(detections);
-      pending.reported.insert(ros::names::resolve(topic));
+      pending.reported.insert(topic);
     }
-    flush(false);
+    flush();
   }
 
   // Publishes, oldest first, the images every detector reported on or that waited long enough.
-  void flush(bool all) {
+  void flush() {
     while (!pending_.empty()) {
       const PendingImage& front = pending_.front();
       const bool complete = front.reported.size() >= topics_.size();
-      if (!all && !complete && (ros::WallTime::now() - front.arrived).toSec() < max_wait_) return;
+      if (!complete && (ros::WallTime::now() - front.arrived).toSec() < max_wait_) return;
       publishFront();
     }
   }
 
   void publishFront() {
-    PendingImage pending = pending_.front();
+    const PendingImage pending = std::move(pending_.front());
     pending_.pop_front();
     const sensor_msgs::Image& in = *pending.image;
     namespace enc = sensor_msgs::image_encodings;
