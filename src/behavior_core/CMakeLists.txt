@@ -33,6 +33,7 @@ add_library(behavior_core
   src/node_definition.cpp
   src/node_state.cpp
   src/node_type_registry.cpp
+  src/operator_authority.cpp
   src/problem.cpp
   src/tree_executor.cpp
   src/tree_editor.cpp
@@ -68,7 +69,8 @@ target_link_libraries(behavior_robot_ros ${catkin_LIBRARIES})
 target_include_directories(behavior_robot_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(behavior_robot_ros ${catkin_EXPORTED_TARGETS})
 
-add_executable(behavior_executor src/nodes/behavior_executor_main.cpp src/nodes/behavior_executor.cpp)
+add_executable(behavior_executor src/nodes/behavior_executor_main.cpp src/nodes/behavior_executor.cpp
+  src/nodes/authority_server.cpp)
 target_link_libraries(behavior_executor behavior_ros behavior_robot_ros behavior_core_plugin_registry)
 
 add_executable(behavior_cli src/tool/behavior_cli.cpp)
@@ -101,7 +103,7 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
   foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after
-                  tree_editor_mirror mirror_table_file)
+                  tree_editor_mirror mirror_table_file operator_authority)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
     add_dependencies(test_${feature} ${catkin_EXPORTED_TARGETS})
@@ -117,7 +119,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(lossy_relay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(lossy_relay ${catkin_LIBRARIES})
   add_dependencies(lossy_relay ${catkin_EXPORTED_TARGETS})
-  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node)
+  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease)
     add_rostest_gtest(test_${feature} test/${feature}.test test/test_${feature}.cpp test/ros_gtest_main.cpp)
     target_link_libraries(test_${feature} behavior_ros behavior_core_plugin_registry)
     add_dependencies(test_${feature} behavior_executor behavior_cli lossy_relay)

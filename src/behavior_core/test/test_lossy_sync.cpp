@@ -4,7 +4,6 @@
 #include <behavior_core/definition_fields.h>
 #include <behavior_core/plugin_node_type_registry.h>
 #include <behavior_core/ros/operator_replica.h>
-#include <behavior_msgs/AddNode.h>
 
 #include "ros_test_support.h"
 #include "tree_fingerprint.h"
@@ -34,8 +33,6 @@ TEST(LossySync, ThirtyPercentLossBothWaysConvergesWithinTwoSeconds) {
            b.replica().pendingWrites() == 0 && fingerprint(a.replica().tree()) == fingerprint(b.replica().tree());
   };
 
-  ros::ServiceClient add = handle.serviceClient<behavior_msgs::AddNode>("/lossy_executor/add_node");
-  ASSERT_TRUE(add.waitForExistence(ros::Duration(5.0)));
   for (int round = 0; round < 10; ++round) {
     spinUntil([] { return false; }, 0.05);
     auto& tree = a.replica().tree();
@@ -44,12 +41,12 @@ TEST(LossySync, ThirtyPercentLossBothWaysConvergesWithinTwoSeconds) {
     ASSERT_EQ(b.setField(tree.findByName("Two")->id(), "notes", "\"round " + std::to_string(round) + "\""), "");
     ASSERT_EQ(a.setRootField(sync::RootField::ConcurrencyEnabled, round % 2 ? "true" : "false"), "");
     if (round % 3 == 0) {
-      behavior_msgs::AddNode service;
-      service.request.parent_id = tree.root()->id();
-      service.request.index = -1;
-      service.request.definition_json =
-          R"({"type": "Wait", "name": "Added )" + std::to_string(round) + R"(", "duration": 0.1})";
-      ASSERT_TRUE(add.call(service) && service.response.success) << service.response.message;
+      // Straight to the executor (services are not relayed), as the operator holding the lease.
+      std::string message;
+      ASSERT_TRUE(a.add(tree.root()->id(), -1,
+                        R"({"type": "Wait", "name": "Added )" + std::to_string(round) + R"(", "duration": 0.1})", "",
+                        message))
+          << message;
     }
   }
   ros::WallTime last_edit = ros::WallTime::now();

@@ -22,12 +22,16 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
     {"type": "Wait", "name": "Reach left again", "duration": 0.5}]},
   {"type": "Goto", "name": "Again", "target": "Reach left again"}]})";
 
-behavior_msgs::MirrorNode::Response mirror(const std::string& executor, NodeId id) {
-  behavior_msgs::MirrorNode service;
-  service.request.node_id = id;
-  EXPECT_TRUE(ros::service::waitForService(executor + "/mirror_node", ros::Duration(10.0)));
-  EXPECT_TRUE(ros::service::call(executor + "/mirror_node", service));
-  return service.response;
+struct MirrorAnswer {
+  bool success = false;
+  std::string message;
+};
+
+// Through the operator's replica: it holds the authority lease the robot asks of every edit.
+MirrorAnswer mirror(OperatorReplica& replica, NodeId id) {
+  MirrorAnswer answer;
+  answer.success = replica.mirror(id, answer.message);
+  return answer;
 }
 
 }  // namespace
@@ -41,7 +45,7 @@ TEST(MirrorNode, MirrorsASubtreeAndOperatorsSeeIt) {
   ASSERT_TRUE(replica.waitForSync(20.0));
   auto& tree = replica.replica().tree();
 
-  auto response = mirror("/mirror_executor", tree.findByName("Right side")->id());
+  auto response = mirror(replica, tree.findByName("Right side")->id());
   ASSERT_TRUE(response.success) << response.message;
   ASSERT_TRUE(spinUntil([&] { return tree.findByName("Pull left") != nullptr; }, 5.0));
   EXPECT_NE(tree.findByName("Left side"), nullptr);
@@ -62,7 +66,7 @@ TEST(MirrorNode, ARefusedMirrorNamesTheDanglingReferenceAndChangesNothing) {
   auto& tree = replica.replica().tree();
 
   // Goto "Again" names "Reach left again" from outside the mirrored subtree.
-  auto response = mirror("/mirror_refusal_executor", tree.findByName("Left side")->id());
+  auto response = mirror(replica, tree.findByName("Left side")->id());
   EXPECT_FALSE(response.success);
   EXPECT_NE(response.message.find("dangling reference"), std::string::npos) << response.message;
   EXPECT_NE(response.message.find("Reach left again"), std::string::npos) << response.message;
@@ -72,7 +76,7 @@ TEST(MirrorNode, ARefusedMirrorNamesTheDanglingReferenceAndChangesNothing) {
   EXPECT_NE(tree.findByName("Left side"), nullptr);
   EXPECT_NE(tree.findByName("Reach right"), nullptr);
 
-  auto missing = mirror("/mirror_refusal_executor", 9999);
+  auto missing = mirror(replica, 9999);
   EXPECT_FALSE(missing.success);
   EXPECT_NE(missing.message.find("9999"), std::string::npos);
 }

@@ -172,6 +172,9 @@ TEST_F(SyncConvergence, BadFieldWritesAreRefusedWithTheirReason) {
   ASSERT_TRUE(spinUntil([&] { return raw.getNumSubscribers() > 0 && listen.getNumPublishers() > 0; }, 5.0));
   behavior_msgs::OperatorEdits edits;
   edits.sender_id = 77;
+  std::string granted;
+  ASSERT_TRUE(a->requestAuthority(granted)) << granted;
+  edits.operator_id = a->operatorId();  // the lease holder's name: the robot checks the writes themselves
   edits.sequence = 1;
   auto write = [](std::uint32_t node, const std::string& field, const std::string& value) {
     behavior_msgs::FieldWrite w;

@@ -107,6 +107,21 @@ TEST_F(SyncMerge, ALocalEditAppliesAtOnceAndReachesEveryone) {
   EXPECT_TRUE(refusals.empty());
 }
 
+TEST_F(SyncMerge, AnUnauthorizedWriteIsRefusedOnceAndTheWriterTakesTheRobotsValue) {
+  pump(3);
+  ASSERT_EQ(a.writeField(idOf("C"), "x", "0.75", now), "");
+  behavior_msgs::OperatorEdits edits;
+  ASSERT_TRUE(a.takeEdits(edits));
+  auto refused = robot->applyEdits(edits, 0.0, now, "the authority lease is held by 'bob'");
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].reason, "the authority lease is held by 'bob'");
+  EXPECT_TRUE(robot->applyEdits(edits, 0.0, now, "held").empty());  // a resend is not refused twice
+  pump(3);
+  EXPECT_TRUE(converged());
+  EXPECT_DOUBLE_EQ(xOf(tree, "C"), 0.3);
+  EXPECT_DOUBLE_EQ(xOf(a.tree(), "C"), 0.3);
+}
+
 TEST_F(SyncMerge, SameInstantWritesConvergeOnTheRule) {
   pump(3);
   for (int round = 0; round < 50; ++round) {

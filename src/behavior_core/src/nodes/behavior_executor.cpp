@@ -58,6 +58,7 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   sync_ = std::make_unique<sync::RobotTreeSync>(tree_, robot_id_, randomId());
   editor_ = std::make_unique<TreeEditor>(tree_, *files_);
   clock_ = std::make_unique<PeerClockSync>(private_handle, "clock", robot_id_);
+  authority_ = std::make_unique<AuthorityServer>(private_handle);
 
   std::string behavior = private_handle.param<std::string>("behavior", "");
   if (!behavior.empty()) {
@@ -117,9 +118,12 @@ void BehaviorExecutorNode::tick(const ros::TimerEvent&) {
   double now = ros::Time::now().toSec();
   while (!inbox_.empty()) {
     const auto& edits = *inbox_.front();
-    for (const auto& refusal : sync_->applyEdits(edits, clock_->offset(edits.sender_id), now)) {
-      ROS_WARN_STREAM("refused write of '" << refusal.field << "' on node " << refusal.node_id << " from operator "
-                                           << std::hex << edits.sender_id << std::dec << ": " << refusal.reason);
+    // Payload requests need no authority (anyone may watch); field writes do.
+    const std::string unauthorized = edits.writes.empty() ? "" : authority_->authorizeEdit(edits.operator_id);
+    for (const auto& refusal : sync_->applyEdits(edits, clock_->offset(edits.sender_id), now, unauthorized)) {
+      ROS_WARN_STREAM("refused write of '" << refusal.field << "' on node " << refusal.node_id << " from operator '"
+                                           << edits.operator_id << "' (replica " << std::hex << edits.sender_id
+                                           << std::dec << "): " << refusal.reason);
       behavior_msgs::EditRefusal message;
       message.sender_id = edits.sender_id;
       message.sequence = edits.sequence;
@@ -158,8 +162,17 @@ bool BehaviorExecutorNode::loadFile(const std::string& file, std::string& messag
   return true;
 }
 
+bool BehaviorExecutorNode::refusedAuthority(const std::string& operator_id, const char* edit, std::string& message) {
+  std::string why = authority_->authorizeEdit(operator_id);
+  if (why.empty()) return false;
+  message = std::string(edit) + " refused: " + why;
+  ROS_WARN_STREAM(message << " (operator '" << operator_id << "')");
+  return true;
+}
+
 bool BehaviorExecutorNode::onLoad(behavior_msgs::LoadBehavior::Request& request,
                                   behavior_msgs::LoadBehavior::Response& response) {
+  if (refusedAuthority(request.operator_id, "load", response.message)) return true;
   response.success = loadFile(request.file, response.message);
   if (!response.success) ROS_WARN_STREAM("load refused: " << response.message);
   return true;
@@ -167,6 +180,7 @@ bool BehaviorExecutorNode::onLoad(behavior_msgs::LoadBehavior::Request& request,
 
 bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request,
                                   behavior_msgs::SaveBehavior::Response& response) {
+  if (refusedAuthority(request.operator_id, "save", response.message)) return true;
   if (tree_.root() == nullptr) {
     response.message = "no behavior is loaded";
     return true;
@@ -193,6 +207,7 @@ bool BehaviorExecutorNode::onList(behavior_msgs::ListBehaviors::Request&,
 }
 
 bool BehaviorExecutorNode::onAdd(behavior_msgs::AddNode::Request& request, behavior_msgs::AddNode::Response& response) {
+  if (refusedAuthority(request.operator_id, "add_node", response.message)) return true;
   if (tree_.root() == nullptr) {
     response.message = "no behavior is loaded";
     return true;
@@ -210,6 +225,7 @@ bool BehaviorExecutorNode::onAdd(behavior_msgs::AddNode::Request& request, behav
 
 bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request,
                                     behavior_msgs::RemoveNode::Response& response) {
+  if (refusedAuthority(request.operator_id, "remove_node", response.message)) return true;
   NodeState* node = tree_.find(request.node_id);
   if (node != nullptr && node->parent() != nullptr) executor_.haltSubtree(*node, ros::Time::now().toSec());
   EditResult result = node ? editor_->remove(request.node_id)
@@ -225,6 +241,7 @@ bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request,
 
 bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request,
                                   behavior_msgs::MoveNode::Response& response) {
+  if (refusedAuthority(request.operator_id, "move_node", response.message)) return true;
   EditResult result = editor_->move(request.node_id, request.new_parent_id, request.index);
   if (result.ok)
     structureChanged();
@@ -237,6 +254,7 @@ bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request,
 
 bool BehaviorExecutorNode::onMirror(behavior_msgs::MirrorNode::Request& request,
                                     behavior_msgs::MirrorNode::Response& response) {
+  if (refusedAuthority(request.operator_id, "mirror_node", response.message)) return true;
   MirrorEditResult result = editor_->mirror(request.node_id, mirror_table_);
   response.success = result.edit.ok;
   response.message = result.edit.message;

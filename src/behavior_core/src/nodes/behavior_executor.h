@@ -31,6 +31,7 @@
 #include "behavior_core/sync/robot_tree_sync.h"
 #include "behavior_core/tree_editor.h"
 #include "behavior_core/tree_executor.h"
+#include "authority_server.h"
 
 namespace behavior_core {
 
@@ -45,6 +46,8 @@ class BehaviorExecutorNode : public ExecutionObserver {
   bool loadFile(const std::string& file, std::string& message);
   void structureChanged();
   BehaviorScene& loadScene(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle);
+  // True (with the reason in message, logged) when operator_id may not make this edit now.
+  bool refusedAuthority(const std::string& operator_id, const char* edit, std::string& message);
 
   bool onLoad(behavior_msgs::LoadBehavior::Request& request, behavior_msgs::LoadBehavior::Response& response);
   bool onSave(behavior_msgs::SaveBehavior::Request& request, behavior_msgs::SaveBehavior::Response& response);
@@ -81,6 +84,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   std::unique_ptr<sync::RobotTreeSync> sync_;
   std::unique_ptr<TreeEditor> editor_;
   std::unique_ptr<PeerClockSync> clock_;
+  std::unique_ptr<AuthorityServer> authority_;
   std::string behavior_file_;
   std::deque<behavior_msgs::OperatorEdits::ConstPtr> inbox_;
 

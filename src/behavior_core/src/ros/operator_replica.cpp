@@ -1,12 +1,16 @@
 #include "behavior_core/ros/operator_replica.h"
 
 #include <algorithm>
+#include <cstdlib>
+
+#include <unistd.h>
 
 #include <behavior_msgs/AddNode.h>
 #include <behavior_msgs/ListBehaviors.h>
 #include <behavior_msgs/LoadBehavior.h>
 #include <behavior_msgs/MirrorNode.h>
 #include <behavior_msgs/MoveNode.h>
+#include <behavior_msgs/OperatorAuthority.h>
 #include <behavior_msgs/OperatorEdits.h>
 #include <behavior_msgs/RemoveNode.h>
 #include <behavior_msgs/SaveBehavior.h>
@@ -14,9 +18,28 @@
 
 namespace behavior_core {
 
+namespace {
+using AuthorityRequest = behavior_msgs::OperatorAuthority::Request;
+// A refused request is not repeated faster than this while field writes keep coming.
+constexpr double kAuthorityRetryPeriod = 1.0;
+}  // namespace
+
+std::string OperatorReplica::defaultOperatorId() {
+  if (const char* configured = std::getenv("BEHAVIOR_OPERATOR"); configured && *configured) return configured;
+  const char* user = std::getenv("USER");
+  char host[256] = "localhost";
+  gethostname(host, sizeof(host) - 1);
+  return std::string(user && *user ? user : "operator") + "@" + host;
+}
+
 OperatorReplica::OperatorReplica(ros::NodeHandle& node_handle, const std::string& executor,
-                                 const NodeTypeRegistry& registry)
-    : executor_handle_(node_handle, executor), id_(randomId()), replica_(registry, id_) {
+                                 const NodeTypeRegistry& registry, std::string operator_id)
+    : executor_handle_(node_handle, executor),
+      id_(randomId()),
+      replica_(registry, id_),
+      operator_id_(operator_id.empty() ? defaultOperatorId() : std::move(operator_id)) {
+  authority_subscriber_ = executor_handle_.subscribe<behavior_msgs::AuthorityState>(
+      "authority_state", 1, [this](const behavior_msgs::AuthorityState::ConstPtr& state) { adoptAuthorityState(*state); });
   clock_ = std::make_unique<PeerClockSync>(executor_handle_, "clock", id_);
   edits_publisher_ = executor_handle_.advertise<behavior_msgs::OperatorEdits>("operator_edits", 20);
   snapshot_subscriber_ = executor_handle_.subscribe("tree_state", 5, &OperatorReplica::onSnapshot, this,
@@ -39,7 +62,66 @@ void OperatorReplica::onRefusal(const behavior_msgs::EditRefusal::ConstPtr& refu
 
 void OperatorReplica::flush() {
   behavior_msgs::OperatorEdits edits;
-  if (replica_.takeEdits(edits)) edits_publisher_.publish(edits);
+  const bool has_edits = replica_.takeEdits(edits);
+  keepAuthority(has_edits && !edits.writes.empty());
+  if (!has_edits) return;
+  edits.operator_id = operator_id_;
+  edits_publisher_.publish(edits);
+}
+
+void OperatorReplica::adoptAuthorityState(const behavior_msgs::AuthorityState& state) {
+  authority_ = state;
+  authority_received_ = ros::WallTime::now();
+  if (on_authority_) on_authority_();
+}
+
+bool OperatorReplica::holdsAuthority() const {
+  // The robot's expiry, less a margin for the trip: a lease about to lapse is renewed, not trusted.
+  return authority_.holder == operator_id_ &&
+         ros::WallTime::now().toSec() < authority_received_.toSec() + authority_.expires_in - 0.5;
+}
+
+// Field writes ask for a free lease (at most one call a second); a holder renews a third
+// of the way through its lease, so it keeps the lease for as long as this replica runs.
+void OperatorReplica::keepAuthority(bool has_writes) {
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_authority_call_).toSec() < kAuthorityRetryPeriod) return;
+  std::string message;
+  if (authority_.holder == operator_id_) {
+    if (!holdsAuthority() || (now - authority_received_).toSec() > authority_.lease_duration / 3.0)
+      callAuthority(AuthorityRequest::RENEW, "", message);
+  } else if (has_writes) {
+    callAuthority(AuthorityRequest::REQUEST, "", message);
+  }
+}
+
+bool OperatorReplica::callAuthority(std::uint8_t action, const std::string& reason, std::string& message) {
+  last_authority_call_ = ros::WallTime::now();
+  behavior_msgs::OperatorAuthority service;
+  service.request.operator_id = operator_id_;
+  service.request.action = action;
+  service.request.reason = reason;
+  ros::ServiceClient client = executor_handle_.serviceClient<behavior_msgs::OperatorAuthority>("authority");
+  if (!client.call(service)) {
+    message = "call to " + client.getService() + " failed (is the executor running?)";
+    return false;
+  }
+  adoptAuthorityState(service.response.state);
+  message = service.response.message;
+  return service.response.success;
+}
+
+bool OperatorReplica::requestAuthority(std::string& message) {
+  return callAuthority(AuthorityRequest::REQUEST, "", message);
+}
+bool OperatorReplica::releaseAuthority(std::string& message) {
+  return callAuthority(AuthorityRequest::RELEASE, "", message);
+}
+bool OperatorReplica::takeOverAuthority(const std::string& reason, std::string& message) {
+  return callAuthority(AuthorityRequest::TAKE_OVER, reason, message);
+}
+bool OperatorReplica::queryAuthority(std::string& message) {
+  return callAuthority(AuthorityRequest::QUERY, "", message);
 }
 
 bool OperatorReplica::waitForSync(double timeout_s) {
@@ -104,6 +186,13 @@ bool OperatorReplica::call(const std::string& name, Service& service, std::strin
   return true;
 }
 
+template <class Service>
+bool OperatorReplica::callEdit(const std::string& name, Service& service, std::string& message) {
+  if (!holdsAuthority() && !callAuthority(AuthorityRequest::REQUEST, "", message)) return false;
+  service.request.operator_id = operator_id_;
+  return call(name, service, message);
+}
+
 bool OperatorReplica::add(NodeId parent, int index, const std::string& definition_json, const std::string& file,
                           std::string& message, NodeId* new_id) {
   behavior_msgs::AddNode service;
@@ -111,7 +200,7 @@ bool OperatorReplica::add(NodeId parent, int index, const std::string& definitio
   service.request.index = index;
   service.request.definition_json = definition_json;
   service.request.file = file;
-  if (!call("add_node", service, message)) return false;
+  if (!callEdit("add_node", service, message)) return false;
   message = service.response.message;
   if (new_id) *new_id = service.response.node_id;
   return service.response.success;
@@ -120,7 +209,7 @@ bool OperatorReplica::add(NodeId parent, int index, const std::string& definitio
 bool OperatorReplica::remove(NodeId node, std::string& message) {
   behavior_msgs::RemoveNode service;
   service.request.node_id = node;
-  if (!call("remove_node", service, message)) return false;
+  if (!callEdit("remove_node", service, message)) return false;
   message = service.response.message;
   return service.response.success;
 }
@@ -130,7 +219,7 @@ bool OperatorReplica::move(NodeId node, NodeId new_parent, int index, std::strin
   service.request.node_id = node;
   service.request.new_parent_id = new_parent;
   service.request.index = index;
-  if (!call("move_node", service, message)) return false;
+  if (!callEdit("move_node", service, message)) return false;
   message = service.response.message;
   return service.response.success;
 }
@@ -138,7 +227,7 @@ bool OperatorReplica::move(NodeId node, NodeId new_parent, int index, std::strin
 bool OperatorReplica::mirror(NodeId node, std::string& message) {
   behavior_msgs::MirrorNode service;
   service.request.node_id = node;
-  if (!call("mirror_node", service, message)) return false;
+  if (!callEdit("mirror_node", service, message)) return false;
   message = service.response.message;
   return service.response.success;
 }
@@ -146,7 +235,7 @@ bool OperatorReplica::mirror(NodeId node, std::string& message) {
 bool OperatorReplica::load(const std::string& file, std::string& message) {
   behavior_msgs::LoadBehavior service;
   service.request.file = file;
-  if (!call("load", service, message)) return false;
+  if (!callEdit("load", service, message)) return false;
   message = service.response.message;
   return service.response.success;
 }
@@ -154,7 +243,7 @@ bool OperatorReplica::load(const std::string& file, std::string& message) {
 bool OperatorReplica::save(NodeId node, std::string& message) {
   behavior_msgs::SaveBehavior service;
   service.request.node_id = node;
-  if (!call("save", service, message)) return false;
+  if (!callEdit("save", service, message)) return false;
   message = service.response.message;
   return service.response.success;
 }

@@ -48,7 +48,8 @@ void RobotTreeSync::recordRobotFieldWrite(const NodeDefinition& definition, std:
   tree_.markDefinitionsChanged();
 }
 
-std::vector<Refusal> RobotTreeSync::applyEdits(const behavior_msgs::OperatorEdits& edits, double offset, double now) {
+std::vector<Refusal> RobotTreeSync::applyEdits(const behavior_msgs::OperatorEdits& edits, double offset, double now,
+                                               const std::string& unauthorized) {
   recordRobotWrites(now);  // so an operator's stale write cannot undo what the executor just did
   std::vector<Refusal> refusals;
   for (const auto& write : edits.writes) {
@@ -62,6 +63,10 @@ std::vector<Refusal> RobotTreeSync::applyEdits(const behavior_msgs::OperatorEdit
     std::uint32_t& decided = decided_[{edits.sender_id, write.node_id, write.field}];
     if (incoming.number <= decided) continue;
     decided = incoming.number;
+    if (!unauthorized.empty()) {
+      refusals.push_back({write.node_id, write.field, unauthorized});
+      continue;
+    }
     std::string reason = write.node_id == 0 ? applyRootWrite(write, incoming) : applyNodeWrite(write, incoming);
     if (!reason.empty()) refusals.push_back({write.node_id, write.field, reason});
   }

@@ -23,12 +23,15 @@ constexpr double kSyncTimeout = 5.0;
 constexpr double kApplyTimeout = 3.0;
 
 int usage() {
-  std::cerr << "usage: behavior_cli [--executor NAME] COMMAND\n"
+  std::cerr << "usage: behavior_cli [--executor NAME] [--operator ID] COMMAND\n"
                "  status | tree | get NODE | watch [SECONDS]\n"
                "  auto on|off | step | next INDEX | reset-failures | concurrency on|off\n"
                "  set NODE FIELD VALUE | add PARENT INDEX JSON|FILE | remove NODE | move NODE PARENT INDEX\n"
                "  load FILE | save [NODE] | list | validate JSON|FILE\n"
-               "NODE is a node id or name; VALUE is JSON (bare text is taken as a string).\n";
+               "  authority [status | request | release | take-over REASON...]\n"
+               "NODE is a node id or name; VALUE is JSON (bare text is taken as a string).\n"
+               "Edits need the robot's authority lease; the CLI asks for it when it is free. ID defaults to\n"
+               "$BEHAVIOR_OPERATOR, else user@host.\n";
   return 2;
 }
 
@@ -84,6 +87,44 @@ ordered_json definitionJson(const NodeState& node) {
   return json;
 }
 
+ordered_json authorityJson(const OperatorReplica& replica) {
+  const auto& state = replica.authorityState();
+  ordered_json json;
+  json["holder"] = state.holder;
+  json["you"] = replica.operatorId();
+  json["youHoldIt"] = !state.holder.empty() && state.holder == replica.operatorId();
+  json["heldFor"] = state.held_for;
+  json["expiresIn"] = state.expires_in;
+  json["leaseDuration"] = state.lease_duration;
+  json["allowlist"] = state.allowlist;
+  json["lastEvent"] = state.last_event;
+  return json;
+}
+
+// behavior_cli authority [status | request | release | take-over REASON...]
+int authority(OperatorReplica& replica, const std::vector<std::string>& args) {
+  const std::string action = args.size() > 1 ? args[1] : "status";
+  std::string reason, message;
+  for (std::size_t i = 2; i < args.size(); ++i) reason += (reason.empty() ? "" : " ") + args[i];
+  bool ok = false;
+  if (action == "status" && args.size() <= 2)
+    ok = replica.queryAuthority(message);
+  else if (action == "request" && args.size() == 2)
+    ok = replica.requestAuthority(message);
+  else if (action == "release" && args.size() == 2)
+    ok = replica.releaseAuthority(message);
+  else if (action == "take-over")
+    ok = replica.takeOverAuthority(reason, message);
+  else
+    return usage();
+  if (!ok) return fail(message);
+  if (action == "status")
+    std::cout << authorityJson(replica).dump(2) << "\n";
+  else
+    std::cout << message << "\n";
+  return 0;
+}
+
 // One line per change of a leaf's status or of the root fields.
 int watch(OperatorReplica& replica, double seconds) {
   std::map<NodeId, std::string> last;
@@ -126,8 +167,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "behavior_cli", ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string executor = "/behavior_executor";
-  if (args.size() >= 2 && args[0] == "--executor") {
-    executor = args[1];
+  std::string operator_id;
+  while (args.size() >= 2 && (args[0] == "--executor" || args[0] == "--operator")) {
+    (args[0] == "--executor" ? executor : operator_id) = args[1];
     args.erase(args.begin(), args.begin() + 2);
   }
   if (args.empty()) return usage();
@@ -139,7 +181,7 @@ int main(int argc, char** argv) {
 
   ros::NodeHandle node_handle;
   PluginNodeTypeRegistry registry;
-  OperatorReplica replica(node_handle, executor, registry);
+  OperatorReplica replica(node_handle, executor, registry, operator_id);
   auto& tree = replica.replica().tree();
 
   // Commands that need no replica.
@@ -149,6 +191,7 @@ int main(int argc, char** argv) {
     std::cout << message << "\n";
     return ok ? 0 : 1;
   }
+  if (command == "authority") return authority(replica, args);
   if (command == "list") {
     std::vector<std::string> files;
     if (!replica.listBehaviors(files, message)) return fail(message);
@@ -176,7 +219,9 @@ int main(int argc, char** argv) {
   };
 
   if (command == "status") {
-    std::cout << statusJson(replica.replica()).dump(2) << "\n";
+    ordered_json status = statusJson(replica.replica());
+    if (replica.queryAuthority(message)) status["authority"] = authorityJson(replica);
+    std::cout << status.dump(2) << "\n";
     return 0;
   }
   if (command == "tree") {

@@ -11,6 +11,7 @@
 
 #include <ros/ros.h>
 
+#include <behavior_msgs/AuthorityState.h>
 #include <behavior_msgs/EditRefusal.h>
 #include <behavior_msgs/TreeSnapshot.h>
 
@@ -22,11 +23,18 @@ namespace behavior_core {
 
 class OperatorReplica {
  public:
-  // executor: the executor node's name, e.g. "/behavior_executor".
-  OperatorReplica(ros::NodeHandle& node_handle, const std::string& executor, const NodeTypeRegistry& registry);
+  // executor: the executor node's name, e.g. "/behavior_executor". operator_id: who this replica
+  // edits as; the robot's authority lease is per operator id, so one operator's CLI and panel share
+  // it. Empty: defaultOperatorId().
+  OperatorReplica(ros::NodeHandle& node_handle, const std::string& executor, const NodeTypeRegistry& registry,
+                  std::string operator_id = {});
+
+  // $BEHAVIOR_OPERATOR, else user@host.
+  static std::string defaultOperatorId();
 
   sync::ReplicaTree& replica() { return replica_; }
   std::uint64_t id() const { return id_; }
+  const std::string& operatorId() const { return operator_id_; }
   // Called after every snapshot is merged.
   void setSnapshotCallback(std::function<void()> callback) { on_snapshot_ = std::move(callback); }
 
@@ -54,17 +62,41 @@ class OperatorReplica {
   bool validate(const std::string& definition_json, const std::string& file, std::vector<std::string>& problems,
                 std::string& message);
 
+  // The robot's authority lease (behavior_msgs/OperatorAuthority): edits ask for it themselves
+  // when this replica does not hold it, and a holder renews it while it runs; these are the
+  // operator's explicit choices. Return success; message is the robot's answer.
+  bool requestAuthority(std::string& message);
+  bool releaseAuthority(std::string& message);
+  bool takeOverAuthority(const std::string& reason, std::string& message);
+  bool queryAuthority(std::string& message);
+  // The robot's last word on the lease (its ~authority_state, or an answer); empty holder until then.
+  const behavior_msgs::AuthorityState& authorityState() const { return authority_; }
+  bool holdsAuthority() const;
+  void setAuthorityCallback(std::function<void()> callback) { on_authority_ = std::move(callback); }
+
  private:
   void onSnapshot(const behavior_msgs::TreeSnapshot::ConstPtr& snapshot);
   void onRefusal(const behavior_msgs::EditRefusal::ConstPtr& refusal);
   template <class Service>
   bool call(const std::string& name, Service& service, std::string& message);
+  // A structural edit, load or save: asks for the lease first unless this replica holds it.
+  template <class Service>
+  bool callEdit(const std::string& name, Service& service, std::string& message);
+  bool callAuthority(std::uint8_t action, const std::string& reason, std::string& message);
+  void adoptAuthorityState(const behavior_msgs::AuthorityState& state);
+  void keepAuthority(bool has_writes);
 
   ros::NodeHandle executor_handle_;
   std::uint64_t id_;
   sync::ReplicaTree replica_;
   std::unique_ptr<PeerClockSync> clock_;
   std::function<void()> on_snapshot_;
+  std::string operator_id_;
+  behavior_msgs::AuthorityState authority_;
+  ros::WallTime authority_received_;  // when authority_ arrived: its expires_in counts from here
+  ros::WallTime last_authority_call_;
+  std::function<void()> on_authority_;
+  ros::Subscriber authority_subscriber_;
   std::vector<behavior_msgs::EditRefusal> refusals_;
   ros::Publisher edits_publisher_;
   ros::Subscriber snapshot_subscriber_;

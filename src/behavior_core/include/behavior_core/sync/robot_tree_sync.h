@@ -35,8 +35,11 @@ class RobotTreeSync {
   // Records that the robot itself changed a declared field of this definition (a mirror, say),
   // so replicas adopt the new value as a write by the robot.
   void recordRobotFieldWrite(const NodeDefinition& definition, std::size_t field_index, double now);
-  // Merges one message; operator_clock_offset is the operator's clock minus the robot's.
-  std::vector<Refusal> applyEdits(const behavior_msgs::OperatorEdits& edits, double operator_clock_offset, double now);
+  // Merges one message; operator_clock_offset is the operator's clock minus the robot's. A
+  // non-empty unauthorized (the sender does not hold the authority lease) refuses every new write
+  // with that reason; its payload requests are still answered and the message acknowledged.
+  std::vector<Refusal> applyEdits(const behavior_msgs::OperatorEdits& edits, double operator_clock_offset, double now,
+                                  const std::string& unauthorized = {});
   void buildSnapshot(behavior_msgs::TreeSnapshot& snapshot, double now, const std::string& behavior_file);
 
   TreeSyncMetadata& metadata() { return metadata_; }
