@@ -55,10 +55,12 @@ add_dependencies(rviz_behavior_panel_scene ${catkin_EXPORTED_TARGETS})
 # The panel widget over an OperatorReplica: ROS, but no rviz, so the benchmark can run it alone.
 add_library(rviz_behavior_panel_widgets
   include/rviz_behavior_panel/execution_toolbar.h
+  include/rviz_behavior_panel/authority_bar.h
   include/rviz_behavior_panel/structure_toolbar.h
   include/rviz_behavior_panel/behavior_panel_widget.h
   include/rviz_behavior_panel/panel_test_hook.h
   src/execution_toolbar.cpp
+  src/authority_bar.cpp
   src/structure_toolbar.cpp
   src/behavior_panel_widget.cpp
   src/behavior_panel_structure_edits.cpp

@@ -1,6 +1,8 @@
 // libFuzzer target for synchronization messages: malformed snapshots fed to an operator replica and
-// malformed edits fed to the robot. Nothing may crash; the robot's tree must stay valid; and after
-// the garbage, a few real snapshots must bring the replica back to exactly the robot's tree.
+// malformed edits fed to the robot, in the names of fuzzed operators while the authority lease is
+// requested, taken over and released at random. Nothing may crash; the robot's tree must stay valid
+// and unchanged by edits whose sender does not hold the lease; and after the garbage, a few real
+// snapshots must bring the replica back to exactly the robot's tree.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 #include <behavior_core/behavior_files.h>
 #include <behavior_core/definition_fields.h>
 #include <behavior_core/node_type_registry.h>
+#include <behavior_core/operator_authority.h>
 
 #include "fuzz_types_registry.h"
 #include <behavior_core/sync/replica_tree.h>
@@ -94,6 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sync::RobotTreeSync robot(tree, 1, 99);
   robot.topologyChanged(1.0);
   sync::ReplicaTree replica(fuzzTypesRegistry(), 7);
+  OperatorAuthority authority(AuthorityParameters{30.0, {"alice", "bob"}});
   double now = 2.0;
   auto pump = [&](int periods) {
     for (int i = 0; i < periods; ++i) {
@@ -128,7 +132,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (int i = input.ConsumeIntegralInRange<int>(0, 3); i > 0; --i)
         edits.full_payload_requests.push_back(input.ConsumeIntegral<std::uint32_t>());
       edits.request_all = input.ConsumeBool();
-      robot.applyEdits(edits, input.ConsumeFloatingPointInRange<double>(-10.0, 10.0), now);
+      edits.operator_id = input.ConsumeBool() ? "alice" : input.ConsumeRandomLengthString(8);
+      switch (input.ConsumeIntegralInRange<int>(0, 3)) {
+        case 0: authority.request(edits.operator_id, now); break;
+        case 1: authority.takeOver(edits.operator_id, input.ConsumeRandomLengthString(8), now); break;
+        case 2: authority.release(edits.operator_id, now); break;
+        default: break;
+      }
+      now += input.ConsumeFloatingPointInRange<double>(0.0, 40.0);  // past the lease now and then
+      const std::string unauthorized = authority.authorizeEdit(edits.operator_id, now);
+      const std::string before = fingerprint(tree);
+      robot.applyEdits(edits, input.ConsumeFloatingPointInRange<double>(-10.0, 10.0), now, unauthorized);
+      if (!unauthorized.empty() && fingerprint(tree) != before) {
+        std::fprintf(stderr, "an edit from '%s' changed the tree without the lease (%s)\n", edits.operator_id.c_str(),
+                     unauthorized.c_str());
+        std::abort();
+      }
       // The robot's tree stays valid whatever it is sent.
       if (!validateReferences(*tree.rootDefinition(), "fuzz", "").empty()) {
         std::fprintf(stderr, "robot tree invalid: %s\n",

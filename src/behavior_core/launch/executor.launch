@@ -12,6 +12,8 @@
        scene_objects_plugins/RosScene; empty runs no perception. Its parameters: scene_config. -->
   <arg name="scene_plugin" default=""/>
   <arg name="scene_config" default="$(find behavior_core)/../../config/scene/scene.yaml"/>
+  <!-- Who may edit: the authority lease's duration and the allowlist of operator ids. -->
+  <arg name="authority_config" default="$(find behavior_core)/../../config/operators.yaml"/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
     <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
@@ -21,5 +23,6 @@
     <param name="mirror_table_file" value="$(arg mirror_table)"/>
     <param name="scene_plugin" value="$(arg scene_plugin)"/>
     <rosparam if="$(eval scene_plugin != '')" command="load" ns="scene" file="$(arg scene_config)"/>
+    <rosparam command="load" ns="authority" file="$(arg authority_config)"/>
   </node>
 </launch>

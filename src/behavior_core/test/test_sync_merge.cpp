@@ -120,6 +120,12 @@ TEST_F(SyncMerge, AnUnauthorizedWriteIsRefusedOnceAndTheWriterTakesTheRobotsValu
   EXPECT_TRUE(converged());
   EXPECT_DOUBLE_EQ(xOf(tree, "C"), 0.3);
   EXPECT_DOUBLE_EQ(xOf(a.tree(), "C"), 0.3);
+  // Its next write carries the refused one's number again (it took the robot's record back), later: it lands.
+  ASSERT_EQ(a.writeField(idOf("C"), "x", "0.6", now + 0.01), "");
+  pump(3);
+  EXPECT_TRUE(converged());
+  EXPECT_DOUBLE_EQ(xOf(tree, "C"), 0.6);
+  EXPECT_TRUE(refusals.empty());
 }
 
 TEST_F(SyncMerge, SameInstantWritesConvergeOnTheRule) {

@@ -15,6 +15,7 @@
 #include <behavior_core/plugin_node_type_registry.h>
 #include <behavior_core/ros/operator_replica.h>
 
+#include "rviz_behavior_panel/authority_bar.h"
 #include "rviz_behavior_panel/execution_toolbar.h"
 #include "rviz_behavior_panel/node_inspector.h"
 #include "rviz_behavior_panel/refusal_listener.h"
@@ -44,6 +45,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
       view_(new QTreeView(this)),
       inspector_(new NodeInspector(this)),
       execution_(new ExecutionToolbar(this)),
+      authority_(new AuthorityBar(this)),
       structure_(new StructureToolbar(this)),
       message_(new QLabel(this)),
       summary_(new QLabel(this)) {
@@ -79,6 +81,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(authority_);
   layout->addWidget(execution_);
   layout->addWidget(structure_);
   layout->addWidget(summary_);
@@ -106,6 +109,8 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   connect(structure_, &StructureToolbar::pasteRequested, this, &BehaviorPanelWidget::paste);
   connect(structure_, &StructureToolbar::mirrorRequested, this, &BehaviorPanelWidget::mirrorSelected);
   connect(inspector_, &NodeInspector::fieldEdited, this, &BehaviorPanelWidget::writeField);
+  connect(authority_, &AuthorityBar::takeOverRequested, this, &BehaviorPanelWidget::takeOverAuthority);
+  connect(authority_, &AuthorityBar::releaseRequested, this, &BehaviorPanelWidget::releaseAuthority);
   connect(model_, &TreeItemModel::moveRequested, this, &BehaviorPanelWidget::moveNode);
 
   connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& current) {
@@ -146,6 +151,7 @@ void BehaviorPanelWidget::connectTo(const std::string& executor) {
         writeField(id, QString::fromStdString(field), QString::fromStdString(value));
       });
   replica_->setSnapshotCallback([this] { onSnapshot(); });
+  replica_->setAuthorityCallback([this] { showAuthority(); });
   refusals_ = std::make_unique<RefusalListener>(
       handle, executor, replica_->id(), [this](const behavior_msgs::EditRefusal& refusal) {
         std::string what = refusal.node_id == 0 ? "root field '" + refusal.field + "'" : "'" + refusal.field + "'";
@@ -155,6 +161,25 @@ void BehaviorPanelWidget::connectTo(const std::string& executor) {
 }
 
 QString BehaviorPanelWidget::message() const { return message_->text(); }
+
+void BehaviorPanelWidget::showAuthority() {
+  const auto& state = replica_->authorityState();
+  authority_->showState(state.holder, replica_->operatorId(), state.expires_in, state.last_event);
+}
+
+void BehaviorPanelWidget::takeOverAuthority(const QString& reason) {
+  if (!reachable()) return;
+  std::string message;
+  bool ok = replica_->takeOverAuthority(reason.toStdString(), message);
+  report(message, !ok);
+}
+
+void BehaviorPanelWidget::releaseAuthority() {
+  if (!reachable()) return;
+  std::string message;
+  bool ok = replica_->releaseAuthority(message);
+  report(message, !ok);
+}
 
 void BehaviorPanelWidget::report(const std::string& text, bool refused) {
   last_refused_ = refused;

@@ -13,6 +13,7 @@
 
 #include <behavior_core/ros/operator_replica.h>
 
+#include "rviz_behavior_panel/authority_bar.h"
 #include "rviz_behavior_panel/behavior_panel_widget.h"
 #include "rviz_behavior_panel/field_editor.h"
 #include "rviz_behavior_panel/node_inspector.h"
@@ -112,6 +113,8 @@ void PanelTestHook::onCommand(const std_msgs::String::ConstPtr& command) {
     }
   } else if (op == "load") {
     panel_.load(QString::fromStdString(in.value("file", "")));
+  } else if (op == "take_over") {
+    panel_.takeOverAuthority(QString::fromStdString(in.value("reason", "")));
   } else if (op == "insert_file") {
     panel_.insertFile(QString::fromStdString(in.value("file", "")));
   } else if (op != "state") {
@@ -125,6 +128,9 @@ void PanelTestHook::onCommand(const std_msgs::String::ConstPtr& command) {
   if (replica) {
     out["automatic"] = replica->replica().tree().controls().automaticExecution;
     out["operator_id"] = replica->id();
+    out["authority_holder"] = replica->authorityState().holder;
+    out["holds_authority"] = replica->holdsAuthority();
+    out["authority_text"] = panel_.authority()->text().toStdString();
     // The panel's whole replica, so a test can compare what two panels and the robot hold.
     const auto& tree = replica->replica().tree();
     out["tree_json"] = tree.rootDefinition() ? subtreeJson(*tree.rootDefinition()) : "";

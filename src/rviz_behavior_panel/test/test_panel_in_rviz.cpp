@@ -339,6 +339,41 @@ TEST_F(PanelInRviz, InsertingAFileShowsItByPath) {
   EXPECT_EQ(state["rows"][0]["label"], "Test.json");
 }
 
+TEST_F(PanelInRviz, ThePanelShowsWhoHoldsTheLeaseIsRefusedWithoutItAndTakesItBack) {
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
+  OperatorReplica night(*handle_, kExecutor, *registry_, "night-shift");
+  ASSERT_TRUE(night.waitForSync(5.0));
+  std::string message;
+  ASSERT_TRUE(night.takeOverAuthority("night shift starts", message)) << message;
+  json state = a_->waitFor(
+      [](const json& s) { return s.value("authority_text", "").find("Authority: 'night-shift'") != std::string::npos; },
+      5.0);
+  ASSERT_NE(state.value("authority_text", "").find("Authority: 'night-shift' (you watch)"), std::string::npos) << state;
+  EXPECT_FALSE(state.value("holds_authority", true));
+  spinUntil([] { return false; }, 0.5);  // rviz under Xvfb repaints a moment after the label changed
+  screenshot("panel_authority_held_elsewhere.png");
+
+  // The panel's edit is refused with the holder's name, and the robot keeps its value.
+  const double before = numberField(node("Two"), "duration");
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Two"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "edit"}, {"field", "duration"}, {"value", std::to_string(before + 3.0)}})["error"], "");
+  state = a_->waitFor([](const json& s) { return s.value("refused", false); }, 5.0);
+  ASSERT_TRUE(state.value("refused", false)) << state["message"];
+  EXPECT_NE(state["message"].get<std::string>().find("held by 'night-shift'"), std::string::npos) << state["message"];
+  spinUntil([] { return false; }, 0.3);
+  EXPECT_EQ(numberField(node("Two"), "duration"), before);
+
+  // The operator takes it back with a reason; the night shift hears it, and the panel edits again.
+  state = a_->send({{"op", "take_over"}, {"reason", "day shift"}});
+  ASSERT_FALSE(state.value("refused", true)) << state["message"];
+  state = a_->waitFor([](const json& s) { return s.value("holds_authority", false); }, 5.0);
+  EXPECT_NE(state.value("authority_text", "").find("Authority: you"), std::string::npos) << state;
+  ASSERT_TRUE(spinUntil([&] { return night.authorityState().holder != "night-shift"; }, 3.0));
+  EXPECT_NE(night.authorityState().last_event.find("day shift"), std::string::npos);
+  ASSERT_EQ(a_->send({{"op", "edit"}, {"field", "duration"}, {"value", std::to_string(before + 1.0)}})["error"], "");
+  EXPECT_TRUE(spinUntil([&] { return numberField(node("Two"), "duration") == before + 1.0; }, 5.0));
+}
+
 TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
   ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");

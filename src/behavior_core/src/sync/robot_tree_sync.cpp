@@ -60,9 +60,14 @@ std::vector<Refusal> RobotTreeSync::applyEdits(const behavior_msgs::OperatorEdit
     }
     // A write already decided (a resend of it, or an older one from the same writer) is dropped
     // without a word: refusing a resend as stale would report a refusal of an applied edit.
-    std::uint32_t& decided = decided_[{edits.sender_id, write.node_id, write.field}];
-    if (incoming.number <= decided) continue;
-    decided = incoming.number;
+    // After a refusal the operator takes the robot's record back, so its next write of the field
+    // carries the refused write's number again, with a later stamp: that one is new.
+    DecidedWrite& decided = decided_[{edits.sender_id, write.node_id, write.field}];
+    const double operator_stamp = write.record.stamp.toSec();
+    if (incoming.number < decided.number ||
+        (incoming.number == decided.number && operator_stamp <= decided.operator_stamp))
+      continue;
+    decided = {incoming.number, operator_stamp};
     if (!unauthorized.empty()) {
       refusals.push_back({write.node_id, write.field, unauthorized});
       continue;

@@ -24,6 +24,7 @@ class PluginNodeTypeRegistry;
 
 namespace rviz_behavior_panel {
 
+class AuthorityBar;
 class ExecutionToolbar;
 class NodeInspector;
 class StructureToolbar;
@@ -50,6 +51,7 @@ class BehaviorPanelWidget : public QWidget {
   TreeItemModel& model() const { return *model_; }
   QTreeView* view() const { return view_; }
   NodeInspector* inspector() const { return inspector_; }
+  AuthorityBar* authority() const { return authority_; }
   // The last message shown: what the robot applied, or why it refused.
   QString message() const;
   bool lastMessageWasRefusal() const { return last_refused_; }
@@ -79,6 +81,8 @@ class BehaviorPanelWidget : public QWidget {
   void paste();
   void mirrorSelected();
   void writeField(uint node_id, const QString& field, const QString& value_json);
+  void takeOverAuthority(const QString& reason);
+  void releaseAuthority();
 
  signals:
   // After each merged snapshot was shown.
@@ -98,6 +102,7 @@ class BehaviorPanelWidget : public QWidget {
   bool insertAt(behavior_core::NodeId& parent, int& index) const;
   void afterStructureEdit(bool ok, const std::string& message, behavior_core::NodeId select = 0);
   void refreshFileMenus();
+  void showAuthority();
 
   std::unique_ptr<behavior_core::PluginNodeTypeRegistry> registry_;
   std::unique_ptr<behavior_core::OperatorReplica> replica_;
@@ -110,6 +115,7 @@ class BehaviorPanelWidget : public QWidget {
   QTreeView* view_;
   NodeInspector* inspector_;
   ExecutionToolbar* execution_;
+  AuthorityBar* authority_;
   StructureToolbar* structure_;
   QLabel* message_;
   QLabel* summary_;

@@ -55,8 +55,13 @@ class RobotTreeSync {
   TreeSyncMetadata metadata_;
   std::array<std::string, kRootFieldCount> last_root_values_;
   std::map<std::uint64_t, std::uint64_t> acked_;  // operator -> last applied edits sequence
-  // (operator, node, field) -> the highest modification number decided for it.
-  std::map<std::tuple<std::uint64_t, std::uint32_t, std::string>, std::uint32_t> decided_;
+  // The newest write decided for one (operator, node, field): its modification number and its stamp
+  // on the operator's own clock (a resend repeats both exactly).
+  struct DecidedWrite {
+    std::uint32_t number = 0;
+    double operator_stamp = 0.0;
+  };
+  std::map<std::tuple<std::uint64_t, std::uint32_t, std::string>, DecidedWrite> decided_;
   bool send_all_ = true;
   std::set<std::uint32_t> requested_;
   struct Published {
