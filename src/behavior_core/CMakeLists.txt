@@ -22,10 +22,12 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})
 
 # The model, execution semantics and persistence: no ROS headers, unit-tested without a master.
 add_library(behavior_core
+  src/authoring_report.cpp
   src/behavior_files.cpp
   src/behavior_tree.cpp
   src/definition_fields.cpp
   src/dry_run.cpp
+  src/edit_log.cpp
   src/execute_after.cpp
   src/field.cpp
   src/mirror.cpp
@@ -103,7 +105,8 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
   foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after
-                  tree_editor_mirror mirror_table_file operator_authority)
+                  tree_editor_mirror mirror_table_file operator_authority
+                  edit_log authoring_report)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
     add_dependencies(test_${feature} ${catkin_EXPORTED_TARGETS})
@@ -119,7 +122,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(lossy_relay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(lossy_relay ${catkin_LIBRARIES})
   add_dependencies(lossy_relay ${catkin_EXPORTED_TARGETS})
-  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease)
+  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease authoring_log)
     add_rostest_gtest(test_${feature} test/${feature}.test test/test_${feature}.cpp test/ros_gtest_main.cpp)
     target_link_libraries(test_${feature} behavior_ros behavior_core_plugin_registry)
     add_dependencies(test_${feature} behavior_executor behavior_cli lossy_relay)

@@ -14,6 +14,8 @@
   <arg name="scene_config" default="$(find behavior_core)/../../config/scene/scene.yaml"/>
   <!-- Who may edit: the authority lease's duration and the allowlist of operator ids. -->
   <arg name="authority_config" default="$(find behavior_core)/../../config/operators.yaml"/>
+  <!-- Every accepted edit and automatic run, one JSON line each; empty: $ROS_HOME/behavior_edit_log.jsonl. -->
+  <arg name="edit_log_file" default=""/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
     <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
@@ -22,6 +24,7 @@
     <param name="sync_rate" value="$(arg sync_rate)"/>
     <param name="mirror_table_file" value="$(arg mirror_table)"/>
     <param name="scene_plugin" value="$(arg scene_plugin)"/>
+    <param name="edit_log_file" value="$(arg edit_log_file)"/>
     <rosparam if="$(eval scene_plugin != '')" command="load" ns="scene" file="$(arg scene_config)"/>
     <rosparam command="load" ns="authority" file="$(arg authority_config)"/>
   </node>

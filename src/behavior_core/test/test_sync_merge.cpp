@@ -126,6 +126,14 @@ TEST_F(SyncMerge, AnUnauthorizedWriteIsRefusedOnceAndTheWriterTakesTheRobotsValu
   EXPECT_TRUE(converged());
   EXPECT_DOUBLE_EQ(xOf(tree, "C"), 0.6);
   EXPECT_TRUE(refusals.empty());
+  // Only the write that landed is the robot's to log, with its values before and after.
+  auto applied = robot->takeAppliedWrites();
+  ASSERT_EQ(applied.size(), 1u);
+  EXPECT_EQ(applied[0].node_name, "C");
+  EXPECT_EQ(applied[0].field, "x");
+  EXPECT_EQ(applied[0].before, "0.3");
+  EXPECT_EQ(applied[0].after, "0.6");
+  EXPECT_TRUE(robot->takeAppliedWrites().empty());
 }
 
 TEST_F(SyncMerge, SameInstantWritesConvergeOnTheRule) {

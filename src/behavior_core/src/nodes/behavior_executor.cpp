@@ -1,5 +1,7 @@
 #include "behavior_executor.h"
 
+#include <cstdlib>
+
 #include <behavior_msgs/EditRefusal.h>
 #include <behavior_msgs/TreeSnapshot.h>
 
@@ -25,6 +27,16 @@ class RosconsoleLogSink : public NodeLogSink {
     }
   }
 };
+
+// ~edit_log_file, else $ROS_HOME/behavior_edit_log.jsonl (ROS_HOME defaults to ~/.ros).
+std::string editLogPath(ros::NodeHandle& private_handle) {
+  std::string path;
+  if (private_handle.getParam("edit_log_file", path) && !path.empty()) return path;
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  std::string dir = ros_home && *ros_home ? ros_home : std::string(home && *home ? home : "/tmp") + "/.ros";
+  return dir + "/behavior_edit_log.jsonl";
+}
 
 // ~mirror_table_file: config/robots/<robot>_mirror.yaml (behavior_core executor.launch).
 MirrorTable loadMirrorTable(ros::NodeHandle& private_handle) {
@@ -59,6 +71,8 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   editor_ = std::make_unique<TreeEditor>(tree_, *files_);
   clock_ = std::make_unique<PeerClockSync>(private_handle, "clock", robot_id_);
   authority_ = std::make_unique<AuthorityServer>(private_handle);
+  edit_log_ = std::make_unique<EditLogFile>(editLogPath(private_handle));
+  if (!edit_log_->ok()) ROS_ERROR_STREAM("cannot append to the edit log " << edit_log_->path() << "; edits go unrecorded");
 
   std::string behavior = private_handle.param<std::string>("behavior", "");
   if (!behavior.empty()) {
@@ -79,6 +93,7 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   services_.push_back(private_handle.advertiseService("move_node", &BehaviorExecutorNode::onMove, this));
   services_.push_back(private_handle.advertiseService("mirror_node", &BehaviorExecutorNode::onMirror, this));
   services_.push_back(private_handle.advertiseService("validate", &BehaviorExecutorNode::onValidate, this));
+  services_.push_back(private_handle.advertiseService("edit_log", &BehaviorExecutorNode::onEditLog, this));
   tick_timer_ = node_handle.createTimer(ros::Duration(1.0 / tick_rate), &BehaviorExecutorNode::tick, this);
   sync_timer_ = node_handle.createTimer(ros::Duration(1.0 / sync_rate), &BehaviorExecutorNode::publishTree, this);
   ROS_INFO_STREAM("behavior executor ticking at " << tick_rate << " Hz, publishing at " << sync_rate
@@ -132,6 +147,17 @@ void BehaviorExecutorNode::tick(const ros::TimerEvent&) {
       message.reason = refusal.reason;
       refusal_publisher_.publish(message);
     }
+    for (auto& applied : sync_->takeAppliedWrites()) {
+      EditLogEntry entry;
+      entry.operator_id = edits.operator_id;
+      entry.kind = applied.node_id == 0 ? "control" : "field";
+      entry.node_id = applied.node_id;
+      entry.node = std::move(applied.node_name);
+      entry.field = std::move(applied.field);
+      entry.before = std::move(applied.before);
+      entry.after = std::move(applied.after);
+      logEdit(std::move(entry));
+    }
     inbox_.pop_front();
   }
   if (tree_.root() != nullptr) executor_.tick(now);
@@ -170,10 +196,32 @@ bool BehaviorExecutorNode::refusedAuthority(const std::string& operator_id, cons
   return true;
 }
 
+void BehaviorExecutorNode::logEdit(EditLogEntry entry) {
+  entry.time = ros::WallTime::now().toSec();
+  entry.behavior = behavior_file_;
+  edit_log_->append(entry);
+}
+
+std::string BehaviorExecutorNode::nodeName(NodeId id) {
+  const NodeState* node = tree_.find(id);
+  return node ? node->definition().name : "";
+}
+
+bool BehaviorExecutorNode::onEditLog(behavior_msgs::GetEditLog::Request& request,
+                                     behavior_msgs::GetEditLog::Response& response) {
+  std::vector<std::string> problems;
+  for (const auto& entry : readEditLog(edit_log_->path(), request.since, problems))
+    response.lines.push_back(toJsonLine(entry));
+  response.success = problems.empty() || !response.lines.empty();
+  for (const auto& problem : problems) response.message += (response.message.empty() ? "" : "\n") + problem;
+  return true;
+}
+
 bool BehaviorExecutorNode::onLoad(behavior_msgs::LoadBehavior::Request& request,
                                   behavior_msgs::LoadBehavior::Response& response) {
   if (refusedAuthority(request.operator_id, "load", response.message)) return true;
   response.success = loadFile(request.file, response.message);
+  if (response.success) logEdit({0, request.operator_id, "load", 0, "", "", "", response.message});
   if (!response.success) ROS_WARN_STREAM("load refused: " << response.message);
   return true;
 }
@@ -196,6 +244,7 @@ bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request,
   response.message = response.success ? "saved " + node->definition().filePath() + " (" +
                                             std::to_string(response.files_written.size()) + " files changed)"
                                       : formatProblems(problems);
+  if (response.success) logEdit({0, request.operator_id, "save", node->id(), node->definition().name, "", "", response.message});
   if (!response.success) ROS_WARN_STREAM("save refused: " << response.message);
   return true;
 }
@@ -213,10 +262,12 @@ bool BehaviorExecutorNode::onAdd(behavior_msgs::AddNode::Request& request, behav
     return true;
   }
   EditResult result = editor_->add(request.parent_id, request.index, request.definition_json, request.file);
-  if (result.ok)
+  if (result.ok) {
     structureChanged();
-  else
+    logEdit({0, request.operator_id, "add", result.node_id, nodeName(result.node_id), "", "", result.message});
+  } else {
     ROS_WARN_STREAM("add_node refused: " << result.message);
+  }
   response.success = result.ok;
   response.message = result.message;
   response.node_id = result.node_id;
@@ -228,12 +279,15 @@ bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request,
   if (refusedAuthority(request.operator_id, "remove_node", response.message)) return true;
   NodeState* node = tree_.find(request.node_id);
   if (node != nullptr && node->parent() != nullptr) executor_.haltSubtree(*node, ros::Time::now().toSec());
+  const std::string name = nodeName(request.node_id);
   EditResult result = node ? editor_->remove(request.node_id)
                            : EditResult::refused("no node with id " + std::to_string(request.node_id));
-  if (result.ok)
+  if (result.ok) {
     structureChanged();
-  else
+    logEdit({0, request.operator_id, "remove", request.node_id, name, "", "", result.message});
+  } else {
     ROS_WARN_STREAM("remove_node refused: " << result.message);
+  }
   response.success = result.ok;
   response.message = result.message;
   return true;
@@ -243,10 +297,12 @@ bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request,
                                   behavior_msgs::MoveNode::Response& response) {
   if (refusedAuthority(request.operator_id, "move_node", response.message)) return true;
   EditResult result = editor_->move(request.node_id, request.new_parent_id, request.index);
-  if (result.ok)
+  if (result.ok) {
     structureChanged();
-  else
+    logEdit({0, request.operator_id, "move", request.node_id, nodeName(request.node_id), "", "", result.message});
+  } else {
     ROS_WARN_STREAM("move_node refused: " << result.message);
+  }
   response.success = result.ok;
   response.message = result.message;
   return true;
@@ -255,6 +311,7 @@ bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request,
 bool BehaviorExecutorNode::onMirror(behavior_msgs::MirrorNode::Request& request,
                                     behavior_msgs::MirrorNode::Response& response) {
   if (refusedAuthority(request.operator_id, "mirror_node", response.message)) return true;
+  const std::string name = nodeName(request.node_id);
   MirrorEditResult result = editor_->mirror(request.node_id, mirror_table_);
   response.success = result.edit.ok;
   response.message = result.edit.message;
@@ -265,6 +322,7 @@ bool BehaviorExecutorNode::onMirror(behavior_msgs::MirrorNode::Request& request,
   const double now = ros::Time::now().toSec();
   for (const auto& [definition, field] : result.changed_fields) sync_->recordRobotFieldWrite(*definition, field, now);
   ROS_INFO_STREAM("mirror_node " << request.node_id << ": " << result.edit.message);
+  logEdit({0, request.operator_id, "mirror", request.node_id, name, "", "", result.edit.message});
   return true;
 }
 
@@ -288,7 +346,15 @@ void BehaviorExecutorNode::onFinish(double, const NodeState& leaf, bool succeede
 }
 void BehaviorExecutorNode::onHalted(double, const NodeState& leaf) {
   ROS_WARN_STREAM("automatic execution stopped at failed leaf [" << leaf.leaf.index << "] " << leaf.definition().name);
+  EditLogEntry run{0, "", "run", leaf.id(), leaf.definition().name};
+  run.outcome = "failed";
+  logEdit(std::move(run));
 }
-void BehaviorExecutorNode::onSequenceComplete(double) { ROS_INFO("behavior complete"); }
+void BehaviorExecutorNode::onSequenceComplete(double) {
+  ROS_INFO("behavior complete");
+  EditLogEntry run{0, "", "run"};
+  run.outcome = "succeeded";
+  logEdit(std::move(run));
+}
 
 }  // namespace behavior_core

@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 
 #include <behavior_msgs/AddNode.h>
+#include <behavior_msgs/GetEditLog.h>
 #include <behavior_msgs/ListBehaviors.h>
 #include <behavior_msgs/LoadBehavior.h>
 #include <behavior_msgs/MirrorNode.h>
@@ -22,6 +23,7 @@
 #include "behavior_core/behavior_files.h"
 #include "behavior_core/behavior_scene.h"
 #include "behavior_core/behavior_tree.h"
+#include "behavior_core/edit_log.h"
 #include "behavior_core/mirror.h"
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/robot_context.h"
@@ -48,6 +50,9 @@ class BehaviorExecutorNode : public ExecutionObserver {
   BehaviorScene& loadScene(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle);
   // True (with the reason in message, logged) when operator_id may not make this edit now.
   bool refusedAuthority(const std::string& operator_id, const char* edit, std::string& message);
+  // Appends an accepted edit or a run's end to ~edit_log_file, stamped with wall time and the behavior.
+  void logEdit(EditLogEntry entry);
+  std::string nodeName(NodeId id);
 
   bool onLoad(behavior_msgs::LoadBehavior::Request& request, behavior_msgs::LoadBehavior::Response& response);
   bool onSave(behavior_msgs::SaveBehavior::Request& request, behavior_msgs::SaveBehavior::Response& response);
@@ -58,6 +63,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   bool onMirror(behavior_msgs::MirrorNode::Request& request, behavior_msgs::MirrorNode::Response& response);
   bool onValidate(behavior_msgs::ValidateBehavior::Request& request,
                   behavior_msgs::ValidateBehavior::Response& response);
+  bool onEditLog(behavior_msgs::GetEditLog::Request& request, behavior_msgs::GetEditLog::Response& response);
 
   // ExecutionObserver: execution events go to rosconsole.
   void onStart(double t, const NodeState& leaf) override;
@@ -85,6 +91,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   std::unique_ptr<TreeEditor> editor_;
   std::unique_ptr<PeerClockSync> clock_;
   std::unique_ptr<AuthorityServer> authority_;
+  std::unique_ptr<EditLogFile> edit_log_;
   std::string behavior_file_;
   std::deque<behavior_msgs::OperatorEdits::ConstPtr> inbox_;
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <behavior_msgs/AddNode.h>
+#include <behavior_msgs/GetEditLog.h>
 #include <behavior_msgs/ListBehaviors.h>
 #include <behavior_msgs/LoadBehavior.h>
 #include <behavior_msgs/MirrorNode.h>
@@ -253,6 +254,15 @@ bool OperatorReplica::listBehaviors(std::vector<std::string>& files, std::string
   if (!call("list_behaviors", service, message)) return false;
   files = service.response.files;
   return true;
+}
+
+bool OperatorReplica::editLog(double since, std::vector<std::string>& lines, std::string& message) {
+  behavior_msgs::GetEditLog service;
+  service.request.since = since;
+  if (!call("edit_log", service, message)) return false;
+  lines = service.response.lines;
+  message = service.response.message;
+  return service.response.success;
 }
 
 bool OperatorReplica::validate(const std::string& definition_json, const std::string& file,

@@ -100,9 +100,11 @@ std::string RobotTreeSync::applyRootWrite(const behavior_msgs::FieldWrite& write
   if (proposed.nextExecutionIndex > leaves)
     return "next execution index " + std::to_string(proposed.nextExecutionIndex) + " is out of range 0.." +
            std::to_string(leaves);
+  const std::string before = rootFieldValue(tree_.controls(), *field);
   tree_.controls() = proposed;
   current = incoming;
   last_root_values_[static_cast<int>(*field)] = rootFieldValue(tree_.controls(), *field);
+  applied_.push_back({0, "", write.field, before, last_root_values_[static_cast<int>(*field)]});
   return {};
 }
 
@@ -146,6 +148,9 @@ std::string RobotTreeSync::applyNodeWrite(const behavior_msgs::FieldWrite& write
   current = incoming;
   ++records.revision;
   tree_.markDefinitionsChanged();
+  nlohmann::ordered_json after;
+  fields[index]->write(after);
+  applied_.push_back({write.node_id, definition.name, write.field, previous.dump(), after.dump()});
   return {};
 }
 

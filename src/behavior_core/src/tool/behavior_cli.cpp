@@ -1,5 +1,6 @@
 // behavior_cli: an operator replica on the command line. Every command that the robot refuses exits
 // non-zero with the robot's reason.
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "behavior_core/authoring_report.h"
 #include "behavior_core/definition_fields.h"
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/ros/operator_replica.h"
@@ -29,6 +31,7 @@ int usage() {
                "  set NODE FIELD VALUE | add PARENT INDEX JSON|FILE | remove NODE | move NODE PARENT INDEX\n"
                "  load FILE | save [NODE] | list | validate JSON|FILE\n"
                "  authority [status | request | release | take-over REASON...]\n"
+               "  authoring-report [--since T]   (T: seconds since the epoch, or 90s, 30m, 2h, 1d ago)\n"
                "NODE is a node id or name; VALUE is JSON (bare text is taken as a string).\n"
                "Edits need the robot's authority lease; the CLI asks for it when it is free. ID defaults to\n"
                "$BEHAVIOR_OPERATOR, else user@host.\n";
@@ -125,6 +128,40 @@ int authority(OperatorReplica& replica, const std::vector<std::string>& args) {
   return 0;
 }
 
+// "1797000000" (s since the epoch), or "90s", "30m", "2h", "1d": that long before now. False if neither.
+bool parseSince(const std::string& text, double& since) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || !(value >= 0.0)) return false;
+  const std::string unit(end);
+  const std::map<std::string, double> seconds{{"", 0.0}, {"s", 1.0}, {"m", 60.0}, {"h", 3600.0}, {"d", 86400.0}};
+  auto found = seconds.find(unit);
+  if (found == seconds.end()) return false;
+  since = found->second == 0.0 ? value : ros::WallTime::now().toSec() - value * found->second;
+  return true;
+}
+
+// behavior_cli authoring-report [--since T]: from the robot's edit log, wherever the robot is.
+int authoringReport(OperatorReplica& replica, const std::vector<std::string>& args) {
+  double since = 0.0;
+  if (args.size() == 3 && args[1] == "--since") {
+    if (!parseSince(args[2], since)) return fail("--since expects seconds since the epoch or 90s, 30m, 2h, 1d");
+  } else if (args.size() != 1) {
+    return usage();
+  }
+  std::vector<std::string> lines;
+  std::string message;
+  if (!replica.editLog(since, lines, message)) return fail(message);
+  if (!message.empty()) std::cerr << message << "\n";
+  std::vector<EditLogEntry> entries;
+  for (const auto& line : lines) {
+    EditLogEntry entry;
+    if (parseJsonLine(line, entry).empty()) entries.push_back(std::move(entry));
+  }
+  std::cout << formatAuthoringReport(makeAuthoringReport(entries));
+  return 0;
+}
+
 // One line per change of a leaf's status or of the root fields.
 int watch(OperatorReplica& replica, double seconds) {
   std::map<NodeId, std::string> last;
@@ -192,6 +229,7 @@ int main(int argc, char** argv) {
     return ok ? 0 : 1;
   }
   if (command == "authority") return authority(replica, args);
+  if (command == "authoring-report") return authoringReport(replica, args);
   if (command == "list") {
     std::vector<std::string> files;
     if (!replica.listBehaviors(files, message)) return fail(message);

@@ -62,6 +62,9 @@ class OperatorReplica {
   bool validate(const std::string& definition_json, const std::string& file, std::vector<std::string>& problems,
                 std::string& message);
 
+  // The robot's edit log at or after since (s since the epoch), one JSON line per entry (edit_log.h).
+  bool editLog(double since, std::vector<std::string>& lines, std::string& message);
+
   // The robot's authority lease (behavior_msgs/OperatorAuthority): edits ask for it themselves
   // when this replica does not hold it, and a holder renews it while it runs; these are the
   // operator's explicit choices. Return success; message is the robot's answer.

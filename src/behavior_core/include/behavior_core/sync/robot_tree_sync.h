@@ -24,6 +24,15 @@ struct Refusal {
   std::string reason;
 };
 
+// A write the robot applied, for its edit log: the values are JSON, before and after.
+struct AppliedWrite {
+  std::uint32_t node_id = 0;  // 0: a root field
+  std::string node_name;
+  std::string field;
+  std::string before;
+  std::string after;
+};
+
 class RobotTreeSync {
  public:
   RobotTreeSync(BehaviorTree& tree, std::uint64_t robot_id, std::uint64_t instance_id);
@@ -41,6 +50,8 @@ class RobotTreeSync {
   std::vector<Refusal> applyEdits(const behavior_msgs::OperatorEdits& edits, double operator_clock_offset, double now,
                                   const std::string& unauthorized = {});
   void buildSnapshot(behavior_msgs::TreeSnapshot& snapshot, double now, const std::string& behavior_file);
+  // The operators' writes applied since the last call, in order (resends and refusals are not).
+  std::vector<AppliedWrite> takeAppliedWrites() { return std::move(applied_); }
 
   TreeSyncMetadata& metadata() { return metadata_; }
 
@@ -62,6 +73,7 @@ class RobotTreeSync {
     double operator_stamp = 0.0;
   };
   std::map<std::tuple<std::uint64_t, std::uint32_t, std::string>, DecidedWrite> decided_;
+  std::vector<AppliedWrite> applied_;
   bool send_all_ = true;
   std::set<std::uint32_t> requested_;
   struct Published {
