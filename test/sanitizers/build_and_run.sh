@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The core, sync and action-math libraries and the gtests that need no ROS master, built with
+# The core (with the authority lease and the edit log), sync and action-math libraries and the gtests that need no ROS master, built with
 # clang under AddressSanitizer + UndefinedBehaviorSanitizer and run; every gtest writes its JUnit
 # result, so a sanitizer report (which aborts the test) counts as a failure in ./test.sh's summary.
 # A failed build counts too. Needs the generated message headers of a normal build (devel/include).
@@ -57,7 +57,7 @@ run() {  # NAME TEST-SOURCE
 }
 
 for feature in field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after \
-               tree_editor_mirror sync_merge; do
+               tree_editor_mirror sync_merge operator_authority edit_log authoring_report; do
   run "$feature" "$core/test/test_$feature.cpp"
 done
 flags+=(-DHUMANOID_MIRROR_TABLE="\"$ws/config/robots/humanoid_mirror.yaml\"")
