@@ -8,6 +8,9 @@
   <arg name="test_name"/>
   <arg name="seed" default="0" doc="the world's randomization (0: nominal)"/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
+  <!-- false: the test starts the behavior itself (after its edits). -->
+  <arg name="auto" default="true"/>
+  <arg name="test_type" default="door_opening_test.py"/>
   <include file="$(find humanoid_wbc)/launch/robot.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -17,10 +20,10 @@
   <include file="$(find behavior_core)/launch/executor.launch">
     <arg name="behavior" value="$(arg behavior)"/>
     <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
-    <arg name="auto" value="true"/>
+    <arg name="auto" value="$(arg auto)"/>
     <arg name="scene_plugin" value="scene_objects_plugins/RosScene"/>
   </include>
-  <test test-name="$(arg test_name)" pkg="integration_tests" type="door_opening_test.py" time-limit="300">
+  <test test-name="$(arg test_name)" pkg="integration_tests" type="$(arg test_type)" time-limit="300">
     <param name="door" value="door"/>
     <param name="min_open_deg" value="30.0"/>
     <param name="timeout" value="240.0"/>

@@ -29,6 +29,7 @@ int usage() {
                "  status | tree | get NODE | watch [SECONDS]\n"
                "  auto on|off | step | next INDEX | reset-failures | concurrency on|off\n"
                "  set NODE FIELD VALUE | add PARENT INDEX JSON|FILE | remove NODE | move NODE PARENT INDEX\n"
+               "  mirror NODE   (left <-> right, the robot's ~mirror_node)\n"
                "  load FILE | save [NODE] | list | validate JSON|FILE\n"
                "  authority [status | request | release | take-over REASON...]\n"
                "  authoring-report [--since T]   (T: seconds since the epoch, or 90s, 30m, 2h, 1d ago)\n"
@@ -310,6 +311,13 @@ int main(int argc, char** argv) {
     NodeState* found = node(arg(1));
     if (!found) return fail("no node with id or name '" + arg(1) + "'");
     if (!replica.remove(found->id(), message)) return fail(message);
+    std::cout << message << "\n";
+    return 0;
+  }
+  if (command == "mirror" && args.size() == 2) {
+    NodeState* found = node(arg(1));
+    if (!found) return fail("no node with id or name '" + arg(1) + "'");
+    if (!replica.mirror(found->id(), message)) return fail(message);
     std::cout << message << "\n";
     return 0;
   }
