@@ -103,6 +103,15 @@ LeafResult ControllerCommandExecutor::poll(ExecutionContext& context) {
       default: break;
     }
   }
+  // A controller that died (or was cut off) answers nothing: fail at once, not at the timeout. A
+  // restarted controller subscribes again and the next action is sent to it.
+  if (!robot().link.controllerListening(topic())) {
+    outstanding_ = false;
+    log(context, LogLevel::Error,
+        std::string("controller lost: no whole-body controller listens on ") + topicName(topic()) +
+            format(" any more (%.2f s into the action)", elapsed));
+    return LeafResult::Failed;
+  }
   // The controller knows what it adds to a command (weight shifts, corrective steps); its expected
   // completion lengthens the action's own estimate, never shortens it.
   double expected = nominal_duration_;

@@ -151,6 +151,35 @@ TEST_F(ActionExecution, AbortedStatusFailsWithTheReason) {
   EXPECT_TRUE(logged(runner.leaf("Close"), "aborted by the controller: overridden by another command"));
 }
 
+TEST_F(ActionExecution, ALostControllerFailsTheRunningActionAtOnceAndAReturnedOneIsUsedAgain) {
+  const char* kClose = R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close")";
+  TreeRunner runner(control("Sequence", "Root", {std::string("{") + kClose + "}",
+                                                 R"({"type": "HandAction", "name": "Open", "side": "left", "grip": "open"})"}),
+                    context);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_EQ(link.commands.size(), 1u);
+  link.report(link.commands[0].command_id, CommandStatus::EXECUTING);
+  runner.runFor(0.2);
+  link.listening = false;  // the controller process died
+  runner.runUntilStopped(1.0);
+  EXPECT_EQ(runner.order(), "start Close | failure Close | halted Close");
+  EXPECT_NEAR(runner.events[1].t - runner.events[0].t, 0.2, 0.05);
+  EXPECT_TRUE(logged(runner.leaf("Close"), "controller lost: no whole-body controller listens on")) << lastLog(runner.leaf("Close"));
+  EXPECT_FALSE(runner.controls().automaticExecution);
+  // Nothing can start without one; a restarted controller is used again.
+  runner.tick();
+  EXPECT_FALSE(runner.leaf("Open").leaf.canExecute);
+  link.listening = true;
+  runner.controls().nextExecutionIndex = 1;
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_EQ(link.commands.size(), 2u);
+  link.report(link.commands[1].command_id, CommandStatus::COMPLETED);
+  runner.runUntilStopped(1.0);
+  EXPECT_FALSE(runner.leaf("Open").leaf.hasFailed);
+}
+
 TEST_F(ActionExecution, NoResultWithinTwiceTheNominalDurationPlusTwoSecondsFailsAndStops) {
   TreeRunner runner(
       leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"),

@@ -10,6 +10,7 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="duration" default="0"/>
   <arg name="overrides" default="" doc="a YAML file of controller parameters loaded after the defaults"/>
+  <arg name="controller_required" default="true" doc="false: the launch outlives a dead controller"/>
   <arg name="lockstep" default="true" doc="the simulator waits for each control tick (robust timing on a loaded machine)"/>
   <include file="$(find bullet_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -24,5 +25,6 @@
   </include>
   <include file="$(dirname)/wbc.launch">
     <arg name="overrides" value="$(arg overrides)"/>
+    <arg name="required" value="$(arg controller_required)"/>
   </include>
 </launch>

@@ -3,7 +3,9 @@
 <launch>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
   <arg name="overrides" default=""/>
-  <node name="wbc" pkg="humanoid_wbc" type="wbc" output="screen" required="true">
+  <!-- false: the launch outlives the controller (fault-injection tests kill and restart it). -->
+  <arg name="required" default="true"/>
+  <node name="wbc" pkg="humanoid_wbc" type="wbc" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(arg config_dir)/robots/humanoid_wbc.yaml"/>
     <rosparam command="load" file="$(arg config_dir)/robots/humanoid_walking.yaml"/>
     <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>

@@ -94,6 +94,23 @@ void SimNode::waitForController(const ros::Time& stamp) {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0002));
 }
 
+// A dead controller must not slow the world to one step per lockstep_timeout: once it misses one,
+// physics runs on at its own pace (the servos keep their last targets) until a command arrives again.
+void SimNode::lockstep(const ros::Time& stamp) {
+  if (controller_silent_) {
+    if (robot_->lastCommandStamp() == silent_since_command_) return;
+    controller_silent_ = false;
+    ROS_WARN_THROTTLE(5.0, "sim: the controller answers again; lockstep resumes");
+  }
+  waitForController(stamp);
+  if (robot_->lastCommandStamp() < stamp) {
+    controller_silent_ = true;
+    silent_since_command_ = robot_->lastCommandStamp();
+    ROS_WARN_THROTTLE(5.0, "sim: no answer from the controller within %.3f s; running without lockstep until it answers",
+             lockstep_timeout_);
+  }
+}
+
 void SimNode::run() {
   using Clock = std::chrono::steady_clock;
   if (wait_for_command_ && world_->hasRobot()) {
@@ -123,7 +140,7 @@ void SimNode::run() {
     clock_pub_.publish(clock);
     if (step % joint_state_every_ == 0) {
       robot_->publish(*world_, stamp);
-      if (lockstep_) waitForController(stamp);
+      if (lockstep_) lockstep(stamp);
     }
     if (step % ground_truth_every_ == 0) ground_truth_->publish(*world_, stamp);
     camera_->update(*world_, stamp);

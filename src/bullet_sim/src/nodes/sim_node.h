@@ -25,6 +25,7 @@ class SimNode {
 
  private:
   void waitForController(const ros::Time& stamp);
+  void lockstep(const ros::Time& stamp);
   bool reset(bool use_seed, uint32_t seed, std::string* error);
   std::unique_ptr<PhysicsWorld> makeWorld(uint32_t seed) const;
   ros::Time now() const;
@@ -41,6 +42,8 @@ class SimNode {
   double duration_ = 0.0;
   bool lockstep_ = false;
   double lockstep_timeout_ = 0.1;
+  bool controller_silent_ = false;  // missed a lockstep deadline: free-running until it answers
+  ros::Time silent_since_command_;
   bool wait_for_command_ = false;
 
   ros::Publisher clock_pub_;
