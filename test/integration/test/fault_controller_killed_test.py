@@ -3,69 +3,17 @@
 Asserts that the action fails within 1 s of wall time with "controller lost" in its log, that
 automatic execution stops, that nothing hangs (the sim clock keeps running), and that a restarted
 controller is used again: after a reset of the failure the behavior completes, the robot standing."""
-import json
-import os
 import signal
 import subprocess
 import sys
 import time
 import unittest
-import xmlrpc.client
 
-import rosgraph
-import rosnode
 import rospy
 import rostest
 from behavior_msgs.msg import TreeSnapshot
 from behavior_run_watch import BehaviorRunWatch
-
-EXECUTOR = "/behavior_executor"
-
-
-def cli(*args):
-    result = subprocess.run(["rosrun", "behavior_core", "behavior_cli", "--operator", "fault_test"] + list(args),
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=60)
-    if result.returncode != 0:
-        raise AssertionError("behavior_cli %s: %s" % (" ".join(args), result.stdout))
-    return result.stdout
-
-
-class LeafLogs:
-    """The executor's snapshots as this test needs them: statuses and log lines by node id (ids are
-    stable; a passive subscriber that joins late never gets the names of nodes that do not change)."""
-
-    def __init__(self):
-        self.status, self.logs = {}, {}
-        self.automatic = None
-        self.stamp = None
-        rospy.Subscriber(EXECUTOR + "/tree_state", TreeSnapshot, self.on_tree, queue_size=10)
-
-    def on_tree(self, snapshot):
-        for payload in snapshot.full_payloads:
-            self.logs.setdefault(payload.id, []).extend(entry.text for entry in payload.log)
-        for node_id, bits in zip(snapshot.ids, snapshot.status_bits):
-            self.status[node_id] = bits
-        self.automatic = snapshot.automatic_execution
-        self.stamp = snapshot.stamp.to_sec()
-
-    def has(self, node_id, bit):
-        return bool(self.status.get(node_id, 0) & bit)
-
-
-def leaf_status(name):
-    for leaf in json.loads(cli("status"))["leaves"]:
-        if leaf["name"] == name:
-            return leaf
-    raise AssertionError("no leaf '%s'" % name)
-
-
-def wait(condition, timeout, what):
-    deadline = time.monotonic() + timeout
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError("timed out after %.0f s waiting for %s" % (timeout, what))
-        time.sleep(0.02)
-
+from fault_test_support import LeafLogs, cli, kill_node, leaf_status, wait
 
 class ControllerKilled(unittest.TestCase):
     def test_actions_fail_fast_and_a_restarted_controller_is_used_again(self):
@@ -74,10 +22,8 @@ class ControllerKilled(unittest.TestCase):
         ready = leaf_status("Arm ready")["id"]
         wait(lambda: leaves.has(ready, TreeSnapshot.STATUS_EXECUTING), 60.0, "'Arm ready' to execute")
         time.sleep(0.5)  # mid-motion
-        uri = rosnode.get_api_uri(rosgraph.Master("/fault_test"), "/wbc")
-        pid = xmlrpc.client.ServerProxy(uri).getPid("/fault_test")[2]
         killed_at = time.monotonic()
-        os.kill(pid, signal.SIGKILL)
+        kill_node("/wbc")
         wait(lambda: leaves.has(ready, TreeSnapshot.STATUS_FAILED), 5.0, "'Arm ready' to fail")
         detection = time.monotonic() - killed_at
         rospy.loginfo("fault_controller_killed: the action failed %.2f s after the kill", detection)
