@@ -10,6 +10,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>behavior_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>behavior_core</exec_depend>
   <exec_depend>behavior_nodes_plugins</exec_depend>
   <exec_depend>humanoid_wbc</exec_depend>

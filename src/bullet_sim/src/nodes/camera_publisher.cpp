@@ -61,6 +61,7 @@ CameraPublisher::CameraPublisher(ros::NodeHandle& nh, ros::NodeHandle& pnh, cons
   full_outputs_.advertise(full_head);
   detections_pub_ = head.advertise<behavior_msgs::DetectionArray>("detections", 5);
   full_res_service_ = head.advertiseService("capture_full_resolution", &CameraPublisher::requestFullResolution, this);
+  streaming_service_ = head.advertiseService("set_streaming", &CameraPublisher::setStreaming, this);
   if (enabled_)
     ROS_INFO("sim: head camera %dx%d at %.1f Hz in %s", config_.width, config_.height, config_.rate,
              config_.frame.c_str());
@@ -82,7 +83,17 @@ bool CameraPublisher::requestFullResolution(std_srvs::Trigger::Request&, std_srv
   return true;
 }
 
+bool CameraPublisher::setStreaming(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+  streaming_ = req.data;
+  if (!streaming_) pending_detections_.clear();  // a stopped camera sends nothing more
+  res.success = enabled_;
+  res.message = !enabled_ ? "the head camera is disabled" : streaming_ ? "the head camera streams" : "the head camera stopped";
+  ROS_WARN_STREAM("sim: " << res.message);
+  return true;
+}
+
 void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp) {
+  if (!streaming_) return;
   while (!pending_detections_.empty() && pending_detections_.front().first <= stamp) {
     detections_pub_.publish(pending_detections_.front().second);
     pending_detections_.pop_front();

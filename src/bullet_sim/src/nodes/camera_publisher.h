@@ -3,6 +3,8 @@
 // with their image's time, as a real detector would). Renders at ~camera/rate in simulated time.
 // /head_camera/capture_full_resolution (std_srvs/Trigger) adds one full-resolution frame
 // (1280x720 by default) at the next tick, on /head_camera/full_res/...
+// /head_camera/set_streaming (std_srvs/SetBool) stops and restarts every output, as a camera that
+// stops streaming would (fault injection: the scene's objects go stale).
 #pragma once
 
 #include "bullet_sim/camera_model.h"
@@ -13,6 +15,7 @@
 
 #include <behavior_msgs/DetectionArray.h>
 #include <ros/ros.h>
+#include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 
 #include <deque>
@@ -34,10 +37,12 @@ class CameraPublisher {
   void publishImages(const RenderedImage& image, const PinholeModel& model, ImageOutputs& out, const ros::Time& stamp,
                      bool always);
   bool requestFullResolution(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  bool setStreaming(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
 
   CameraConfig config_;
   DetectorConfig detector_config_;
   bool enabled_ = true;
+  bool streaming_ = true;  // set_streaming false: nothing is rendered or published
   double period_ = 0.1, latency_ = 0.08;
   ros::Time next_frame_;
   std::unique_ptr<Rasterizer> rasterizer_, full_rasterizer_;
@@ -47,7 +52,7 @@ class CameraPublisher {
   std::vector<RenderItem> items_;
   ImageOutputs outputs_, full_outputs_;
   ros::Publisher detections_pub_;
-  ros::ServiceServer full_res_service_;
+  ros::ServiceServer full_res_service_, streaming_service_;
   bool full_res_requested_ = false;
   std::deque<std::pair<ros::Time, behavior_msgs::DetectionArray>> pending_detections_;
 };
