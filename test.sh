@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test: install what is missing, build, run gtest and rostest through catkin, fuzz the JSON
 # loader and the sync messages for a bounded time, run the ROS-free gtests again under ASan+UBSan,
-# check the house style (.clang-format, file sizes), and end with one line "N passed, N failed".
+# put robot and operators on two hosts (network namespaces; skipped without root), check the house style (.clang-format, file sizes), and end with one line "N passed, N failed".
 # FUZZ_SECONDS (default 60) bounds the fuzz run.
 set -eo pipefail
 source "$(dirname "$0")/scripts/workspace.sh"
@@ -15,6 +15,7 @@ rm -rf "$results"
 catkin_make run_tests -j1 || ws_log "run_tests reported a problem; counting results"
 test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-60}" "$results/fuzz" || true
 test/sanitizers/build_and_run.sh "$results/sanitizers" || true
+test/multi_machine/run.sh "$results/multi_machine" || true
 scripts/check_format.sh "$results/style" || true
 
 set +e
