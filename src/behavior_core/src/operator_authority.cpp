@@ -39,8 +39,8 @@ std::string OperatorAuthority::refusePermission(const std::string& operator_id) 
 }
 
 std::string OperatorAuthority::heldByText(double now) const {
-  return "the authority lease is held by " + quoted(holder_) + " (for " + seconds(now - granted_at_) +
-         ", expires in " + seconds(renewed_at_ + parameters_.lease_duration - now) +
+  return "the authority lease is held by " + quoted(holder_) + " (for " + seconds(now - granted_at_) + ", expires in " +
+         seconds(renewed_at_ + parameters_.lease_duration - now) +
          " unless renewed); watch, or take it over with a reason";
 }
 
@@ -88,8 +88,7 @@ AuthorityDecision OperatorAuthority::release(const std::string& operator_id, dou
   return {true, last_event_};
 }
 
-AuthorityDecision OperatorAuthority::takeOver(const std::string& operator_id, const std::string& reason,
-                                              double now) {
+AuthorityDecision OperatorAuthority::takeOver(const std::string& operator_id, const std::string& reason, double now) {
   lapseIfSilent(now);
   if (std::string why = refusePermission(operator_id); !why.empty()) return {false, why};
   if (reason.find_first_not_of(" \t\r\n") == std::string::npos)
@@ -98,9 +97,9 @@ AuthorityDecision OperatorAuthority::takeOver(const std::string& operator_id, co
     renewed_at_ = now;
     return {true, quoted(operator_id) + " already holds the authority lease; renewed"};
   }
-  std::string event = holder_.empty() ? quoted(operator_id) + " took the free authority lease: " + reason
-                                      : quoted(operator_id) + " took over the authority lease from " +
-                                            quoted(holder_) + ": " + reason;
+  std::string event =
+      holder_.empty() ? quoted(operator_id) + " took the free authority lease: " + reason
+                      : quoted(operator_id) + " took over the authority lease from " + quoted(holder_) + ": " + reason;
   grant(operator_id, now, std::move(event));
   return {true, last_event_};
 }

@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
                                                      drop, random);
   DroppingRelay<behavior_msgs::OperatorEdits> edits(handle, operators + "/operator_edits", robot + "/operator_edits",
                                                     drop, random);
-  DroppingRelay<behavior_msgs::AuthorityState> authority_state(
-      handle, robot + "/authority_state", operators + "/authority_state", drop, random, true);
+  DroppingRelay<behavior_msgs::AuthorityState> authority_state(handle, robot + "/authority_state",
+                                                               operators + "/authority_state", drop, random, true);
   ServiceForwarder<behavior_msgs::OperatorAuthority> authority(handle, operators + "/authority", robot + "/authority");
   ServiceForwarder<behavior_msgs::AddNode> add_node(handle, operators + "/add_node", robot + "/add_node");
   ROS_INFO("relaying %s <-> %s, dropping %.0f%% each way", robot.c_str(), operators.c_str(), 100.0 * drop);

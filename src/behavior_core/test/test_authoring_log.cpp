@@ -93,9 +93,11 @@ TEST(AuthoringLog, AcceptedEditsAndRunsAreLoggedAndReported) {
   EXPECT_NE(report.find("automatic runs: 1 succeeded, 0 failed"), std::string::npos) << report;
   EXPECT_NE(report.find("first success after the first edit: "), std::string::npos) << report;
   EXPECT_EQ(report.find("none yet"), std::string::npos) << report;
-  std::string none = run("rosrun behavior_core behavior_cli --executor /log_executor authoring-report --since 99999999999");
+  std::string none =
+      run("rosrun behavior_core behavior_cli --executor /log_executor authoring-report --since 99999999999");
   EXPECT_NE(none.find("edits: 0"), std::string::npos) << none;
-  std::string bad = run("rosrun behavior_core behavior_cli --executor /log_executor authoring-report --since yesterday");
+  std::string bad =
+      run("rosrun behavior_core behavior_cli --executor /log_executor authoring-report --since yesterday");
   EXPECT_NE(bad.find("--since expects"), std::string::npos) << bad;
   std::filesystem::remove(log);
 }

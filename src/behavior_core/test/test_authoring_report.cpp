@@ -23,8 +23,8 @@ EditLogEntry at(double time, const std::string& kind, const std::string& who = "
 
 TEST(AuthoringReport, ActiveTimeLeavesOutPausesOverTwoMinutes) {
   auto report = makeAuthoringReport({at(0, "mirror"), at(30, "field"), at(90, "field"),  // 90 s active
-                                     at(600, "field"),                                    // a 510 s pause
-                                     at(650, "field", "bob")});                            // 50 s more
+                                     at(600, "field"),                                   // a 510 s pause
+                                     at(650, "field", "bob")});                          // 50 s more
   EXPECT_EQ(report.edits, 5);
   EXPECT_DOUBLE_EQ(report.active_seconds, 140.0);
   EXPECT_EQ(report.by_kind.at("field"), 4);
@@ -35,9 +35,10 @@ TEST(AuthoringReport, ActiveTimeLeavesOutPausesOverTwoMinutes) {
 }
 
 TEST(AuthoringReport, TimeToTheFirstSuccessCountsFromTheFirstEdit) {
-  auto report = makeAuthoringReport({at(5, "run", "", "succeeded"),  // before any edit: not the edited behavior's
-                                     at(100, "mirror"), at(130, "field"), at(200, "run", "", "failed"),
-                                     at(220, "field"), at(300, "run", "", "succeeded"), at(400, "run", "", "succeeded")});
+  auto report =
+      makeAuthoringReport({at(5, "run", "", "succeeded"),  // before any edit: not the edited behavior's
+                           at(100, "mirror"), at(130, "field"), at(200, "run", "", "failed"), at(220, "field"),
+                           at(300, "run", "", "succeeded"), at(400, "run", "", "succeeded")});
   EXPECT_EQ(report.edits, 3);
   EXPECT_DOUBLE_EQ(report.seconds_to_first_success, 200.0);
   EXPECT_EQ(report.first_success_behavior, "door/LeftPullDoor.json");

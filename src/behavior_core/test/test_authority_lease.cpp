@@ -114,8 +114,8 @@ TEST_F(AuthorityLease, TheHoldersEditsLandAndAStrayClientsAreRefusedWithTheHolde
   EXPECT_FALSE(bob.save(0, message));
   EXPECT_TRUE(contains(message, "held by 'alice'")) << message;
   // Bob's replica takes the robot's values back; the robot and the file are as alice left them.
-  ASSERT_TRUE(spinUntil([&] { return bob.replica().pendingWrites() == 0 &&
-                                     fingerprint(bob.replica().tree()) == before; }, 3.0));
+  ASSERT_TRUE(spinUntil(
+      [&] { return bob.replica().pendingWrites() == 0 && fingerprint(bob.replica().tree()) == before; }, 3.0));
   EXPECT_EQ(robotTree(), before);
   EXPECT_FALSE(contains(before, "Stray"));
   EXPECT_EQ(fileText(file), file_before);

@@ -60,12 +60,16 @@ TEST(EditLog, EntriesRoundTripThroughTheFileAndAppendsKeepTheOldOnes) {
 TEST(EditLog, MalformedLinesAreNamedAndSkipped) {
   const std::string path = tempLog("malformed.jsonl");
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  std::ofstream(path) << R"({"time": 1, "kind": "add", "operator": "bob"})" << "\n"
+  std::ofstream(path) << R"({"time": 1, "kind": "add", "operator": "bob"})"
+                      << "\n"
                       << "{not json\n"
                       << "\n"
-                      << R"([1, 2])" << "\n"
-                      << R"({"kind": "add"})" << "\n"
-                      << R"({"time": 2, "kind": "remove", "nodeId": -3})" << "\n";
+                      << R"([1, 2])"
+                      << "\n"
+                      << R"({"kind": "add"})"
+                      << "\n"
+                      << R"({"time": 2, "kind": "remove", "nodeId": -3})"
+                      << "\n";
   std::vector<std::string> problems;
   auto entries = readEditLog(path, 0.0, problems);
   ASSERT_EQ(entries.size(), 2u);

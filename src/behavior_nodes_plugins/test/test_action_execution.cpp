@@ -153,8 +153,9 @@ TEST_F(ActionExecution, AbortedStatusFailsWithTheReason) {
 
 TEST_F(ActionExecution, ALostControllerFailsTheRunningActionAtOnceAndAReturnedOneIsUsedAgain) {
   const char* kClose = R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close")";
-  TreeRunner runner(control("Sequence", "Root", {std::string("{") + kClose + "}",
-                                                 R"({"type": "HandAction", "name": "Open", "side": "left", "grip": "open"})"}),
+  TreeRunner runner(control("Sequence", "Root",
+                            {std::string("{") + kClose + "}",
+                             R"({"type": "HandAction", "name": "Open", "side": "left", "grip": "open"})"}),
                     context);
   runner.controls().automaticExecution = true;
   runner.tick();
@@ -165,7 +166,8 @@ TEST_F(ActionExecution, ALostControllerFailsTheRunningActionAtOnceAndAReturnedOn
   runner.runUntilStopped(1.0);
   EXPECT_EQ(runner.order(), "start Close | failure Close | halted Close");
   EXPECT_NEAR(runner.events[1].t - runner.events[0].t, 0.2, 0.05);
-  EXPECT_TRUE(logged(runner.leaf("Close"), "controller lost: no whole-body controller listens on")) << lastLog(runner.leaf("Close"));
+  EXPECT_TRUE(logged(runner.leaf("Close"), "controller lost: no whole-body controller listens on"))
+      << lastLog(runner.leaf("Close"));
   EXPECT_FALSE(runner.controls().automaticExecution);
   // Nothing can start without one; a restarted controller is used again.
   runner.tick();

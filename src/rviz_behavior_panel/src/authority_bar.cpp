@@ -47,8 +47,9 @@ void AuthorityBar::showState(const std::string& holder, const std::string& me, d
   else
     text = "Authority: '" + holder + "' (you watch)";
   holder_->setText(QString::fromStdString(text));
-  std::string tip = holder.empty() ? "" : "expires in " + std::to_string(static_cast<int>(expires_in + 0.5)) +
-                                              " s unless its holder renews it or edits";
+  std::string tip = holder.empty() ? ""
+                                   : "expires in " + std::to_string(static_cast<int>(expires_in + 0.5)) +
+                                         " s unless its holder renews it or edits";
   if (!last_event.empty()) tip += (tip.empty() ? "" : "\n") + ("last: " + last_event);
   holder_->setToolTip(QString::fromStdString(tip));
   holder_->setStyleSheet(mine || holder.empty() ? "QLabel { color: #205020; }"

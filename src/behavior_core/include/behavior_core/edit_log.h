@@ -17,10 +17,10 @@ struct EditLogEntry {
   // field | control (a root field) | add | remove | move | mirror | load | save | run (an automatic run ended)
   std::string kind;
   std::uint32_t node_id = 0;
-  std::string node;   // the node's name; "" for root controls and whole files
-  std::string field;  // field and control edits
-  std::string before;  // JSON value before a field or control edit; for others what was there
-  std::string after;   // JSON value after; for structural edits the robot's message
+  std::string node;      // the node's name; "" for root controls and whole files
+  std::string field;     // field and control edits
+  std::string before;    // JSON value before a field or control edit; for others what was there
+  std::string after;     // JSON value after; for structural edits the robot's message
   std::string behavior;  // the behavior file loaded when it happened
   std::string outcome;   // runs: succeeded | failed
 };

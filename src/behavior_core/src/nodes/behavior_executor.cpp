@@ -72,7 +72,8 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   clock_ = std::make_unique<PeerClockSync>(private_handle, "clock", robot_id_);
   authority_ = std::make_unique<AuthorityServer>(private_handle);
   edit_log_ = std::make_unique<EditLogFile>(editLogPath(private_handle));
-  if (!edit_log_->ok()) ROS_ERROR_STREAM("cannot append to the edit log " << edit_log_->path() << "; edits go unrecorded");
+  if (!edit_log_->ok())
+    ROS_ERROR_STREAM("cannot append to the edit log " << edit_log_->path() << "; edits go unrecorded");
 
   std::string behavior = private_handle.param<std::string>("behavior", "");
   if (!behavior.empty()) {
@@ -244,7 +245,8 @@ bool BehaviorExecutorNode::onSave(behavior_msgs::SaveBehavior::Request& request,
   response.message = response.success ? "saved " + node->definition().filePath() + " (" +
                                             std::to_string(response.files_written.size()) + " files changed)"
                                       : formatProblems(problems);
-  if (response.success) logEdit({0, request.operator_id, "save", node->id(), node->definition().name, "", "", response.message});
+  if (response.success)
+    logEdit({0, request.operator_id, "save", node->id(), node->definition().name, "", "", response.message});
   if (!response.success) ROS_WARN_STREAM("save refused: " << response.message);
   return true;
 }

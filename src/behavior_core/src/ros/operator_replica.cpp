@@ -40,7 +40,8 @@ OperatorReplica::OperatorReplica(ros::NodeHandle& node_handle, const std::string
       replica_(registry, id_),
       operator_id_(operator_id.empty() ? defaultOperatorId() : std::move(operator_id)) {
   authority_subscriber_ = executor_handle_.subscribe<behavior_msgs::AuthorityState>(
-      "authority_state", 1, [this](const behavior_msgs::AuthorityState::ConstPtr& state) { adoptAuthorityState(*state); });
+      "authority_state", 1,
+      [this](const behavior_msgs::AuthorityState::ConstPtr& state) { adoptAuthorityState(*state); });
   clock_ = std::make_unique<PeerClockSync>(executor_handle_, "clock", id_);
   edits_publisher_ = executor_handle_.advertise<behavior_msgs::OperatorEdits>("operator_edits", 20);
   snapshot_subscriber_ = executor_handle_.subscribe("tree_state", 5, &OperatorReplica::onSnapshot, this,

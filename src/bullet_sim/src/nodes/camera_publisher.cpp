@@ -87,7 +87,9 @@ bool CameraPublisher::setStreaming(std_srvs::SetBool::Request& req, std_srvs::Se
   streaming_ = req.data;
   if (!streaming_) pending_detections_.clear();  // a stopped camera sends nothing more
   res.success = enabled_;
-  res.message = !enabled_ ? "the head camera is disabled" : streaming_ ? "the head camera streams" : "the head camera stopped";
+  res.message = !enabled_    ? "the head camera is disabled"
+                : streaming_ ? "the head camera streams"
+                             : "the head camera stopped";
   ROS_WARN_STREAM("sim: " << res.message);
   return true;
 }

@@ -106,8 +106,9 @@ void SimNode::lockstep(const ros::Time& stamp) {
   if (robot_->lastCommandStamp() < stamp) {
     controller_silent_ = true;
     silent_since_command_ = robot_->lastCommandStamp();
-    ROS_WARN_THROTTLE(5.0, "sim: no answer from the controller within %.3f s; running without lockstep until it answers",
-             lockstep_timeout_);
+    ROS_WARN_THROTTLE(5.0,
+                      "sim: no answer from the controller within %.3f s; running without lockstep until it answers",
+                      lockstep_timeout_);
   }
 }
 
