@@ -7,10 +7,14 @@
 
 namespace humanoid_wbc {
 
-JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joint) {
+std::optional<JointGains> matchingGains(const std::vector<JointGains>& gains, const std::string& joint) {
   for (const JointGains& entry : gains)
     if (joint.find(entry.match) != std::string::npos) return entry;
-  return JointGains{};
+  return std::nullopt;
+}
+
+JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joint) {
+  return matchingGains(gains, joint).value_or(JointGains{});
 }
 
 std::string checkControllerParameters(const ControllerParameters& parameters) {

@@ -6,6 +6,7 @@
 
 #include "humanoid_wbc/balance_monitor.h"
 #include "humanoid_wbc/fall_monitor.h"
+#include "humanoid_wbc/motion_interpolation.h"
 #include "humanoid_wbc/feed_forward.h"
 #include "humanoid_wbc/walking_coordinator.h"
 #include "humanoid_wbc/walking_posture.h"
@@ -38,6 +39,14 @@ WholeBodyController::WholeBodyController(std::unique_ptr<RobotModel> model, cons
     const JointGains gains = gainsFor(parameters_.gains, desired_->jointNames()[j]);
     kp_(j) = gains.kp;
     kd_(j) = gains.kd;
+  }
+  walking_kp_ = kp_;
+  walking_kd_ = kd_;
+  for (int j = 0; j < n; ++j) {
+    if (const auto gains = matchingGains(parameters_.walking_gains, desired_->jointNames()[j])) {
+      walking_kp_(j) = gains->kp;
+      walking_kd_(j) = gains->kd;
+    }
   }
   sole_link_ = {desired_->linkIndex("left_sole_frame"), desired_->linkIndex("right_sole_frame")};
   for (BodyPart arm : {BodyPart::LeftArm, BodyPart::RightArm})
@@ -396,8 +405,10 @@ void WholeBodyController::fillTargets(JointTargets* targets) {
   input.measured_com = measured_com_;
   input.measured_com_velocity = measured_com_velocity_;
   targets->effort = feed_forward_->torques(*desired_, *measured_, input);
-  targets->kp = kp_;
-  targets->kd = kd_;
+  // The walking gains come in and go out with the walking posture, so they never jump.
+  const double walking = minimumJerk(posture_->blend());
+  targets->kp = kp_ + walking * (walking_kp_ - kp_);
+  targets->kd = kd_ + walking * (walking_kd_ - kd_);
 }
 
 void WholeBodyController::homeTargets(JointTargets* targets) const {

@@ -106,6 +106,38 @@ TEST_F(ControllerLoop, ThePelvisGoesLowerWhileAPlanWalksAndBackUpAfter) {
   EXPECT_NEAR(controller->model().basePose().translation().z(), standing, 0.003);
 }
 
+TEST_F(ControllerLoop, TheWalkingGainsComeInWhileAPlanWalksAndGoAfter) {
+  ControllerParameters parameters = test::testParameters(controller->model());
+  parameters.walking_gains = {{"knee", 3000.0, 50.0}};
+  restartWith(parameters);
+  const int knee = controller->model().jointIndex("left_knee");
+  const int hip = controller->model().jointIndex("left_hip_pitch");
+  JointTargets targets;
+  auto tickWithTargets = [&] {
+    controller->update(state, &targets);
+    state.q = targets.position;
+    state.base_pose = controller->model().basePose();
+    state.time += 0.002;
+    for (const auto& update : controller->takeStatusUpdates()) last[update.command_id] = update;
+  };
+  for (int i = 0; i < 500; ++i) tickWithTargets();
+  const double standing_knee_kp = gainsFor(parameters.gains, "left_knee").kp;
+  const double hip_kp = targets.kp(hip);
+  EXPECT_DOUBLE_EQ(targets.kp(knee), standing_knee_kp);
+  controller->submitFootsteps("walk", {stepAhead(FootSide::Left, 0.1), stepAhead(FootSide::Right, 0.1)}, false);
+  double stiffest = 0.0;
+  for (int i = 0; i < 4000 && last["walk"].state < CommandState::Completed; ++i) {
+    tickWithTargets();
+    stiffest = std::max(stiffest, targets.kp(knee));
+    EXPECT_DOUBLE_EQ(targets.kp(hip), hip_kp);  // not matched: its own gains throughout
+  }
+  ASSERT_EQ(last["walk"].state, CommandState::Completed) << last["walk"].reason;
+  EXPECT_DOUBLE_EQ(stiffest, 3000.0);
+  for (int i = 0; i < 600; ++i) tickWithTargets();
+  EXPECT_DOUBLE_EQ(targets.kp(knee), standing_knee_kp);
+  EXPECT_DOUBLE_EQ(targets.kd(knee), gainsFor(parameters.gains, "left_knee").kd);
+}
+
 TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
   const PlannedFootstep step = stepAhead(FootSide::Left, 0.1);
   controller->submitFootsteps("walk", {step}, false);

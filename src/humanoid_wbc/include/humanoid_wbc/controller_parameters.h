@@ -2,6 +2,7 @@
 // Parameters of the whole-body controller (config/robots/humanoid_wbc.yaml, private `~`).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ struct ControllerParameters {
   // walking_posture_time), so the trailing knee stays bent on long strides.
   double walking_pelvis_drop = 0.0;   // m
   double walking_posture_time = 0.6;  // s
+  // Servo gains of the joints they match while plans walk, blended in and out with the walking
+  // posture (same substring rule as gains; joints they do not match keep their gains): stiffer
+  // hips and knees keep the stance feet from sliding on long, quick strides.
+  std::vector<JointGains> walking_gains;
   // Corrective steps after a footstep plan until the feet are on its last steps.
   StanceCorrectionParameters stance_correction;
   // A fall: the measured pelvis this low above the support soles, or its vertical axis tilted
@@ -102,6 +107,8 @@ struct ControllerParameters {
 
 // Gains for a joint from the ordered substring list (0, 0 when none matches).
 JointGains gainsFor(const std::vector<JointGains>& gains, const std::string& joint);
+// The first entry matching `joint`, if any.
+std::optional<JointGains> matchingGains(const std::vector<JointGains>& gains, const std::string& joint);
 
 // Empty when the parameters are usable, otherwise which one is wrong and why (the walking
 // parameters' checks, then the controller's own).

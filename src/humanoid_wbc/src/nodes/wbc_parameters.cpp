@@ -11,6 +11,20 @@ double number(const XmlRpc::XmlRpcValue& value) {
   return static_cast<double>(value);
 }
 
+// A list of {match, kp, kd}; false when the parameter is missing or not a list.
+bool readGains(const ros::NodeHandle& pnh, const std::string& name, std::vector<JointGains>* out) {
+  XmlRpc::XmlRpcValue gains;
+  if (!pnh.getParam(name, gains) || gains.getType() != XmlRpc::XmlRpcValue::TypeArray) return false;
+  for (int i = 0; i < gains.size(); ++i) {
+    JointGains entry;
+    entry.match = static_cast<std::string>(gains[i]["match"]);
+    entry.kp = number(gains[i]["kp"]);
+    entry.kd = number(gains[i]["kd"]);
+    out->push_back(entry);
+  }
+  return true;
+}
+
 }  // namespace
 
 ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
@@ -45,18 +59,8 @@ ControllerParameters loadControllerParameters(const ros::NodeHandle& pnh) {
   pnh.param("hand_force_compensation/deadband", p.hand_force_deadband, p.hand_force_deadband);
   pnh.param("hand_force_compensation/filter", p.hand_force_filter, p.hand_force_filter);
   pnh.param("hand_force_compensation/max", p.max_hand_force_offset, p.max_hand_force_offset);
-  XmlRpc::XmlRpcValue gains;
-  if (pnh.getParam("gains", gains) && gains.getType() == XmlRpc::XmlRpcValue::TypeArray) {
-    for (int i = 0; i < gains.size(); ++i) {
-      JointGains entry;
-      entry.match = static_cast<std::string>(gains[i]["match"]);
-      entry.kp = number(gains[i]["kp"]);
-      entry.kd = number(gains[i]["kd"]);
-      p.gains.push_back(entry);
-    }
-  } else {
-    ROS_WARN("wbc: ~gains missing; every joint gets zero gains");
-  }
+  if (!readGains(pnh, "gains", &p.gains)) ROS_WARN("wbc: ~gains missing; every joint gets zero gains");
+  readGains(pnh, "walking_gains", &p.walking_gains);
   XmlRpc::XmlRpcValue home;
   if (pnh.getParam("home_pose", home) && home.getType() == XmlRpc::XmlRpcValue::TypeStruct)
     for (auto& [name, value] : home) p.home_pose[name] = number(value);
