@@ -5,19 +5,27 @@ walking:
   # the soles: humanoid.yaml's home pose at 0.989 m, less the walking posture's 0.033 m).
   com_height: 0.905
   gravity: 9.81
+  # Step timing (issue 17, 2 m walks in 0.4 m strides with the stiffer walking_gains of
+  # humanoid_wbc.yaml, 3 runs each, lab notes): 0.7 s swings with 0.15 - 0.3 s transfers walk 3 of 3;
+  # 0.65 s swings fell in 3 of 3 (the feet yaw 7 - 19 deg and the stance narrows), 0.6 s in 2 of 2.
+  # 0.15 s of transfer: the gait's 2 m speed ~0.35 m/s (was 0.20 in 0.3 m strides at 0.7 / 0.3 s).
   default_swing_duration: 0.7
-  default_transfer_duration: 0.3
+  default_transfer_duration: 0.15
   default_swing_height: 0.08
-  initial_transfer_duration: 0.6   # first weight shift from standing
-  final_transfer_duration: 0.6     # weight back between the feet after the last step
+  # First weight shift from standing and the weight back between the feet after the last step
+  # (also the corrective steps' own): 0.4 s walks as 0.6 did (3 of 3) and saves 0.4 s a plan and
+  # 0.4 s a corrective step.
+  initial_transfer_duration: 0.4
+  final_transfer_duration: 0.4
   preview_horizon: 1.6
   nominal_step_width: 0.18         # hips 0.18 m apart, soles below them
   max_step_length: 0.45            # forward/back along the stance sole (Alex: ~0.4 m steps)
   # The stride footstep planners use (WalkAction) at the default timing; the controller checks it
-  # (at most max_step_length) and publishes it with its limits on /wbc/walking_limits. 0.4 m strides
-  # (the paper's Alex) walk with 0.9 s swings and 0.4 s transfers; at the default timing they fall
-  # at the second step (see docs/humanoid_wbc_lab_notes.md).
-  planned_step_length: 0.3
+  # (at most max_step_length) and publishes it with its limits on /wbc/walking_limits. 0.4 m (the
+  # paper's Alex) at the default timing with the walking_gains (humanoid_wbc.yaml); with the
+  # standing gains the stance feet slid 2 - 7 cm a step and 0.4 m strides fell or needed 6
+  # corrective steps (see docs/humanoid_wbc_lab_notes.md).
+  planned_step_length: 0.4
   max_step_width: 0.40             # lateral distance to the stance sole
   min_step_width: 0.14             # soles are 0.11 m wide: less and they would touch
   max_step_yaw_deg: 35.0

@@ -28,6 +28,17 @@ gains:
   - {match: wrist, kp: 20.0, kd: 0.1}
   - {match: neck, kp: 30.0, kd: 0.3}
   - {match: "", kp: 0.5, kd: 0.002}     # fingers
+# Gains of the joints they match while footstep plans walk (the others keep theirs), blended in and
+# out with walking_posture's blend_time. At the standing gains the stance feet slid back 2 - 7 cm
+# a step on 0.4 m strides (the swing leg's push and the load coming on the landing foot), steps
+# landed 3 - 8 cm short, 2 m plans ended 30 - 40 cm short and 0.4 m strides fell or took 6
+# corrective steps. Hips and knees at kp 3000: slides under 0.5 cm, steps 2 cm short, 2 m plans
+# end 10 - 13 cm short, 2 corrective steps (3 of 3 runs at each timing tried). kp 4500 / kd 50
+# landed within 1.5 cm but fell in the first corrective step (3 of 3); ankles at kp 3000 fell.
+# Standing keeps the gains above (kp 3000 standing made the robot fall after the door pull).
+walking_gains:
+  - {match: hip, kp: 3000.0, kd: 40.0}
+  - {match: knee, kp: 3000.0, kd: 40.0}
 # Idle posture of the arms, hands, spine and neck, the pose held until physics runs, and the
 # IK's posture reference (the legs follow the feet and the CoM). As humanoid.yaml's home pose.
 home_pose:
@@ -93,7 +104,9 @@ walking_posture: {pelvis_drop: 0.033, blend_time: 0.6}
 # planned pose steps to it (a foot's next correction aims past by what its last one missed), until
 # both are within the tolerances or max_steps are spent. Measured: 2 - 4 steps end 2 m, a 90 deg
 # turn and a 0.3 m side step within 0.3 - 1.9 cm and 1.4 deg (lab notes). max_steps 0: off.
-stance_correction: {max_steps: 6, position_tolerance: 0.01, yaw_tolerance_deg: 1.5, max_aim_offset: 0.03, max_aim_offset_yaw_deg: 3.0}
+# Tolerances: the issue's 2 cm / 3 deg at the end (corrective steps only for a foot off by more),
+# less a margin for the feet settling after the controller measured them (was 1 cm / 1.5 deg).
+stance_correction: {max_steps: 6, position_tolerance: 0.018, yaw_tolerance_deg: 2.5, max_aim_offset: 0.03, max_aim_offset_yaw_deg: 3.0}
 # A fall (pelvis this low above the soles, or tilted this far) fails every running command with
 # the reason, and footstep plans are refused until the robot is up again.
 fall: {pelvis_height: 0.6, tilt_deg: 45.0}
