@@ -5,9 +5,14 @@
 #  sim_wbc_real_time_factor: simulator + controller in lockstep, camera on (10 Hz 320x180),
 #    physics unbounded, WBC_BENCH_SECONDS of simulated time (standing 2 s, then walking 0.9 m
 #    without the pelvis support); the sim reports the factor achieved.
-#  walk_speed_mps: that walk's speed (pelvis travel over the plan's executing time), 0.3 m strides
-#    with the default 0.7 s swing and 0.3 s transfer, without the corrective steps after the plan:
-#    the gait's speed.
+#  walk_speed_mps stride=0.3: that walk's speed (pelvis travel over the plan's executing time), in
+#    0.3 m strides (the door is 1.3 m ahead) at the default timing, without the corrective steps
+#    after the plan: the gait's speed.
+#  walk_speed_mps distance=2: the same on open floor over 2 m, in the planners' stride
+#    (planned_step_length on /wbc/walking_limits), corrective steps off (wbc_walk_probe.sh).
+#  approach_2m_s: a walk goal 2 m ahead on open floor as the walk-goal planner plans it (equal
+#    strides of at most planned_step_length, the trailing foot closing at the goal), from the
+#    command to standing still at the goal, corrective steps included; nan when it fails or falls.
 set -eo pipefail
 WS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 SECONDS_SIMULATED=${WBC_BENCH_SECONDS:-20}
@@ -33,3 +38,15 @@ kill "$walker" 2>/dev/null || true
 speed=$(cat "$dir/speed" 2>/dev/null)
 echo "BENCH sim_wbc_real_time_factor activity=walking camera=on value=$factor"
 echo "BENCH walk_speed_mps stride=0.3 value=${speed:-0} unit=m/s"
+
+# Open floor, 2 m in the planners' stride: the gait's speed, then the approach with its corrections.
+probe() {
+  bash "$(dirname "${BASH_SOURCE[0]}")/wbc_walk_probe.sh" "$1" --stride 0 --distance 2 | grep '^PROBE' || true
+}
+field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
+gait=$(probe "$(dirname "${BASH_SOURCE[0]}")/wbc_no_corrective_steps.yaml")
+approach=$(probe -)
+echo "BENCH walk_speed_mps distance=2 stride=$(echo "$gait" | field stride) value=$(echo "$gait" | field speed | grep . || echo 0) unit=m/s"
+still=$(echo "$approach" | field still_after)
+[ "$(echo "$approach" | field completed)" = 1 ] && [ "$(echo "$approach" | field fell)" = 0 ] || still=nan
+echo "BENCH approach_2m_s stride=$(echo "$approach" | field stride) corrections=$(echo "$approach" | field corrections) value=${still:-nan} unit=s"

@@ -1,33 +1,39 @@
 #!/usr/bin/env python3
-"""Walking probe for tuning (run with robot.launch on world open_floor, see wbc_walk_probe.sh):
-waits for the controller, walks `--distance` m straight in `--stride` m steps (each landing foot
-that far ahead of the standing one, the trailing foot closing beside the last), with the timing
-of the controller's defaults unless --swing/--transfer give it per step, and prints one line:
+"""Walking probe (tuning, and ./bench.sh wbc's open-floor figures; run through wbc_walk_probe.sh):
+waits for the controller, walks `--distance` m straight in equal steps of at most `--stride` m
+(each landing foot that far ahead of the standing one, the trailing foot closing beside the last:
+what the walk-goal planner, turn_walk_turn_planner, plans for a goal straight ahead; --stride 0
+takes its planned_step_length from /wbc/walking_limits), with the controller's default timing
+unless --swing/--transfer give it per step, and prints one line:
 
-  PROBE stride=.. fell=0|1 completed=0|1 speed=m/s duration=s corrections=N
-        left_err=m right_err=m left_yaw=deg right_yaw=deg [fall_step=k fall_mode=... ...]
+  PROBE stride= distance= fell=0|1 completed=0|1 corrections=N min_pelvis_z= speed= duration=
+        command_to_done= left_err= left_yaw= right_err= right_yaw= status_err= still_after=
+        plan_end_err=left/right plan_end_yaw=left/right min_width=
 
-speed: pelvis travel over the time between the plan's EXECUTING and COMPLETED statuses (sim time),
-as wbc_walk.py; corrections: the corrective steps (each reports EXECUTING again). With --balance-log
-FILE it writes /wbc/balance (50 Hz) and the knees (joint_states at 50 Hz) as CSV, to see where a
-fall starts: which step, lateral or sagittal, ZMP or capture point leaving the sole."""
+speed: pelvis travel over the time between the plan's EXECUTING and COMPLETED statuses (sim time,
+as wbc_walk.py); corrections: the corrective steps after the plan (each reports EXECUTING again);
+*_err, *_yaw: the soles (tf) against the plan's last steps at the end; plan_end_*: the same 0.5 s
+after the plan's last landing, before any corrective step; still_after: from the command to the
+pelvis standing still (under 1 cm/s) once COMPLETED; min_width: the narrowest stance. With
+--balance-log FILE it also writes /wbc/balance (50 Hz) and the knees as CSV, to see where a fall
+starts (which step, sideways or forward, which foot slid)."""
 import argparse
 import math
 import sys
 
 import rospy
 import tf2_ros
-from behavior_msgs.msg import CommandStatus, Footstep, FootstepPlan
+from behavior_msgs.msg import CommandStatus, Footstep, FootstepPlan, WalkingLimits
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 parser = argparse.ArgumentParser()
 parser.add_argument('--distance', type=float, default=2.0)
-parser.add_argument('--stride', type=float, default=0.4)
+parser.add_argument('--stride', type=float, default=0.4, help='m; 0: the planners\' planned_step_length')
 parser.add_argument('--swing', type=float, default=0.0, help='s per step; 0: the controller default')
 parser.add_argument('--transfer', type=float, default=0.0)
 parser.add_argument('--swing-height', type=float, default=0.0)
-parser.add_argument('--width', type=float, default=0.18)
+parser.add_argument('--width', type=float, default=0.18, help='m; 0: the controller\'s nominal_step_width')
 parser.add_argument('--balance-log', default='')
 parser.add_argument('--timeout', type=float, default=60.0)
 args = parser.parse_args(rospy.myargv()[1:])
@@ -101,6 +107,11 @@ def yaw_of(q):
 while pub.get_num_connections() == 0 and not rospy.is_shutdown():
     rospy.sleep(0.1)
 rospy.sleep(2.0)  # the start's first weight shift settles
+if args.stride <= 0 or args.width <= 0:
+    # As the walk-goal planner (turn_walk_turn_planner) plans: the controller's published stride.
+    limits = rospy.wait_for_message('/wbc/walking_limits', WalkingLimits, timeout=10.0)
+    args.stride = args.stride if args.stride > 0 else limits.planned_step_length
+    args.width = args.width if args.width > 0 else limits.nominal_step_width
 left, right = transform('left_sole_frame').translation, transform('right_sole_frame').translation
 x0, y0 = (left.x + right.x) / 2, (left.y + right.y) / 2
 steps = max(1, int(math.ceil(args.distance / args.stride - 1e-9)))
