@@ -6,16 +6,19 @@ walking:
   com_height: 0.905
   gravity: 9.81
   # Step timing (issue 17, 2 m walks in 0.4 m strides with the stiffer walking_gains of
-  # humanoid_wbc.yaml, 3 runs each, lab notes): 0.7 s swings with 0.15 - 0.3 s transfers walk 3 of 3;
+  # humanoid_wbc.yaml, 3 runs each, lab notes): 0.7 s swings with 0.1 - 0.3 s transfers walk 3 of 3;
   # 0.65 s swings fell in 3 of 3 (the feet yaw 7 - 19 deg and the stance narrows), 0.6 s in 2 of 2.
-  # 0.15 s of transfer: the gait's 2 m speed ~0.35 m/s (was 0.20 in 0.3 m strides at 0.7 / 0.3 s).
+  # 0.1 s of transfer: the gait's 2 m speed 0.35+ m/s (0.15 s: 0.348; was 0.20 in 0.3 m strides
+  # at 0.7 / 0.3 s).
   default_swing_duration: 0.7
-  default_transfer_duration: 0.15
+  default_transfer_duration: 0.1
   default_swing_height: 0.08
-  # First weight shift from standing and the weight back between the feet after the last step
-  # (also the corrective steps' own): 0.4 s walks as 0.6 did (3 of 3) and saves 0.4 s a plan and
-  # 0.4 s a corrective step.
-  initial_transfer_duration: 0.4
+  # First weight shift from standing (before the first lift-off) and the weight back between the
+  # feet after the last step (the corrective steps have both). The walking gtests bound them: the
+  # planned ZMP stays in the support polygon (random plans) and the preview tracks its reference
+  # within 6 cm only with the first at 0.6 s; the last at 0.4 s (was 0.6) passes both and walked
+  # 3 of 3; at 0.3 s the planned ZMP left the support polygon in 3 of 60 random plans.
+  initial_transfer_duration: 0.6
   final_transfer_duration: 0.4
   preview_horizon: 1.6
   nominal_step_width: 0.18         # hips 0.18 m apart, soles below them
