@@ -6,8 +6,8 @@
 
 #include "humanoid_wbc/balance_monitor.h"
 #include "humanoid_wbc/fall_monitor.h"
-#include "humanoid_wbc/motion_interpolation.h"
 #include "humanoid_wbc/feed_forward.h"
+#include "humanoid_wbc/motion_interpolation.h"
 #include "humanoid_wbc/walking_coordinator.h"
 #include "humanoid_wbc/walking_posture.h"
 #include "humanoid_wbc/weight_shift.h"
@@ -406,9 +406,9 @@ void WholeBodyController::fillTargets(JointTargets* targets) {
   input.measured_com_velocity = measured_com_velocity_;
   targets->effort = feed_forward_->torques(*desired_, *measured_, input);
   // The walking gains come in and go out with the walking posture, so they never jump.
-  const double walking = minimumJerk(posture_->blend());
-  targets->kp = kp_ + walking * (walking_kp_ - kp_);
-  targets->kd = kd_ + walking * (walking_kd_ - kd_);
+  const double walking_share = minimumJerk(posture_->blend());
+  targets->kp = kp_ + walking_share * (walking_kp_ - kp_);
+  targets->kd = kd_ + walking_share * (walking_kd_ - kd_);
 }
 
 void WholeBodyController::homeTargets(JointTargets* targets) const {

@@ -1,6 +1,7 @@
 // Walking on the real simulator without the pelvis support (world open_floor): a 0.3 m side step,
 // 1 m straight in 0.2 m strides while an arm swings forward and back and the neck turns, a 90 deg
-// turn in place, 2 m straight in 0.29 m strides, then 1.6 m in 0.4 m strides. Each plan must
+// turn in place, 2 m straight in 0.29 m strides, 1.6 m in 0.4 m strides with slower steps, then
+// 2 m in the planners' stride at the default timing. Each plan must
 // complete without a fall, with both feet within 2 cm / 3 deg of where the plan's last steps put
 // them (the controller's corrective steps end it there).
 // Tests run in order on one robot. wbc_doorway.test runs WalksThroughADoorway alone, in world
@@ -187,6 +188,18 @@ TEST(WbcWalking, WalksFortyCentimeterStridesWithSlowerSteps) {
   }
   walkAndExpectFeetOnPlan(strides, 90.0);
   EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.5);
+}
+
+// Walk goals plan the controller's planned_step_length (0.4 m) at its default timing: 2 m so.
+TEST(WbcWalking, WalksTwoMetersInThePlannersStrideAtTheDefaultTiming) {
+  double stride = 0.0;
+  ASSERT_TRUE(ros::param::get("/wbc/walking/planned_step_length", stride));
+  const Stance start = currentStance();
+  const Eigen::Vector2d heading(std::cos(start.yaw), std::sin(start.yaw));
+  const int steps = static_cast<int>(std::ceil(2.0 / stride - 1e-9));
+  const Eigen::Vector2d goal = start.middle + 2.0 * heading;
+  walkAndExpectFeetOnPlan(plan("planned strides", start, goal, start.yaw, steps, Footstep::LEFT), 90.0);
+  EXPECT_GT((currentStance().middle - start.middle).dot(heading), 1.8);
 }
 
 // World doorway_posts: two fixed posts 0.91 m apart, 1 m ahead. Through them, 2 m straight in
