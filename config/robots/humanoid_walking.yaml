@@ -7,7 +7,8 @@ walking:
   gravity: 9.81
   # Step timing (issue 17, 2 m walks in 0.4 m strides with the stiffer walking_gains of
   # humanoid_wbc.yaml, 3 runs each, lab notes): 0.7 s swings with 0.1 - 0.3 s transfers walk 3 of 3;
-  # 0.65 s swings fell in 3 of 3 (the feet yaw 7 - 19 deg and the stance narrows), 0.6 s in 2 of 2.
+  # 0.65 s swings fell in 3 of 3 (the feet yaw 7 - 19 deg and the stance narrows), 0.6 s in 2 of 2
+  # (kp 3000 standing too).
   # 0.1 s of transfer: the gait's 2 m speed 0.35+ m/s (0.15 s: 0.348; was 0.20 in 0.3 m strides
   # at 0.7 / 0.3 s).
   default_swing_duration: 0.7

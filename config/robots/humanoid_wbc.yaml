@@ -33,8 +33,9 @@ gains:
 # a step on 0.4 m strides (the swing leg's push and the load coming on the landing foot), steps
 # landed 3 - 8 cm short, 2 m plans ended 30 - 40 cm short and 0.4 m strides fell or took 6
 # corrective steps. Hips and knees at kp 3000: slides under 0.5 cm, steps 2 cm short, 2 m plans
-# end 10 - 13 cm short, 2 corrective steps (3 of 3 runs at each timing tried). kp 4500 / kd 50
-# landed within 1.5 cm but fell in the first corrective step (3 of 3); ankles at kp 3000 fell.
+# end 10 - 15 cm short, 2 corrective steps (3 of 3 runs at each timing tried). kp 4500 / kd 50
+# landed within 1.5 cm but fell in the first corrective step (6 of 7 runs); ankles at kp 3000
+# as well fell (1 run).
 # Standing keeps the gains above (kp 3000 standing made the robot fall after the door pull).
 walking_gains:
   - {match: hip, kp: 3000.0, kd: 40.0}
