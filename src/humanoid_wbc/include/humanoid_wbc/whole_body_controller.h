@@ -108,8 +108,8 @@ class WholeBodyController {
   Eigen::Isometry3d desired_base_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd desired_q_, previous_q_, home_q_, desired_velocity_, kp_, kd_;
   Eigen::VectorXd walking_kp_, walking_kd_;  // the gains while plans walk (kp_, kd_ standing)
-  std::vector<int> sole_link_;   // by FootSide
-  std::vector<int> arm_joints_;  // both arms' shoulder and elbow joints, model indices
+  std::vector<int> sole_link_;               // by FootSide
+  std::vector<int> arm_joints_;              // both arms' shoulder and elbow joints, model indices
   Eigen::Vector2d hand_force_offset_ = Eigen::Vector2d::Zero();
   // The CoM references of this tick: the walking generator's, moved by the feet's offsets, the
   // weight shift and the lean feedback.
