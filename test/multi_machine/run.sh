@@ -91,6 +91,9 @@ if [ "$mode" != --bench ]; then
   seen=$(on_robot rosrun behavior_core behavior_cli --executor /bench_executor get "$leaf" 2>&1)
   echo "$seen" | grep -q '"duration": 3.25'
   check robot_holds_the_remote_edit $? "the robot's tree after the remote edit: $(echo "$seen" | grep duration | tr '"<>&' "'    ")"
+  # remote_alice's edit took the authority lease; the benchmark's operators edit next.
+  on_operators rosrun behavior_core behavior_cli --executor /bench_executor --operator remote_alice authority release \
+    > /dev/null 2>&1
 fi
 
 # Edit latency from one operator to another through the robot, across the link; then 30% loss.
