@@ -1,11 +1,14 @@
 #pragma once
 // For rostests: start and kill real executor processes, write test behaviors, wait on conditions.
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
 
 #include <ros/ros.h>
 
@@ -46,6 +49,18 @@ inline std::unique_ptr<ChildProcess> startExecutor(const std::string& name, cons
   return std::make_unique<ChildProcess>(std::vector<std::string>{
       "rosrun", "behavior_core", "behavior_executor", "__name:=" + name, "_behaviors_dir:=" + behaviors.path(),
       "_behavior:=" + behavior, std::string("_auto:=") + (automatic ? "true" : "false")});
+}
+
+// Runs a shell command; its stdout and stderr together go to output. Returns its exit status (-1 if
+// it could not run or did not exit).
+inline int runCommand(const std::string& command, std::string& output) {
+  output.clear();
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buffer[512];
+  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // Waits, the TreeSnapshot way, for the executor to publish.

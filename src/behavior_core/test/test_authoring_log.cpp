@@ -3,8 +3,6 @@
 // behavior_cli authoring-report reads it back through ~edit_log.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
 #include <behavior_core/edit_log.h>
@@ -23,11 +21,8 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Wait", "name": "Two", "duration": 0.1}]})";
 
 std::string run(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   std::string output;
-  std::array<char, 512> buffer;
-  while (pipe && fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  if (pipe) pclose(pipe);
+  runCommand(command, output);
   return output;
 }
 

@@ -3,8 +3,6 @@
 // on disk; a take-over needs a reason; a silent holder loses the lease; the CLI shows and asks for it.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -41,15 +39,9 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 // Runs behavior_cli as `operator_id` and returns its exit status, stdout and stderr together in output.
 int cli(const std::string& operator_id, const std::string& command, std::string& output) {
-  std::string line = "rosrun behavior_core behavior_cli --executor " + std::string(kExecutor) + " --operator " +
-                     operator_id + " " + command + " 2>&1";
-  FILE* pipe = popen(line.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  std::array<char, 512> buffer;
-  output.clear();
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return runCommand("rosrun behavior_core behavior_cli --executor " + std::string(kExecutor) + " --operator " +
+                        operator_id + " " + command,
+                    output);
 }
 
 class AuthorityLease : public ::testing::Test {
