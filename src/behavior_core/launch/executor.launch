@@ -16,6 +16,9 @@
   <arg name="authority_config" default="$(find behavior_core)/../../config/operators.yaml"/>
   <!-- Every accepted edit and automatic run, one JSON line each; empty: $ROS_HOME/behavior_edit_log.jsonl. -->
   <arg name="edit_log_file" default=""/>
+  <!-- A frame whose newest transform is older than this (s of ROS time) is stale: actions refuse it,
+       and a running action whose frame goes stale stops. -->
+  <arg name="max_frame_age" default="1.0"/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
     <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
@@ -25,6 +28,7 @@
     <param name="mirror_table_file" value="$(arg mirror_table)"/>
     <param name="scene_plugin" value="$(arg scene_plugin)"/>
     <param name="edit_log_file" value="$(arg edit_log_file)"/>
+    <param name="max_frame_age" value="$(arg max_frame_age)"/>
     <rosparam if="$(eval scene_plugin != '')" command="load" ns="scene" file="$(arg scene_config)"/>
     <rosparam command="load" ns="authority" file="$(arg authority_config)"/>
   </node>

@@ -9,7 +9,7 @@ namespace behavior_nodes_plugins {
 
 std::string missingFrame(const RobotLink& link, const std::string& frame) {
   if (frame.empty()) return "no frame named";
-  return link.hasFrame(frame) ? std::string() : "frame '" + frame + "' is not in the tf tree";
+  return link.frameProblem(frame);
 }
 
 std::string firstReason(std::initializer_list<std::string> reasons) {

@@ -18,7 +18,8 @@ namespace behavior_nodes_plugins {
 
 using behavior_core::RobotLink;
 
-// "frame 'door_lever' is not in the tf tree", or empty when the link has the frame.
+// "frame 'door_lever' is not in the tf tree" (or stale: RobotLink::frameProblem), or empty when the link
+// can use the frame.
 std::string missingFrame(const RobotLink& link, const std::string& frame);
 // The first non-empty reason.
 std::string firstReason(std::initializer_list<std::string> reasons);

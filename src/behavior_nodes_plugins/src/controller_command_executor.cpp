@@ -112,6 +112,15 @@ LeafResult ControllerCommandExecutor::poll(ExecutionContext& context) {
             format(" any more (%.2f s into the action)", elapsed));
     return LeafResult::Failed;
   }
+  // The goal went to the controller in world coordinates, resolved from frames when the action
+  // started. A frame that goes missing or stale since (its publisher died, the scene object was
+  // deleted) means the robot would keep acting on something nobody sees any more: stop it.
+  const std::string lost = cannotExecuteReason();
+  if (!lost.empty()) {
+    stopCommand(context, "lost mid-action");
+    log(context, LogLevel::Error, "lost mid-action: " + lost + format(" (%.2f s into the action)", elapsed));
+    return LeafResult::Failed;
+  }
   // The controller knows what it adds to a command (weight shifts, corrective steps); its expected
   // completion lengthens the action's own estimate, never shortens it.
   double expected = nominal_duration_;

@@ -1,8 +1,9 @@
 #pragma once
 // What every action that commands the whole-body controller does the same way: it can execute
-// only while a controller listens and its frames are in the tf tree; it sends one command with a
-// fresh id when it starts; the controller's status for that id decides success or failure; it
-// fails when no result comes by its deadline; halting it stops that command. The robot it talks to
+// only while a controller listens and its frames are in the tf tree and fresh; it sends one command
+// with a fresh id when it starts; the controller's status for that id decides success or failure;
+// it fails when no result comes by its deadline, when the controller goes away, or when one of its
+// frames goes missing or stale while it runs (a stop is sent); halting it stops that command. The robot it talks to
 // is the RobotContext it was created with.
 
 #include <string>

@@ -17,8 +17,17 @@ using behavior_core::CommandTopic;
 
 class FakeRobotLink : public behavior_core::RobotLink {
  public:
-  bool hasFrame(const std::string& frame) const override { return frames.count(frame) > 0; }
+  std::string frameProblem(const std::string& frame) const override {
+    auto problem = frame_problems.find(frame);
+    if (problem != frame_problems.end()) return problem->second;
+    return frames.count(frame) > 0 ? std::string() : "frame '" + frame + "' is not in the tf tree";
+  }
   bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose, std::string& error) const override {
+    auto problem = frame_problems.find(frame);
+    if (problem != frame_problems.end()) {
+      error = problem->second;
+      return false;
+    }
     auto found = frames.find(frame);
     if (found == frames.end()) {
       error = "fake: no frame '" + frame + "'";
@@ -51,6 +60,8 @@ class FakeRobotLink : public behavior_core::RobotLink {
   }
 
   std::map<std::string, Eigen::Isometry3d> frames;
+  // A frame listed here is refused with this reason (stale, say), as a real link would.
+  std::map<std::string, std::string> frame_problems;
   bool listening = true;
   std::vector<behavior_msgs::FootstepPlan> plans;
   std::vector<behavior_msgs::BodyPartCommand> commands;

@@ -182,6 +182,33 @@ TEST_F(ActionExecution, ALostControllerFailsTheRunningActionAtOnceAndAReturnedOn
   EXPECT_FALSE(runner.leaf("Open").leaf.hasFailed);
 }
 
+TEST_F(ActionExecution, AFrameThatGoesStaleMidActionStopsAndFailsItWithTheReason) {
+  link.frames["door_lever"] = Eigen::Isometry3d::Identity();
+  TreeRunner runner(leaf(kReachLever), context);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_EQ(link.commands.size(), 1u);
+  const std::string id = link.commands[0].command_id;
+  link.report(id, CommandStatus::EXECUTING);
+  runner.runFor(0.3);
+  EXPECT_TRUE(runner.leaf("Reach").leaf.isExecuting);
+  const std::string stale = "frame 'door_lever' is stale: its newest transform to 'world' is 1.2 s old (limit 1.0 s)";
+  link.frame_problems["door_lever"] = stale;  // its publisher died
+  runner.runUntilStopped(1.0);
+  EXPECT_EQ(runner.order(), "start Reach | failure Reach | halted Reach");
+  EXPECT_NEAR(runner.events[1].t - runner.events[0].t, 0.3, 0.05);
+  ASSERT_EQ(link.stops.size(), 1u);
+  EXPECT_EQ(link.stops[0].command_ids, std::vector<std::string>{id});
+  EXPECT_TRUE(logged(runner.leaf("Reach"), "lost mid-action: " + stale)) << lastLog(runner.leaf("Reach"));
+  EXPECT_FALSE(runner.controls().automaticExecution);
+  // While stale it cannot start again; once fresh it can.
+  runner.tick();
+  EXPECT_EQ(runner.leaf("Reach").leaf.cannotExecuteReason, stale);
+  link.frame_problems.clear();
+  runner.tick();
+  EXPECT_TRUE(runner.leaf("Reach").leaf.canExecute);
+}
+
 TEST_F(ActionExecution, NoResultWithinTwiceTheNominalDurationPlusTwoSecondsFailsAndStops) {
   TreeRunner runner(
       leaf(R"("type": "HandAction", "name": "Close", "side": "left", "grip": "close", "trajectoryDuration": 1.0)"),

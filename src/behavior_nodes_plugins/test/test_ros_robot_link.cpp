@@ -9,6 +9,7 @@
 #include <thread>
 
 #include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_broadcaster.h>
 
 #include <behavior_core/behavior_scene.h>
 #include <behavior_core/offline_robot.h>
@@ -151,6 +152,49 @@ TEST_F(RosRobotLinkTest, TheControllersLatchedWalkingLimitsArriveAndNothingElseS
   EXPECT_DOUBLE_EQ(link.walkingLimits()->max_step_length, 0.45);
   EXPECT_DOUBLE_EQ(link.walkingLimits()->planned_step_length, 0.3);
   EXPECT_DOUBLE_EQ(link.walkingLimits()->max_step_yaw_deg, 35.0);
+}
+
+// A perception node publishing a frame at 20 Hz, then dying: tf2 keeps the last transform for
+// ever, so the link must say the frame is stale rather than hand out the old pose as fresh.
+TEST_F(RosRobotLinkTest, AFrameWhosePublisherStopsBecomesStaleAndAStaticOneNeverDoes) {
+  tf2_ros::TransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped moving = tf2::eigenToTransform(kLever);
+  moving.header.frame_id = "world";
+  moving.child_frame_id = "perceived_target";
+  auto publish = [&] {
+    moving.header.stamp = ros::Time::now();
+    broadcaster.sendTransform(moving);
+  };
+  ASSERT_TRUE(waitFor(
+      [&] {
+        publish();
+        return link.frameProblem("perceived_target").empty();
+      },
+      20.0))
+      << link.frameProblem("perceived_target");
+  Eigen::Isometry3d pose;
+  std::string error;
+  ASSERT_TRUE(link.lookupPose("perceived_target", pose, error)) << error;
+  const auto stopped = std::chrono::steady_clock::now();
+  ASSERT_TRUE(waitFor([&] { return !link.frameProblem("perceived_target").empty(); }, 5.0));
+  const double detected = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
+  EXPECT_NEAR(detected, behavior_core::kDefaultMaxFrameAge, 0.3);
+  const std::string problem = link.frameProblem("perceived_target");
+  EXPECT_NE(problem.find("frame 'perceived_target' is stale: its newest transform to 'world' is"), std::string::npos)
+      << problem;
+  EXPECT_NE(problem.find("(limit 1.0 s)"), std::string::npos) << problem;
+  EXPECT_FALSE(link.lookupPose("perceived_target", pose, error));
+  EXPECT_NE(error.find("stale"), std::string::npos) << error;
+  // The static publisher's lever, published once long ago, is as good as ever.
+  EXPECT_EQ(link.frameProblem("door_lever"), "");
+  ASSERT_TRUE(link.lookupPose("door_lever", pose, error)) << error;
+  // A publisher that comes back makes it fresh again.
+  ASSERT_TRUE(waitFor(
+      [&] {
+        publish();
+        return link.frameProblem("perceived_target").empty();
+      },
+      5.0));
 }
 
 int main(int argc, char** argv) {

@@ -11,7 +11,9 @@ namespace behavior_core {
 
 class OfflineRobotLink : public RobotLink {
  public:
-  bool hasFrame(const std::string&) const override { return false; }
+  std::string frameProblem(const std::string& frame) const override {
+    return "no robot in this process to look up '" + frame + "'";
+  }
   bool lookupPose(const std::string& frame, Eigen::Isometry3d&, std::string& error) const override {
     error = "no robot in this process to look up '" + frame + "'";
     return false;

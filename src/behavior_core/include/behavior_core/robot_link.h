@@ -32,9 +32,13 @@ class RobotLink {
  public:
   virtual ~RobotLink() = default;
 
-  // Cheap: called for every action leaf on every tick.
-  virtual bool hasFrame(const std::string& frame) const = 0;
-  // The latest pose of frame in the world frame; false with the reason when tf2 cannot give it.
+  // Why frame cannot be used now, empty when it can: it is not in the tf tree, or it is stale (its
+  // newest transform to the world is older than the link allows), so that a frame whose publisher
+  // died is never taken for a fresh one. Cheap: called for every action leaf on every tick.
+  virtual std::string frameProblem(const std::string& frame) const = 0;
+  bool hasFrame(const std::string& frame) const { return frameProblem(frame).empty(); }
+  // The latest pose of frame in the world frame; false with the reason when tf2 cannot give it or
+  // it is stale.
   virtual bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose_in_world, std::string& error) const = 0;
 
   // Whether a controller subscribes to the topic (cheap, every tick).

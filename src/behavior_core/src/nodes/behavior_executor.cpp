@@ -61,7 +61,7 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   double sync_rate = private_handle.param("sync_rate", 30.0);
   files_ = std::make_unique<BehaviorFiles>(behaviors_dir, registry_);
   mirror_table_ = loadMirrorTable(private_handle);
-  robot_link_ = makeRosRobotLink(node_handle);
+  robot_link_ = makeRosRobotLink(node_handle, private_handle.param("max_frame_age", kDefaultMaxFrameAge));
   log_sink_ = std::make_unique<RosconsoleLogSink>();
   BehaviorScene& scene = loadScene(node_handle, private_handle);
   robot_ = std::make_unique<RobotContext>(RobotContext{*robot_link_, scene, mirror_table_, *log_sink_});

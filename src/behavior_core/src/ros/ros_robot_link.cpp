@@ -1,5 +1,6 @@
 #include "behavior_core/ros/ros_robot_link.h"
 
+#include <cstdio>
 #include <deque>
 #include <mutex>
 #include <unordered_map>
@@ -15,7 +16,7 @@ namespace {
 
 class RosRobotLink : public RobotLink {
  public:
-  explicit RosRobotLink(ros::NodeHandle& handle) : listener_(buffer_) {
+  RosRobotLink(ros::NodeHandle& handle, double max_frame_age) : max_frame_age_(max_frame_age), listener_(buffer_) {
     footsteps_ = handle.advertise<behavior_msgs::FootstepPlan>(topicName(CommandTopic::Footsteps), 10);
     body_part_ = handle.advertise<behavior_msgs::BodyPartCommand>(topicName(CommandTopic::BodyPartCommand), 20);
     stop_ = handle.advertise<behavior_msgs::WbcStop>("/wbc/stop", 10);
@@ -25,20 +26,23 @@ class RosRobotLink : public RobotLink {
   }
 
   // The world frame is there before anything is published in it.
-  bool hasFrame(const std::string& frame) const override { return frame == kWorldFrame || buffer_._frameExists(frame); }
+  std::string frameProblem(const std::string& frame) const override {
+    if (frame == kWorldFrame) return {};
+    if (!buffer_._frameExists(frame)) return "frame '" + frame + "' is not in the tf tree";
+    geometry_msgs::TransformStamped transform;
+    std::string error;
+    return latest(frame, transform, error) ? std::string() : error;
+  }
 
   bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose_in_world, std::string& error) const override {
     if (frame == kWorldFrame) {
       pose_in_world = Eigen::Isometry3d::Identity();
       return true;
     }
-    try {
-      pose_in_world = tf2::transformToEigen(buffer_.lookupTransform(kWorldFrame, frame, ros::Time(0)));
-      return true;
-    } catch (const tf2::TransformException& exception) {
-      error = "cannot resolve frame '" + frame + "' in '" + kWorldFrame + "': " + exception.what();
-      return false;
-    }
+    geometry_msgs::TransformStamped transform;
+    if (!latest(frame, transform, error)) return false;
+    pose_in_world = tf2::transformToEigen(transform);
+    return true;
   }
 
   bool controllerListening(CommandTopic topic) const override {
@@ -61,6 +65,26 @@ class RosRobotLink : public RobotLink {
   }
 
  private:
+  // The newest transform from the world to frame. tf2 keeps a frame's last transform for ever once
+  // its publisher stops, so one older than max_frame_age_ is refused as stale; static transforms
+  // (stamp zero throughout the chain) never are.
+  bool latest(const std::string& frame, geometry_msgs::TransformStamped& transform, std::string& error) const {
+    try {
+      transform = buffer_.lookupTransform(kWorldFrame, frame, ros::Time(0));
+    } catch (const tf2::TransformException& exception) {
+      error = "cannot resolve frame '" + frame + "' in '" + kWorldFrame + "': " + exception.what();
+      return false;
+    }
+    if (transform.header.stamp.isZero()) return true;
+    const double age = (ros::Time::now() - transform.header.stamp).toSec();
+    if (age <= max_frame_age_) return true;
+    char text[160];
+    std::snprintf(text, sizeof(text), "' is stale: its newest transform to '%s' is %.1f s old (limit %.1f s)",
+                  kWorldFrame, age, max_frame_age_);
+    error = "frame '" + frame + text;
+    return false;
+  }
+
   // Callbacks run between ticks: they only store the message.
   void onStatus(const behavior_msgs::CommandStatus& status) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -82,6 +106,7 @@ class RosRobotLink : public RobotLink {
 
   static constexpr std::size_t kKeptStatuses = 256;
 
+  const double max_frame_age_;
   tf2_ros::Buffer buffer_;
   tf2_ros::TransformListener listener_;  // its own thread fills the buffer
   ros::Publisher footsteps_, body_part_, stop_;
@@ -94,8 +119,8 @@ class RosRobotLink : public RobotLink {
 
 }  // namespace
 
-std::unique_ptr<RobotLink> makeRosRobotLink(ros::NodeHandle& node_handle) {
-  return std::make_unique<RosRobotLink>(node_handle);
+std::unique_ptr<RobotLink> makeRosRobotLink(ros::NodeHandle& node_handle, double max_frame_age) {
+  return std::make_unique<RosRobotLink>(node_handle, max_frame_age);
 }
 
 }  // namespace behavior_core

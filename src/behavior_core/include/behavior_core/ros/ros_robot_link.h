@@ -12,6 +12,9 @@
 
 namespace behavior_core {
 
-std::unique_ptr<RobotLink> makeRosRobotLink(ros::NodeHandle& node_handle);
+// A frame whose newest transform to the world is older than max_frame_age seconds (of ROS time:
+// sim time under the simulator) is refused as stale. The executor's ~max_frame_age owns it.
+constexpr double kDefaultMaxFrameAge = 1.0;
+std::unique_ptr<RobotLink> makeRosRobotLink(ros::NodeHandle& node_handle, double max_frame_age = kDefaultMaxFrameAge);
 
 }  // namespace behavior_core
