@@ -5,6 +5,9 @@
   <class name="ShapeContainsCondition" type="scene_objects_plugins::ShapeContainsConditionType" base_class_type="behavior_core::NodeType">
     <description>Succeeds when the camera's points inside a sphere, capsule or box posed in a frame are within a count (and mean HSV) range.</description>
   </class>
+  <class name="ObjectStableCondition" type="scene_objects_plugins::ObjectStableConditionType" base_class_type="behavior_core::NodeType">
+    <description>Succeeds when a behavior scene object exists and has been fresh (or frozen) for at least minStableSeconds.</description>
+  </class>
 </library>
 <library path="lib/libscene_objects_ros">
   <class name="scene_objects_plugins/RosScene" type="scene_objects_plugins::RosSceneProvider" base_class_type="behavior_core::SceneProvider">

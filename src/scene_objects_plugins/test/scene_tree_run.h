@@ -1,6 +1,6 @@
 #pragma once
-// A tree of the scene's leaves (SceneAction, ShapeContainsCondition) under a Sequence, run through
-// the real tree executor with a scene injected in its RobotContext as the executor node does.
+// A tree of the scene's leaves (SceneAction, ShapeContainsCondition, ObjectStableCondition) under a Sequence, run
+// through the real tree executor with a scene injected in its RobotContext as the executor node does.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -14,6 +14,7 @@
 #include <behavior_core/offline_robot.h>
 #include <behavior_core/tree_executor.h>
 
+#include "scene_objects_plugins/object_stable_condition.h"
 #include "scene_objects_plugins/scene_action.h"
 #include "scene_objects_plugins/shape_contains_condition.h"
 
@@ -28,6 +29,8 @@ inline const behavior_core::StaticNodeTypeRegistry& sceneLeafTypes() {
     r.add<scene_objects_plugins::SceneActionDefinition, scene_objects_plugins::SceneActionExecutor>("SceneAction");
     r.add<scene_objects_plugins::ShapeContainsConditionDefinition,
           scene_objects_plugins::ShapeContainsConditionExecutor>("ShapeContainsCondition");
+    r.add<scene_objects_plugins::ObjectStableConditionDefinition, scene_objects_plugins::ObjectStableConditionExecutor>(
+        "ObjectStableCondition");
     return r;
   }();
   return registry;
@@ -64,6 +67,9 @@ class SceneTreeRun {
     return t;
   }
   const behavior_core::NodeState& leaf(int index) const { return *tree_->leaves()[index]; }
+  // One tick at t; with automatic execution off the leaves only update (what they can execute).
+  void tick(double t) { executor_->tick(t); }
+  void setAutomatic(bool on) { tree_->controls().automaticExecution = on; }
 
  private:
   behavior_core::OfflineRobotLink link_;
