@@ -6,21 +6,23 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msgs pluginlib roscpp sensor_msgs std_msgs
-                                        tf2_ros tf2_eigen)
+                                        tf2_ros tf2_eigen visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(PCL REQUIRED COMPONENTS common segmentation filters)
+find_package(octomap REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES scene_objects scene_objects_plugin_registry scene_hsv_detector
   CATKIN_DEPENDS behavior_core behavior_msgs geometry_msgs pluginlib roscpp sensor_msgs std_msgs tf2_ros tf2_eigen
+                 visualization_msgs
   DEPENDS EIGEN3
 )
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 
 # The scene: persistent detections, mask centroids, object types, the scene and SceneAction.
 # Message types but no ros/ros.h; unit-tested without a master.
@@ -31,18 +33,21 @@ add_library(scene_objects
   src/door_object.cpp
   src/mask_points.cpp
   src/object_stable_condition.cpp
+  src/occupancy_map.cpp
   src/object_type_registry.cpp
   src/persistent_detections.cpp
   src/plane_fit.cpp
+  src/region_clear_condition.cpp
   src/scene.cpp
   src/scene_action.cpp
   src/scene_image_update.cpp
-  src/scene_shape_count.cpp
+  src/scene_shape_queries.cpp
   src/shape_contains_condition.cpp
+  src/shape_fields.cpp
   src/scene_object.cpp
   src/shape_count.cpp
 )
-target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
 add_dependencies(scene_objects ${catkin_EXPORTED_TARGETS})
 
 # The plugins (object types, SceneAction). Nothing links it: pluginlib loads it, so its factories
@@ -94,7 +99,7 @@ install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CAT
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count shape_contains_condition object_stable_condition scene scene_action scene_image_update)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition scene scene_action scene_image_update)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()

@@ -8,6 +8,9 @@
   <class name="ObjectStableCondition" type="scene_objects_plugins::ObjectStableConditionType" base_class_type="behavior_core::NodeType">
     <description>Succeeds when a behavior scene object exists and has been fresh (or frozen) for at least minStableSeconds.</description>
   </class>
+  <class name="RegionClearCondition" type="scene_objects_plugins::RegionClearConditionType" base_class_type="behavior_core::NodeType">
+    <description>Succeeds when a sphere, capsule or box posed in a frame holds at most maxOccupiedVoxels occupied voxels of the scene's occupancy map.</description>
+  </class>
 </library>
 <library path="lib/libscene_objects_ros">
   <class name="scene_objects_plugins/RosScene" type="scene_objects_plugins::RosSceneProvider" base_class_type="behavior_core::SceneProvider">

@@ -23,6 +23,7 @@ namespace {
 const char* kTypes[] = {"DetectedObject", "CompositeFrame", "ApproachTable", "Door", "DoorPanel"};
 const char* kClasses[] = {"sports_ball", "cup", "door_lever", "door_panel", ""};
 const char* kNames[] = {"ball", "cup", "approach", "hybrid", "pelvis", "scene/ball", "ball/part", ""};
+const char* kShapes[] = {"sphere", "capsule", "box", "cone"};
 
 std::string pick(FuzzedDataProvider& in, const char* const* options, std::size_t count) {
   return options[in.ConsumeIntegralInRange<std::size_t>(0, count - 1)];
@@ -37,6 +38,7 @@ std::string lookupPelvis(const std::string& frame, Eigen::Isometry3d& pose) {
 void fuzzScene(FuzzedDataProvider& in) {
   Scene scene(builtinObjectTypes());
   scene.setFrameLookup(lookupPelvis);
+  scene.setOccupancyMap(std::make_shared<scene_objects_plugins::OccupancyMap>());
   double t = 0.0;
   for (int step = 0; step < 64 && in.remaining_bytes() > 0; ++step) {
     t += in.ConsumeFloatingPointInRange<double>(0.0, 1.0);
@@ -68,7 +70,29 @@ void fuzzScene(FuzzedDataProvider& in) {
                                        in.ConsumeFloatingPointInRange<float>(-1.0f, 1.0f),
                                        in.ConsumeFloatingPointInRange<float>(-1.0f, 2.0f));
           }
+          // Its organized part (any size, NaNs, any intrinsics): the occupancy map's input.
+          auto& organized = cloud->organized;
+          organized.width = in.ConsumeIntegralInRange<unsigned>(0, 16);
+          organized.height = in.ConsumeIntegralInRange<unsigned>(0, 16);
+          const bool whole = in.ConsumeBool();  // else one point short, a malformed cloud
+          const std::size_t count = std::size_t(organized.width) * organized.height;
+          for (std::size_t i = 0; i + (whole ? 0 : 1) < count; ++i)
+            organized.points.emplace_back(
+                in.ConsumeFloatingPointInRange<float>(-5.0f, 5.0f), in.ConsumeFloatingPointInRange<float>(-5.0f, 5.0f),
+                in.ConsumeBool() ? std::nanf("") : in.ConsumeFloatingPointInRange<float>(-1.0f, 6.0f));
+          cloud->camera_in_world = camera;
+          cloud->intrinsics = {in.ConsumeFloatingPointInRange<double>(-10.0, 500.0),
+                               in.ConsumeFloatingPointInRange<double>(-10.0, 500.0),
+                               in.ConsumeFloatingPointInRange<double>(-50.0, 50.0),
+                               in.ConsumeFloatingPointInRange<double>(-50.0, 50.0)};
           scene.setCloud(cloud);
+          behavior_core::ShapeQuery region;
+          region.shape = pick(in, kShapes, 4);
+          region.frame = in.ConsumeBool() ? "pelvis" : "scene/" + pick(in, kNames, 8);
+          region.radius = in.ConsumeFloatingPointInRange<double>(0.0, 3.0);
+          region.size_x = region.size_y = region.size_z = in.ConsumeFloatingPointInRange<double>(0.0, 5.0);
+          behavior_core::OccupancyQueryResult occupied;
+          if (!scene.countOccupiedInShape(region, t, occupied).empty() && occupied.occupied != 0) std::abort();
         }
         for (int repeat = in.ConsumeIntegralInRange<int>(1, 5); repeat > 0; --repeat, t += 0.1) {
           scene.addDetections(t, batch, camera, t);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The core (with the authority lease and the edit log), sync and action-math libraries and the gtests that need no ROS master, built with
-# clang under AddressSanitizer + UndefinedBehaviorSanitizer and run; every gtest writes its JUnit
+# The core (with the authority lease and the edit log), sync, action-math and scene libraries and
+# the gtests that need no ROS master, built with clang under AddressSanitizer +
+# UndefinedBehaviorSanitizer and run; every gtest writes its JUnit
 # result, so a sanitizer report (which aborts the test) counts as a failure in ./test.sh's summary.
 # A failed build counts too. Needs the generated message headers of a normal build (devel/include).
 # usage: build_and_run.sh RESULT_DIR   (DEVEL_DIR defaults to devel/)
@@ -34,9 +35,10 @@ printf '%s\n' $sources | xargs -P 2 -I{} sh -c 'clang++ "$@" -c {} -o "'"$out"'/
   > "$out/libraries.build.log" 2>&1 || { fail_build libraries "$out/libraries.build.log"; exit 1; }
 
 status=0
-run() {  # NAME TEST-SOURCE
+run() {  # NAME TEST-SOURCE [MORE OBJECTS AND LIBRARIES...]
   local name=$1 source=$2
-  if ! clang++ "${flags[@]}" "$source" "${objects[@]}" "${libs[@]}" -o "$out/$name" > "$out/$name.build.log" 2>&1; then
+  shift 2
+  if ! clang++ "${flags[@]}" "$source" "${objects[@]}" "$@" "${libs[@]}" -o "$out/$name" > "$out/$name.build.log" 2>&1; then
     fail_build "$name" "$out/$name.build.log"
     status=1
     return
@@ -65,4 +67,31 @@ run mirror_table_file "$core/test/test_mirror_table_file.cpp"
 for feature in turn_walk_turn_planner footstep_resolution screw_helix joint_presets; do
   run "$feature" "$nodes/test/test_$feature.cpp"
 done
+
+# The behavior scene's core library (the sources the scene fuzz target builds: no pluginlib, no ROS
+# node code, not the OpenCV detector or overlay) with PCL for the door's plane fit and OctoMap for the
+# occupancy map, and its gtests.
+scene=$ws/src/scene_objects_plugins
+pcl_include=$(ls -d /usr/include/pcl-1.* | head -1)
+scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector \
+                -e scene_overlay -e _benchmark)
+flags+=(-I"$scene/include" -I"$pcl_include")
+mkdir -p "$out/scene_obj"
+scene_objects=()
+for src in $scene_sources; do
+  scene_objects+=("$out/scene_obj/$(basename "$src" .cpp).o")
+done
+if printf '%s\n' $scene_sources |
+     xargs -P 2 -I{} sh -c 'clang++ "$@" -c {} -o "'"$out"'/scene_obj/$(basename {} .cpp).o"' _ "${flags[@]}" \
+       > "$out/scene_library.build.log" 2>&1; then
+  scene_libs=(-lpcl_segmentation -lpcl_sample_consensus -lpcl_search -lpcl_kdtree -lpcl_common -loctomap -loctomath)
+  for feature in persistent_detections mask_points detected_object composite_frame approach_table door_object \
+                 shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition \
+                 scene scene_action scene_image_update; do
+    run "scene_$feature" "$scene/test/test_$feature.cpp" "${scene_objects[@]}" "${scene_libs[@]}"
+  done
+else
+  fail_build scene_library "$out/scene_library.build.log"
+  status=1
+fi
 exit $status

@@ -165,8 +165,24 @@ std::string Scene::lookupFrameLocked(const std::string& frame, double now, Eigen
 }
 
 void Scene::setCloud(std::shared_ptr<const ImageCloud> cloud) {
+  std::shared_ptr<OccupancyMap> map;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    map = occupancy_;
+    cloud_ = cloud;
+  }
+  // The map has its own lock and casts its rays outside it: the scene's lock is not held.
+  if (map && cloud) map->insert(*cloud);
+}
+
+void Scene::setOccupancyMap(std::shared_ptr<OccupancyMap> map) {
   std::lock_guard<std::mutex> lock(mutex_);
-  cloud_ = std::move(cloud);
+  occupancy_ = std::move(map);
+}
+
+std::shared_ptr<const OccupancyMap> Scene::occupancyMap() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return occupancy_;
 }
 
 void Scene::refresh(double now) {

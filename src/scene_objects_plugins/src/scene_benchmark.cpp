@@ -6,6 +6,9 @@
 //     refitted on the new points (scene_image_update.h, as the ROS provider calls it)
 //   BENCH door_fit_ms resolution=WxH value=<median>                     setting up a Door (RANSAC)
 //   BENCH persistent_detections_update_us detections=50 value=<median>  one batch into the tracker
+//   BENCH octomap_insert_ms points=57600 pixel_step=S value=<median>    one 320x180 room cloud
+//     (synthetic_room_cloud.h: floor, wall 3.5 m, a person 1.8 m ahead) into the occupancy map
+//   BENCH region_clear_query_ms value=<median>                          a doorway-sized box queried
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,8 +20,10 @@
 #include <vector>
 
 #include "scene_objects_plugins/object_type_registry.h"
+#include "scene_objects_plugins/occupancy_map.h"
 #include "scene_objects_plugins/scene_image_update.h"
 #include "synthetic_door_image.h"
+#include "synthetic_room_cloud.h"
 
 namespace {
 using namespace scene_objects_plugins;
@@ -91,6 +96,32 @@ void benchTracker(int runs) {
   std::printf("BENCH persistent_detections_update_us detections=50 tracks=%zu value=%.1f\n", tracker.all().size(),
               median(us));
 }
+
+void benchOccupancy(int pixel_step, int runs) {
+  OccupancyParams params;
+  params.pixel_step = pixel_step;
+  OccupancyMap map(params);
+  std::vector<std::shared_ptr<ImageCloud>> clouds = {scene_test::roomCloud(0.0, true),
+                                                     scene_test::roomCloud(0.0, false)};
+  std::vector<double> insert_ms, query_ms;
+  CountShape doorway;
+  doorway.kind = CountShape::Kind::Box;
+  doorway.pose.translation() = Eigen::Vector3d(2.0, 0.0, 1.0);
+  doorway.size = Eigen::Vector3d(0.6, 1.0, 2.0);
+  std::size_t occupied = 0;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = Clock::now();
+    map.insert(*clouds[(i / 5) % 2]);  // the person comes and goes
+    insert_ms.push_back(msSince(start));
+    const auto query_start = Clock::now();
+    occupied += map.occupiedIn(doorway).occupied;
+    query_ms.push_back(msSince(query_start));
+  }
+  std::printf("BENCH octomap_insert_ms points=%zu pixel_step=%d voxels=%.2f value=%.3f\n",
+              clouds[0]->organized.points.size(), pixel_step, params.resolution, median(insert_ms));
+  std::printf("BENCH region_clear_query_ms pixel_step=%d occupied_seen=%zu value=%.3f\n", pixel_step, occupied,
+              median(query_ms));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,5 +129,6 @@ int main(int argc, char** argv) {
   bool ok = benchScene(320, 180, runs);
   ok = benchScene(1280, 720, std::max(10, runs / 5)) && ok;
   benchTracker(runs * 20);
+  for (int step : {1, 2, 4}) benchOccupancy(step, std::max(10, runs / 2));
   return ok ? 0 : 1;
 }

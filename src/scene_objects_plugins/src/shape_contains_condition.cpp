@@ -7,26 +7,11 @@
 namespace scene_objects_plugins {
 
 using behavior_core::ExecutionContext;
-using behavior_core::FieldKind;
 using behavior_core::LogLevel;
 using behavior_core::Unit;
 
 ShapeContainsConditionDefinition::ShapeContainsConditionDefinition() {
-  fields()
-      .declare("shape", &shape)
-      .oneOf({"sphere", "capsule", "box"})
-      .optional()
-      .describe("The volume whose points count.");
-  fields().declare("parentFrame", &parentFrame).as(FieldKind::FrameName).describe("The frame the shape is posed in.");
-  for (auto [name, member] : {std::pair<const char*, double*>{"x", &x}, {"y", &y}, {"z", &z}})
-    fields().declare(name, member, Unit::Meters).range(-10.0, 10.0).optional().describe("The shape's center.");
-  for (auto [name, member] :
-       {std::pair<const char*, double*>{"rollDeg", &rollDeg}, {"pitchDeg", &pitchDeg}, {"yawDeg", &yawDeg}})
-    fields().declare(name, member, Unit::Degrees).range(-360.0, 360.0).optional().describe("The shape's orientation.");
-  fields().declare("radius", &radius, Unit::Meters).range(0.001, 5.0).optional().describe("Sphere, capsule.");
-  fields().declare("length", &length, Unit::Meters).range(0.0, 10.0).optional().describe("Capsule, along its z.");
-  for (auto [name, member] : {std::pair<const char*, double*>{"sizeX", &sizeX}, {"sizeY", &sizeY}, {"sizeZ", &sizeZ}})
-    fields().declare(name, member, Unit::Meters).range(0.001, 10.0).optional().describe("Box: its full extent.");
+  declareShapeFields(fields(), *this);
   fields().declare("minPoints", &minPoints).range(0, 100000000).optional().describe("Points inside, at least.");
   fields()
       .declare("maxPoints", &maxPoints)
@@ -58,14 +43,7 @@ void ShapeContainsConditionExecutor::update(ExecutionContext&) {
 
 bool ShapeContainsConditionExecutor::evaluate(ExecutionContext& context) {
   const auto& d = definition();
-  behavior_core::ShapeQuery query;
-  query.shape = d.shape;
-  query.frame = d.parentFrame;
-  query.x = d.x, query.y = d.y, query.z = d.z;
-  query.roll_deg = d.rollDeg, query.pitch_deg = d.pitchDeg, query.yaw_deg = d.yawDeg;
-  query.radius = d.radius, query.length = d.length;
-  query.size_x = d.sizeX, query.size_y = d.sizeY, query.size_z = d.sizeZ;
-  query.max_age = d.maxCloudAge;
+  const behavior_core::ShapeQuery query = shapeQuery(d, d.maxCloudAge);
   behavior_core::ShapeQueryResult result;
   const std::string error = robot().scene.countPointsInShape(query, context.now(), result);
   if (!error.empty()) {

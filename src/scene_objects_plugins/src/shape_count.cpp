@@ -17,18 +17,20 @@ bool shapeKindFromName(const std::string& name, CountShape::Kind& kind) {
   return true;
 }
 
+Eigen::Vector3d shapeHalfExtents(const CountShape& shape) {
+  switch (shape.kind) {
+    case CountShape::Kind::Sphere: return Eigen::Vector3d::Constant(shape.radius);
+    case CountShape::Kind::Capsule:
+      return Eigen::Vector3d(shape.radius, shape.radius, shape.radius + 0.5 * shape.length);
+    default: return 0.5 * shape.size;
+  }
+}
+
 namespace {
 
 // The shape's corners of a bounding box in its own frame.
 std::vector<Eigen::Vector3d> boundingCorners(const CountShape& shape) {
-  Eigen::Vector3d half;
-  switch (shape.kind) {
-    case CountShape::Kind::Sphere: half = Eigen::Vector3d::Constant(shape.radius); break;
-    case CountShape::Kind::Capsule:
-      half = Eigen::Vector3d(shape.radius, shape.radius, shape.radius + 0.5 * shape.length);
-      break;
-    default: half = 0.5 * shape.size; break;
-  }
+  const Eigen::Vector3d half = shapeHalfExtents(shape);
   std::vector<Eigen::Vector3d> corners;
   for (double sx : {-1.0, 1.0})
     for (double sy : {-1.0, 1.0})
@@ -77,16 +79,7 @@ ShapeCount countPointsInShape(const OrganizedCloud& cloud, const std::uint8_t* c
       const Eigen::Vector3f& p = cloud.points[row + u];
       if (!std::isfinite(p.z())) continue;
       const Eigen::Vector3f q = to_shape * p;
-      bool inside;
-      if (kind == CountShape::Kind::Sphere) {
-        inside = q.squaredNorm() <= r2;
-      } else if (kind == CountShape::Kind::Capsule) {
-        const float dz = q.z() - std::clamp(q.z(), -half_length, half_length);
-        inside = q.x() * q.x() + q.y() * q.y() + dz * dz <= r2;
-      } else {
-        inside = std::abs(q.x()) <= half.x() && std::abs(q.y()) <= half.y() && std::abs(q.z()) <= half.z();
-      }
-      if (!inside) continue;
+      if (!insideShape<float>(kind, q, r2, half_length, half)) continue;
       ++count.points;
       if (colors != nullptr) {
         const std::uint8_t* c = colors + 3 * (row + u);

@@ -1,5 +1,5 @@
 #pragma once
-// A tree of the scene's leaves (SceneAction, ShapeContainsCondition, ObjectStableCondition) under a Sequence, run
+// A tree of the scene's leaves (SceneAction and the conditions) under a Sequence, run
 // through the real tree executor with a scene injected in its RobotContext as the executor node does.
 #include <filesystem>
 #include <functional>
@@ -15,6 +15,7 @@
 #include <behavior_core/tree_executor.h>
 
 #include "scene_objects_plugins/object_stable_condition.h"
+#include "scene_objects_plugins/region_clear_condition.h"
 #include "scene_objects_plugins/scene_action.h"
 #include "scene_objects_plugins/shape_contains_condition.h"
 
@@ -31,6 +32,8 @@ inline const behavior_core::StaticNodeTypeRegistry& sceneLeafTypes() {
           scene_objects_plugins::ShapeContainsConditionExecutor>("ShapeContainsCondition");
     r.add<scene_objects_plugins::ObjectStableConditionDefinition, scene_objects_plugins::ObjectStableConditionExecutor>(
         "ObjectStableCondition");
+    r.add<scene_objects_plugins::RegionClearConditionDefinition, scene_objects_plugins::RegionClearConditionExecutor>(
+        "RegionClearCondition");
     return r;
   }();
   return registry;

@@ -31,6 +31,12 @@ struct ShapeQueryResult {
   double stamp = 0.0;                               // of the cloud counted
 };
 
+struct OccupancyQueryResult {
+  std::size_t occupied = 0;                      // occupied voxels whose centers lie in the shape
+  double first_x = 0, first_y = 0, first_z = 0;  // one of them, world, when occupied > 0
+  double stamp = 0.0;                            // of the newest cloud in the map
+};
+
 class BehaviorScene {
  public:
   virtual ~BehaviorScene() = default;
@@ -54,6 +60,11 @@ class BehaviorScene {
   virtual std::string countPointsInShape(const ShapeQuery&, double, ShapeQueryResult&) const {
     return "cannot count points in a shape: this scene has no camera";
   }
+  // The occupancy map's occupied voxels inside the query's shape (a doorway, a footstep's swing).
+  // Returns "" or why it cannot tell (no map, no cloud yet, a stale one, an unknown frame).
+  virtual std::string countOccupiedInShape(const ShapeQuery&, double, OccupancyQueryResult&) const {
+    return "cannot check occupancy: this scene has no occupancy map";
+  }
 };
 
 // A scene with no objects: every reference to one and every scene action is refused with that reason.
@@ -74,6 +85,9 @@ class EmptyScene : public BehaviorScene {
   std::string clearObjects() override { return ""; }  // already clear
   std::string countPointsInShape(const ShapeQuery&, double, ShapeQueryResult&) const override {
     return std::string("cannot count points in a shape") + kNoPerception;
+  }
+  std::string countOccupiedInShape(const ShapeQuery&, double, OccupancyQueryResult&) const override {
+    return std::string("cannot check occupancy") + kNoPerception;
   }
 
  private:

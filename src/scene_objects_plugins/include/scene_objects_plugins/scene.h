@@ -16,6 +16,7 @@
 #include <behavior_core/behavior_scene.h>
 
 #include "scene_objects_plugins/object_type_registry.h"
+#include "scene_objects_plugins/occupancy_map.h"
 #include "scene_objects_plugins/persistent_detections.h"
 #include "scene_objects_plugins/scene_object.h"
 
@@ -41,6 +42,9 @@ class Scene : public behavior_core::BehaviorScene {
   // Perception: the cloud of the latest image in world, for the objects that read points. Call it
   // before that image's addDetections, which refreshes the objects.
   void setCloud(std::shared_ptr<const ImageCloud> cloud);
+  // The occupancy map setCloud inserts each cloud into (nullptr: none, the default).
+  void setOccupancyMap(std::shared_ptr<OccupancyMap> map);
+  std::shared_ptr<const OccupancyMap> occupancyMap() const;
   // Prunes and refreshes live objects without new detections (composites of robot frames move).
   void refresh(double now);
 
@@ -79,9 +83,12 @@ class Scene : public behavior_core::BehaviorScene {
   std::string setObjectFrozen(const std::string& name, bool frozen, double now) override;
   std::string deleteObject(const std::string& name) override;
   std::string clearObjects() override;
-  // The latest image cloud's points in the query's shape (scene_shape_count.cpp).
+  // The latest image cloud's points in the query's shape (scene_shape_queries.cpp).
   std::string countPointsInShape(const behavior_core::ShapeQuery& query, double now,
                                  behavior_core::ShapeQueryResult& result) const override;
+  // The occupancy map's occupied voxels in the query's shape (scene_shape_queries.cpp).
+  std::string countOccupiedInShape(const behavior_core::ShapeQuery& query, double now,
+                                   behavior_core::OccupancyQueryResult& result) const override;
 
  private:
   class View;
@@ -95,6 +102,8 @@ class Scene : public behavior_core::BehaviorScene {
   bool dependsOnLocked(const std::string& object, const std::string& on) const;
   bool readyLocked(const Entry& entry, double now, std::string& reason) const;
   void refreshLocked(double now);
+  // The query's shape posed in world, its frame resolved as objects see frames.
+  std::string shapeInWorldLocked(const behavior_core::ShapeQuery& query, double now, CountShape& shape) const;
   // A frame as objects see it (SceneView::lookupFrame), for the scene's own queries.
   std::string lookupFrameLocked(const std::string& frame, double now, Eigen::Isometry3d& pose) const;
 
@@ -104,6 +113,7 @@ class Scene : public behavior_core::BehaviorScene {
   Eigen::Isometry3d camera_ = Eigen::Isometry3d::Identity();
   bool has_camera_ = false;
   std::shared_ptr<const ImageCloud> cloud_;
+  std::shared_ptr<OccupancyMap> occupancy_;
   FrameLookup lookup_;
   std::vector<Entry> entries_;  // setup order
   std::unique_ptr<View> view_;

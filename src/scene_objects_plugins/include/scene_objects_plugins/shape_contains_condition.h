@@ -12,17 +12,13 @@
 #include <behavior_core/node_executor.h>
 #include <behavior_core/node_type.h>
 
+#include "scene_objects_plugins/shape_fields.h"
+
 namespace scene_objects_plugins {
 
-class ShapeContainsConditionDefinition : public behavior_core::ConditionDefinition {
+class ShapeContainsConditionDefinition : public behavior_core::ConditionDefinition, public ShapeFields {
  public:
   ShapeContainsConditionDefinition();
-  std::string shape = "sphere";  // sphere | capsule | box
-  std::string parentFrame = "pelvis";
-  double x = 0.0, y = 0.0, z = 0.0, rollDeg = 0.0, pitchDeg = 0.0, yawDeg = 0.0;
-  double radius = 0.1;                           // sphere, capsule
-  double length = 0.2;                           // capsule, along its z
-  double sizeX = 0.2, sizeY = 0.2, sizeZ = 0.2;  // box
   int minPoints = 1;
   int maxPoints = -1;          // -1: no maximum
   std::vector<double> minHsv;  // [h, s, v] on OpenCV's scale; empty: no bound

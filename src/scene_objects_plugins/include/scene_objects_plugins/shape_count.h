@@ -4,6 +4,8 @@
 // behaviors (door ajar? something in the hand?). Fast because the shape is projected once to the
 // pixel rectangle it can cover (a point inside the shape lies on the ray of its own pixel, whatever
 // the stereo noise did to its depth), and only that rectangle is visited. No ROS.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,6 +31,22 @@ struct CountShape {
 
 // "sphere" | "capsule" | "box" -> kind; false for another name.
 bool shapeKindFromName(const std::string& name, CountShape::Kind& kind);
+
+// Half the extents of the shape's bounding box, in its own frame.
+Eigen::Vector3d shapeHalfExtents(const CountShape& shape);
+
+// The one containment rule (the count's hot loop and the occupancy query): whether q, a point in
+// the shape's own frame, is inside. r2 is the radius squared, half the box's half extents.
+template <typename Scalar>
+inline bool insideShape(CountShape::Kind kind, const Eigen::Matrix<Scalar, 3, 1>& q, Scalar r2, Scalar half_length,
+                        const Eigen::Matrix<Scalar, 3, 1>& half) {
+  if (kind == CountShape::Kind::Sphere) return q.squaredNorm() <= r2;
+  if (kind == CountShape::Kind::Capsule) {
+    const Scalar dz = q.z() - std::clamp(q.z(), -half_length, half_length);
+    return q.x() * q.x() + q.y() * q.y() + dz * dz <= r2;
+  }
+  return std::abs(q.x()) <= half.x() && std::abs(q.y()) <= half.y() && std::abs(q.z()) <= half.z();
+}
 
 struct ShapeCount {
   std::size_t points = 0;

@@ -11,6 +11,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/String.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <visualization_msgs/Marker.h>
 
 #include "scene_objects_plugins/scene_image_update.h"
 
@@ -61,6 +62,17 @@ void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node
   params.param("detection_topics", detection_topics, detection_topics);
 
   scene_ = std::make_unique<Scene>(*types_, detection);
+  if (params.param("occupancy/enabled", true)) {
+    OccupancyParams occupancy;
+    params.param("occupancy/resolution", occupancy.resolution, occupancy.resolution);
+    params.param("occupancy/max_range", occupancy.max_range, occupancy.max_range);
+    params.param("occupancy/pixel_step", occupancy.pixel_step, occupancy.pixel_step);
+    params.param("occupancy/clearing_margin", occupancy.clearing_margin, occupancy.clearing_margin);
+    params.param("occupancy/keep_radius", occupancy.keep_radius, occupancy.keep_radius);
+    occupancy.resolution = std::max(0.01, occupancy.resolution);
+    scene_->setOccupancyMap(std::make_shared<OccupancyMap>(occupancy));
+    occupancy_publisher_ = params.advertise<visualization_msgs::Marker>("occupancy", 1, true);
+  }
   node_handle_ = std::make_unique<ros::NodeHandle>(node_handle);
   node_handle_->setCallbackQueue(&queue_);
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
@@ -213,6 +225,23 @@ void RosSceneProvider::publishStatus(const ros::TimerEvent&) {
   message.data = text.str();
   status_publisher_.publish(message);
   publishState(now);
+  publishOccupancy();
+}
+
+// The occupied voxels as one cube list for rviz (octomap_msgs is not in this distribution).
+void RosSceneProvider::publishOccupancy() {
+  const auto map = scene_->occupancyMap();
+  if (!map || occupancy_publisher_.getNumSubscribers() == 0) return;
+  visualization_msgs::Marker marker;
+  marker.header.frame_id = world_frame_;
+  marker.header.stamp = ros::Time::now();
+  marker.ns = "occupancy";
+  marker.type = visualization_msgs::Marker::CUBE_LIST;
+  marker.pose.orientation.w = 1.0;
+  marker.scale.x = marker.scale.y = marker.scale.z = map->params().resolution;
+  marker.color.r = 0.9f, marker.color.g = 0.4f, marker.color.b = 0.1f, marker.color.a = 0.6f;
+  for (const auto& voxel : map->occupiedVoxels()) marker.points.push_back(tf2::toMsg(voxel.center));
+  occupancy_publisher_.publish(marker);
 }
 
 bool RosSceneProvider::onEdit(behavior_msgs::EditScene::Request& request, behavior_msgs::EditScene::Response& reply) {

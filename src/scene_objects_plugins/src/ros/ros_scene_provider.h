@@ -46,6 +46,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   void publishFrames(const ros::TimerEvent&);
   void publishStatus(const ros::TimerEvent&);
   void publishState(double now);
+  void publishOccupancy();
   bool onEdit(behavior_msgs::EditScene::Request& request, behavior_msgs::EditScene::Response& reply);
 
   // Declared first: the object types' code lives in the libraries it loaded.
@@ -59,7 +60,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   std::vector<ros::Subscriber> subscribers_;
-  ros::Publisher status_publisher_, state_publisher_;
+  ros::Publisher status_publisher_, state_publisher_, occupancy_publisher_;
   ros::ServiceServer edit_server_;
   ros::Timer frame_timer_, status_timer_;
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds_;        // the last few images'
