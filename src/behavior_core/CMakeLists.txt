@@ -27,6 +27,7 @@ add_library(behavior_core
   src/behavior_tree.cpp
   src/definition_fields.cpp
   src/dry_run.cpp
+  src/edit_history.cpp
   src/edit_log.cpp
   src/execute_after.cpp
   src/field.cpp
@@ -72,7 +73,7 @@ target_include_directories(behavior_robot_ros SYSTEM PRIVATE ${catkin_INCLUDE_DI
 add_dependencies(behavior_robot_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(behavior_executor src/nodes/behavior_executor_main.cpp src/nodes/behavior_executor.cpp
-  src/nodes/authority_server.cpp)
+  src/nodes/authority_server.cpp src/nodes/behavior_executor_undo.cpp)
 target_link_libraries(behavior_executor behavior_ros behavior_robot_ros behavior_core_plugin_registry)
 
 add_executable(behavior_cli src/tool/behavior_cli.cpp)
@@ -106,7 +107,7 @@ if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
   foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after
                   tree_editor_mirror mirror_table_file operator_authority
-                  edit_log authoring_report)
+                  edit_log authoring_report edit_history)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
     add_dependencies(test_${feature} ${catkin_EXPORTED_TARGETS})
@@ -122,7 +123,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(lossy_relay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(lossy_relay ${catkin_LIBRARIES})
   add_dependencies(lossy_relay ${catkin_EXPORTED_TARGETS})
-  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease authoring_log)
+  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease authoring_log undo_redo)
     add_rostest_gtest(test_${feature} test/${feature}.test test/test_${feature}.cpp test/ros_gtest_main.cpp)
     target_link_libraries(test_${feature} behavior_ros behavior_core_plugin_registry)
     add_dependencies(test_${feature} behavior_executor behavior_cli lossy_relay)

@@ -62,6 +62,8 @@ add_library(rviz_behavior_panel_widgets
   src/execution_toolbar.cpp
   src/authority_bar.cpp
   src/structure_toolbar.cpp
+  include/rviz_behavior_panel/undo_redo_bar.h
+  src/undo_redo_bar.cpp
   src/behavior_panel_widget.cpp
   src/behavior_panel_structure_edits.cpp
   src/panel_test_hook.cpp

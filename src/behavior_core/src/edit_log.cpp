@@ -18,6 +18,7 @@ std::string toJsonLine(const EditLogEntry& entry) {
   if (!entry.after.empty()) line["after"] = entry.after;
   if (!entry.behavior.empty()) line["behavior"] = entry.behavior;
   if (!entry.outcome.empty()) line["outcome"] = entry.outcome;
+  if (!entry.undoes.empty()) line["undoes"] = entry.undoes;
   return line.dump();
 }
 
@@ -43,6 +44,7 @@ std::string parseJsonLine(const std::string& line, EditLogEntry& entry) {
   entry.after = text("after");
   entry.behavior = text("behavior");
   entry.outcome = text("outcome");
+  entry.undoes = text("undoes");
   return {};
 }
 

@@ -74,13 +74,18 @@ EditResult TreeEditor::commit(const std::function<void()>& undo, NodeId focus) {
   return {true, "ok", focus};
 }
 
-EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& definition_json, const std::string& file) {
+std::string TreeEditor::checkPlace(NodeId parent_id, int index) const {
   NodeState* parent = tree_.find(parent_id);
-  if (parent == nullptr) return EditResult::refused("no node with id " + std::to_string(parent_id));
-  if (parent->isLeaf()) return EditResult::refused(describeNode(*parent) + " is a leaf and cannot have children");
-  auto& children = parent->definition().children();
+  if (parent == nullptr) return "no node with id " + std::to_string(parent_id);
+  if (parent->isLeaf()) return describeNode(*parent) + " is a leaf and cannot have children";
+  const auto& children = parent->definition().children();
   if (index < -1 || index > static_cast<int>(children.size()))
-    return EditResult::refused("index " + std::to_string(index) + " is out of range " + range(children.size()));
+    return "index " + std::to_string(index) + " is out of range " + range(children.size());
+  return {};
+}
+
+EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& definition_json, const std::string& file) {
+  if (std::string why = checkPlace(parent_id, index); !why.empty()) return EditResult::refused(why);
   if (definition_json.empty() == file.empty())
     return EditResult::refused("give exactly one of a JSON definition or a file");
 
@@ -95,24 +100,35 @@ EditResult TreeEditor::add(NodeId parent_id, int index, const std::string& defin
       if (!loaded.ok()) return EditResult::refused(formatProblems(loaded.problems));
       added = loaded.root;
     }
-    if (reaches(*added, &parent->definition()))
-      return EditResult::refused("adding '" + relative + "' under " + describeNode(*parent) + " would make a cycle");
   } else {
     LoadResult parsed = files_.parse(definition_json, "definition");
     if (!parsed.ok()) return EditResult::refused(formatProblems(parsed.problems));
     added = parsed.root;
   }
+  return insert(parent_id, index, added);
+}
 
+EditResult TreeEditor::insert(NodeId parent_id, int index, NodeDefinition::Ptr added) {
+  if (std::string why = checkPlace(parent_id, index); !why.empty()) return EditResult::refused(why);
+  if (!added) return EditResult::refused("no definition to insert");
+  NodeState* parent = tree_.find(parent_id);
+  if (!added->filePath().empty()) {
+    if (auto shared = findFileDefinition(tree_.rootDefinition(), added->filePath())) added = shared;
+  }
+  if (reaches(*added, &parent->definition()))
+    return EditResult::refused("adding '" + (added->filePath().empty() ? added->name : added->filePath()) + "' under " +
+                               describeNode(*parent) + " would make a cycle");
+
+  auto& children = parent->definition().children();
   std::size_t at = index < 0 ? children.size() : static_cast<std::size_t>(index);
   children.insert(children.begin() + at, added);
   NodeDefinition* parent_definition = &parent->definition();
-  NodeState* parent_state = parent;
   EditResult result = commit(
       [parent_definition, at] { parent_definition->children().erase(parent_definition->children().begin() + at); },
       kInvalidNodeId);
   if (result.ok) {
     // The new state under this parent (a shared parent holds it in several places).
-    parent_state = tree_.find(parent_id);
+    NodeState* parent_state = tree_.find(parent_id);
     if (parent_state != nullptr && at < parent_state->children().size())
       result.node_id = parent_state->children()[at]->id();
     result.message = "added " + (result.node_id ? describeNode(*tree_.find(result.node_id)) : std::string("node"));
@@ -199,7 +215,9 @@ MirrorEditResult TreeEditor::mirror(NodeId node_id, const MirrorTable& table) {
     for (std::size_t i = 0; i < values.size(); ++i) {
       nlohmann::ordered_json after;
       definition->fields().all()[i]->write(after);
-      if (after != values[i]) result.changed_fields.emplace_back(definition, i);
+      if (after == values[i]) continue;
+      result.changed_fields.emplace_back(definition, i);
+      result.changed_before.push_back(values[i].dump());
     }
   }
   result.mirrored_nodes = before.size();
@@ -211,6 +229,54 @@ MirrorEditResult TreeEditor::mirror(NodeId node_id, const MirrorTable& table) {
   for (const auto& file : result.kept_files)
     result.edit.message += "; kept " + file + " (another file: mirror it on its own)";
   return result;
+}
+
+EditResult TreeEditor::setFields(const std::vector<FieldValue>& values,
+                                 std::vector<std::pair<NodeDefinition*, std::size_t>>* changed) {
+  std::vector<nlohmann::ordered_json> previous;
+  std::vector<std::pair<NodeDefinition*, std::size_t>> written;
+  const std::size_t problems_before = tree_.rootDefinition() ? treeProblems().size() : 0;
+  std::string error;
+  for (const auto& value : values) {
+    NodeState* node = tree_.find(value.node_id);
+    if (node == nullptr) {
+      error = "no node with id " + std::to_string(value.node_id);
+      break;
+    }
+    NodeDefinition& definition = node->definition();
+    const std::size_t index = definition.fields().indexOf(value.field);
+    if (index == definition.fields().all().size()) {
+      error = describeNode(*node) + " has no field '" + value.field + "'";
+      break;
+    }
+    nlohmann::ordered_json json = nlohmann::ordered_json::parse(value.value_json, nullptr, false);
+    if (json.is_discarded()) {
+      error = "'" + value.value_json + "' is not JSON";
+      break;
+    }
+    Field& field = *definition.fields().all()[index];
+    field.write(previous.emplace_back());
+    written.emplace_back(&definition, index);
+    if (std::string why = field.read(json); !why.empty()) {
+      error = describeNode(*node) + " field '" + value.field + "': " + why;
+      break;
+    }
+  }
+  if (error.empty() && tree_.rootDefinition()) {
+    auto problems = treeProblems();
+    if (problems.size() > problems_before)
+      error =
+          "the edit would leave a dangling reference: " + problems.back().node_path + ": " + problems.back().message;
+  }
+  if (!error.empty()) {
+    // Back to front, so a field written twice gets its first value back.
+    for (std::size_t i = written.size(); i-- > 0;)
+      written[i].first->fields().all()[written[i].second]->read(previous[i]);
+    return EditResult::refused(error);
+  }
+  tree_.markDefinitionsChanged();  // names may have changed: executeAfter and goto targets resolve anew
+  if (changed) *changed = std::move(written);
+  return {true, "ok", kInvalidNodeId};
 }
 
 }  // namespace behavior_core

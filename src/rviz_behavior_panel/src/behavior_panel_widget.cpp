@@ -10,6 +10,7 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTreeView>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include <behavior_core/plugin_node_type_registry.h>
@@ -22,6 +23,7 @@
 #include "rviz_behavior_panel/scene_publisher.h"
 #include "rviz_behavior_panel/structure_toolbar.h"
 #include "rviz_behavior_panel/tree_item_model.h"
+#include "rviz_behavior_panel/undo_redo_bar.h"
 #include "rviz_behavior_panel/unsaved_changes.h"
 
 namespace rviz_behavior_panel {
@@ -47,6 +49,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
       execution_(new ExecutionToolbar(this)),
       authority_(new AuthorityBar(this)),
       structure_(new StructureToolbar(this)),
+      undo_(new UndoRedoBar(this, this)),
       message_(new QLabel(this)),
       summary_(new QLabel(this)) {
   view_->setObjectName("tree_view");
@@ -83,7 +86,10 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(authority_);
   layout->addWidget(execution_);
-  layout->addWidget(structure_);
+  auto* edit_row = new QHBoxLayout;
+  edit_row->addWidget(structure_, 1);
+  edit_row->addWidget(undo_);
+  layout->addLayout(edit_row);
   layout->addWidget(summary_);
   layout->addWidget(splitter, 1);
   layout->addWidget(message_);
@@ -130,6 +136,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   connect(view_, &QTreeView::expanded, this, [this](const QModelIndex& index) {
     if (!refreshing_) collapsed_.erase(model_->nodeIdAt(index));
   });
+  undo_->setReplica(nullptr, {}, [this](const std::string& text, bool refused) { report(text, refused); });
   summary_->setText("not connected");
 }
 
@@ -152,6 +159,9 @@ void BehaviorPanelWidget::connectTo(const std::string& executor) {
       });
   replica_->setSnapshotCallback([this] { onSnapshot(); });
   replica_->setAuthorityCallback([this] { showAuthority(); });
+  undo_->setReplica(
+      replica_.get(), [this] { return reachable(); },
+      [this](const std::string& text, bool refused) { report(text, refused); });
   refusals_ = std::make_unique<RefusalListener>(
       handle, executor, replica_->id(), [this](const behavior_msgs::EditRefusal& refusal) {
         std::string what = refusal.node_id == 0 ? "root field '" + refusal.field + "'" : "'" + refusal.field + "'";

@@ -82,6 +82,12 @@ void PanelTestHook::onCommand(const std_msgs::String::ConstPtr& command) {
       button->click();
     else
       error = "no button '" + in.value("button", "") + "'";
+  } else if (op == "action") {  // a panel action, as its keys fire it (undo_action: Ctrl+Z, redo_action)
+    auto* action = panel_.findChild<QAction*>(QString::fromStdString(in.value("name", "")));
+    if (action)
+      action->trigger();
+    else
+      error = "no action '" + in.value("name", "") + "'";
   } else if (op == "add") {
     auto* action = panel_.findChild<QAction*>(QString::fromStdString("add:" + in.value("type", "")));
     if (action)

@@ -374,6 +374,55 @@ TEST_F(PanelInRviz, ThePanelShowsWhoHoldsTheLeaseIsRefusedWithoutItAndTakesItBac
   EXPECT_TRUE(spinUntil([&] { return numberField(node("Two"), "duration") == before + 1.0; }, 5.0));
 }
 
+bool startsWith(const json& state, const std::string& prefix) {
+  return state.is_object() && state["message"].get<std::string>().rfind(prefix, 0) == 0;
+}
+
+// Ctrl+Z / Ctrl+Shift+Z and the Undo / Redo buttons undo and redo this operator's own edits on the
+// robot; both panels of this rviz are one operator, so they share the history.
+TEST_F(PanelInRviz, UndoAndRedoTheOperatorsOwnEdits) {
+  ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
+  const double before = numberField(node("Tail"), "duration");
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Tail"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.9"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return numberField(node("Tail"), "duration") == 0.9; }, 5.0));
+  a_->waitFor([](const json& s) { return startsWith(s, "applied by the robot"); }, 5.0);
+
+  ASSERT_EQ(a_->send({{"op", "action"}, {"name", "undo_action"}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return numberField(node("Tail"), "duration") == before; }, 5.0));
+  json state = a_->waitFor([](const json& s) { return startsWith(s, "undid"); }, 5.0);
+  EXPECT_NE(state["message"].get<std::string>().find("undid the write of 'duration'"), std::string::npos) << state;
+  EXPECT_FALSE(state.value("refused", true));
+
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "redo"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return numberField(node("Tail"), "duration") == 0.9; }, 5.0));
+  a_->waitFor([](const json& s) { return startsWith(s, "redid"); }, 5.0);
+  // The other panel, the same operator, undoes it again.
+  ASSERT_EQ(b_->send({{"op", "action"}, {"name", "undo_action"}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return numberField(node("Tail"), "duration") == before; }, 5.0));
+
+  // A structural edit: added, then undone with the button.
+  const std::size_t nodes = tree().nodes().size();
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Tail"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "add"}, {"type", "Checkpoint"}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return tree().nodes().size() == nodes + 1; }, 5.0)) << a_->state()["message"];
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "undo"}})["error"], "");
+  ASSERT_TRUE(spinUntil([&] { return tree().nodes().size() == nodes; }, 5.0)) << a_->state()["message"];
+  state = a_->waitFor([](const json& s) { return startsWith(s, "undid the add of"); }, 5.0);
+  EXPECT_TRUE(startsWith(state, "undid the add of")) << state["message"];
+
+  // A new edit ends what could be redone: Ctrl+Shift+Z is refused, and the panel says why.
+  ASSERT_EQ(a_->send({{"op", "select"}, {"node", "Tail"}})["error"], "");
+  ASSERT_EQ(a_->send({{"op", "edit"}, {"field", "duration"}, {"value", "0.8"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return numberField(node("Tail"), "duration") == 0.8; }, 5.0));
+  a_->waitFor([](const json& s) { return startsWith(s, "applied by the robot"); }, 5.0);
+  ASSERT_EQ(a_->send({{"op", "action"}, {"name", "redo_action"}})["error"], "");
+  state = a_->waitFor([](const json& s) { return s.value("refused", false); }, 5.0);
+  EXPECT_NE(state["message"].get<std::string>().find("nothing to redo"), std::string::npos) << state;
+  EXPECT_EQ(numberField(node("Tail"), "duration"), 0.8);
+  expectConverged(*a_, *b_, tree());
+}
+
 TEST_F(PanelInRviz, KillingRvizLeavesTheRobotExecuting) {
   ASSERT_TRUE(ready()) << "rviz, the panels or the executor are not up (see the first test)";
   ASSERT_EQ(a_->send({{"op", "double_click"}, {"node", "Wait 1"}})["error"], "");

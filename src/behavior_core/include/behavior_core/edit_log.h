@@ -14,7 +14,8 @@ namespace behavior_core {
 struct EditLogEntry {
   double time = 0.0;  // s since the epoch (wall clock)
   std::string operator_id;
-  // field | control (a root field) | add | remove | move | mirror | load | save | run (an automatic run ended)
+  // field | control (a root field) | add | remove | move | mirror | load | save | run (an automatic run
+  // ended) | undo | redo (an operator's own earlier edit, edit_history.h; undoes names its kind)
   std::string kind;
   std::uint32_t node_id = 0;
   std::string node;      // the node's name; "" for root controls and whole files
@@ -23,6 +24,7 @@ struct EditLogEntry {
   std::string after;     // JSON value after; for structural edits the robot's message
   std::string behavior;  // the behavior file loaded when it happened
   std::string outcome;   // runs: succeeded | failed
+  std::string undoes;    // undo and redo: the kind of the edit undone or redone
 };
 
 std::string toJsonLine(const EditLogEntry& entry);

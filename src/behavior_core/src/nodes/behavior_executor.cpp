@@ -69,6 +69,7 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   executor_.setObserver(this);
   sync_ = std::make_unique<sync::RobotTreeSync>(tree_, robot_id_, randomId());
   editor_ = std::make_unique<TreeEditor>(tree_, *files_);
+  history_ = std::make_unique<EditHistory>(tree_, *editor_);
   clock_ = std::make_unique<PeerClockSync>(private_handle, "clock", robot_id_);
   authority_ = std::make_unique<AuthorityServer>(private_handle);
   edit_log_ = std::make_unique<EditLogFile>(editLogPath(private_handle));
@@ -95,6 +96,7 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   services_.push_back(private_handle.advertiseService("mirror_node", &BehaviorExecutorNode::onMirror, this));
   services_.push_back(private_handle.advertiseService("validate", &BehaviorExecutorNode::onValidate, this));
   services_.push_back(private_handle.advertiseService("edit_log", &BehaviorExecutorNode::onEditLog, this));
+  services_.push_back(private_handle.advertiseService("undo", &BehaviorExecutorNode::onUndo, this));
   tick_timer_ = node_handle.createTimer(ros::Duration(1.0 / tick_rate), &BehaviorExecutorNode::tick, this);
   sync_timer_ = node_handle.createTimer(ros::Duration(1.0 / sync_rate), &BehaviorExecutorNode::publishTree, this);
   ROS_INFO_STREAM("behavior executor ticking at " << tick_rate << " Hz, publishing at " << sync_rate
@@ -149,6 +151,9 @@ void BehaviorExecutorNode::tick(const ros::TimerEvent&) {
       refusal_publisher_.publish(message);
     }
     for (auto& applied : sync_->takeAppliedWrites()) {
+      if (applied.node_id != 0)
+        history_->recordFieldWrite(edits.operator_id, {applied.node_id, applied.field, applied.before, applied.after},
+                                   ros::WallTime::now().toSec());
       EditLogEntry entry;
       entry.operator_id = edits.operator_id;
       entry.kind = applied.node_id == 0 ? "control" : "field";
@@ -181,6 +186,7 @@ bool BehaviorExecutorNode::loadFile(const std::string& file, std::string& messag
   }
   executor_.haltAll(ros::Time::now().toSec());
   tree_.reset(loaded.root);
+  history_->clear();
   tree_.controls().automaticExecution = false;
   behavior_file_ = loaded.root->filePath();
   structureChanged();
@@ -267,6 +273,7 @@ bool BehaviorExecutorNode::onAdd(behavior_msgs::AddNode::Request& request, behav
   if (result.ok) {
     structureChanged();
     logEdit({0, request.operator_id, "add", result.node_id, nodeName(result.node_id), "", "", result.message});
+    history_->recordAdd(request.operator_id, result.node_id);
   } else {
     ROS_WARN_STREAM("add_node refused: " << result.message);
   }
@@ -282,11 +289,13 @@ bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request,
   NodeState* node = tree_.find(request.node_id);
   if (node != nullptr && node->parent() != nullptr) executor_.haltSubtree(*node, ros::Time::now().toSec());
   const std::string name = nodeName(request.node_id);
+  NodePlace was = history_->placeOf(request.node_id);
   EditResult result = node ? editor_->remove(request.node_id)
                            : EditResult::refused("no node with id " + std::to_string(request.node_id));
   if (result.ok) {
     structureChanged();
     logEdit({0, request.operator_id, "remove", request.node_id, name, "", "", result.message});
+    history_->recordRemove(request.operator_id, request.node_id, std::move(was));
   } else {
     ROS_WARN_STREAM("remove_node refused: " << result.message);
   }
@@ -298,10 +307,12 @@ bool BehaviorExecutorNode::onRemove(behavior_msgs::RemoveNode::Request& request,
 bool BehaviorExecutorNode::onMove(behavior_msgs::MoveNode::Request& request,
                                   behavior_msgs::MoveNode::Response& response) {
   if (refusedAuthority(request.operator_id, "move_node", response.message)) return true;
+  NodePlace was = history_->placeOf(request.node_id);
   EditResult result = editor_->move(request.node_id, request.new_parent_id, request.index);
   if (result.ok) {
     structureChanged();
     logEdit({0, request.operator_id, "move", request.node_id, nodeName(request.node_id), "", "", result.message});
+    history_->recordMove(request.operator_id, request.node_id, std::move(was));
   } else {
     ROS_WARN_STREAM("move_node refused: " << result.message);
   }
@@ -325,6 +336,7 @@ bool BehaviorExecutorNode::onMirror(behavior_msgs::MirrorNode::Request& request,
   for (const auto& [definition, field] : result.changed_fields) sync_->recordRobotFieldWrite(*definition, field, now);
   ROS_INFO_STREAM("mirror_node " << request.node_id << ": " << result.edit.message);
   logEdit({0, request.operator_id, "mirror", request.node_id, name, "", "", result.edit.message});
+  history_->recordMirror(request.operator_id, request.node_id, result);
   return true;
 }
 

@@ -18,11 +18,13 @@
 #include <behavior_msgs/OperatorEdits.h>
 #include <behavior_msgs/RemoveNode.h>
 #include <behavior_msgs/SaveBehavior.h>
+#include <behavior_msgs/UndoEdit.h>
 #include <behavior_msgs/ValidateBehavior.h>
 
 #include "behavior_core/behavior_files.h"
 #include "behavior_core/behavior_scene.h"
 #include "behavior_core/behavior_tree.h"
+#include "behavior_core/edit_history.h"
 #include "behavior_core/edit_log.h"
 #include "behavior_core/mirror.h"
 #include "behavior_core/plugin_node_type_registry.h"
@@ -64,6 +66,8 @@ class BehaviorExecutorNode : public ExecutionObserver {
   bool onValidate(behavior_msgs::ValidateBehavior::Request& request,
                   behavior_msgs::ValidateBehavior::Response& response);
   bool onEditLog(behavior_msgs::GetEditLog::Request& request, behavior_msgs::GetEditLog::Response& response);
+  // ~undo: the asking operator's own last edit undone or redone (behavior_executor_undo.cpp).
+  bool onUndo(behavior_msgs::UndoEdit::Request& request, behavior_msgs::UndoEdit::Response& response);
 
   // ExecutionObserver: execution events go to rosconsole.
   void onStart(double t, const NodeState& leaf) override;
@@ -89,6 +93,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
   TreeExecutor executor_{tree_};
   std::unique_ptr<sync::RobotTreeSync> sync_;
   std::unique_ptr<TreeEditor> editor_;
+  std::unique_ptr<EditHistory> history_;  // each operator's undo and redo steps
   std::unique_ptr<PeerClockSync> clock_;
   std::unique_ptr<AuthorityServer> authority_;
   std::unique_ptr<EditLogFile> edit_log_;

@@ -15,6 +15,7 @@
 #include <behavior_msgs/OperatorEdits.h>
 #include <behavior_msgs/RemoveNode.h>
 #include <behavior_msgs/SaveBehavior.h>
+#include <behavior_msgs/UndoEdit.h>
 #include <behavior_msgs/ValidateBehavior.h>
 
 namespace behavior_core {
@@ -255,6 +256,32 @@ bool OperatorReplica::listBehaviors(std::vector<std::string>& files, std::string
   if (!call("list_behaviors", service, message)) return false;
   files = service.response.files;
   return true;
+}
+
+OperatorReplica::UndoReply OperatorReplica::undo(bool redo) {
+  UndoReply reply;
+  if (!holdsAuthority() && !callAuthority(AuthorityRequest::REQUEST, "", reply.message)) return reply;
+  return undoCall(redo)();
+}
+
+std::function<OperatorReplica::UndoReply()> OperatorReplica::undoCall(bool redo) const {
+  behavior_msgs::UndoEdit service;
+  service.request.operator_id = operator_id_;
+  service.request.redo = redo;
+  return [name = executor_handle_.resolveName("undo"), service]() mutable {
+    UndoReply reply;
+    ros::NodeHandle handle;
+    ros::ServiceClient client = handle.serviceClient<behavior_msgs::UndoEdit>(name);
+    if (!client.waitForExistence(ros::Duration(5.0))) {
+      reply.message = "service " + name + " is not available";
+    } else if (!client.call(service)) {
+      reply.message = "call to " + name + " failed";
+    } else {
+      reply = {service.response.success != 0, service.response.message, service.response.kind,
+               service.response.node,         service.response.field,   service.response.node_id};
+    }
+    return reply;
+  };
 }
 
 bool OperatorReplica::editLog(double since, std::vector<std::string>& lines, std::string& message) {

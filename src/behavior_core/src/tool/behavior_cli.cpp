@@ -30,6 +30,7 @@ int usage() {
                "  auto on|off | step | next INDEX | reset-failures | concurrency on|off\n"
                "  set NODE FIELD VALUE | add PARENT INDEX JSON|FILE | remove NODE | move NODE PARENT INDEX\n"
                "  mirror NODE   (left <-> right, the robot's ~mirror_node)\n"
+               "  undo | redo   (your own last edit, shared by all your CLIs and panels)\n"
                "  load FILE | save [NODE] | list | validate JSON|FILE\n"
                "  authority [status | request | release | take-over REASON...]\n"
                "  authoring-report [--since T]   (T: seconds since the epoch, or 90s, 30m, 2h, 1d ago)\n"
@@ -230,6 +231,12 @@ int main(int argc, char** argv) {
     return ok ? 0 : 1;
   }
   if (command == "authority") return authority(replica, args);
+  if ((command == "undo" || command == "redo") && args.size() == 1) {
+    auto reply = replica.undo(command == "redo");
+    if (!reply.success) return fail(reply.message);
+    std::cout << reply.message << "\n";
+    return 0;
+  }
   if (command == "authoring-report") return authoringReport(replica, args);
   if (command == "list") {
     std::vector<std::string> files;

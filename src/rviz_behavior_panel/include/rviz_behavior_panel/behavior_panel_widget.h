@@ -28,6 +28,7 @@ class AuthorityBar;
 class ExecutionToolbar;
 class NodeInspector;
 class StructureToolbar;
+class UndoRedoBar;
 class TreeItemModel;
 class UnsavedChanges;
 class RefusalListener;
@@ -52,6 +53,7 @@ class BehaviorPanelWidget : public QWidget {
   QTreeView* view() const { return view_; }
   NodeInspector* inspector() const { return inspector_; }
   AuthorityBar* authority() const { return authority_; }
+  UndoRedoBar* undoRedo() const { return undo_; }
   // The last message shown: what the robot applied, or why it refused.
   QString message() const;
   bool lastMessageWasRefusal() const { return last_refused_; }
@@ -117,6 +119,7 @@ class BehaviorPanelWidget : public QWidget {
   ExecutionToolbar* execution_;
   AuthorityBar* authority_;
   StructureToolbar* structure_;
+  UndoRedoBar* undo_;
   QLabel* message_;
   QLabel* summary_;
   behavior_core::NodeId selected_ = 0;

@@ -62,6 +62,20 @@ class OperatorReplica {
   bool validate(const std::string& definition_json, const std::string& file, std::vector<std::string>& problems,
                 std::string& message);
 
+  // The robot's answer to an undo or redo (behavior_msgs/UndoEdit).
+  struct UndoReply {
+    bool success = false;
+    std::string message;  // what was undone or redone, or why not
+    std::string kind, node, field;
+    NodeId node_id = 0;
+  };
+  // Undoes (redo: redoes) this operator's own last edit on the robot, asking for the lease first
+  // unless this replica holds it. Every client of one operator id shares that history.
+  UndoReply undo(bool redo);
+  // The undo call alone, safe to run on any thread (it touches nothing of this replica): a GUI runs
+  // it off its own thread, having asked for the lease first.
+  std::function<UndoReply()> undoCall(bool redo) const;
+
   // The robot's edit log at or after since (s since the epoch), one JSON line per entry (edit_log.h).
   bool editLog(double since, std::vector<std::string>& lines, std::string& message);
 
