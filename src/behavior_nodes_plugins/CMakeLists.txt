@@ -67,7 +67,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${feature} behavior_actions_math gtest_main)
   endforeach()
   # The action types through the real tree executor, against a fake robot injected as their context.
-  foreach(feature action_fields action_execution)
+  foreach(feature action_fields action_execution walk_occupancy)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_actions_math ${catkin_LIBRARIES} gtest_main)
     add_dependencies(test_${feature} behavior_nodes_plugins)

@@ -28,7 +28,7 @@ std::string actionBlocker(const ArmActionDefinition& arm, const RobotContext& ro
   return jointGoal(arm, robot, degrees);
 }
 
-std::string sendAction(const ArmActionDefinition& arm, RobotContext& robot, const std::string& command_id,
+std::string sendAction(const ArmActionDefinition& arm, RobotContext& robot, const std::string& command_id, double,
                        CommandSent& sent) {
   RobotLink& link = robot.link;
   const std::uint8_t part =

@@ -64,7 +64,7 @@ LeafResult ControllerCommandExecutor::start(ExecutionContext& context) {
   started_at_ = context.now();
   CommandSent sent;
   std::string error = cannotExecuteReason();
-  if (error.empty()) error = sendCommand(command_id_, sent);
+  if (error.empty()) error = sendCommand(command_id_, context.now(), sent);
   if (!error.empty()) {
     log(context, LogLevel::Error, "cannot start: " + error);
     return LeafResult::Failed;

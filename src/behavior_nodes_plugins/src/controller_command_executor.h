@@ -44,8 +44,9 @@ class ControllerCommandExecutor : public behavior_core::NodeExecutor {
   // What a command sent now would need and lacks; empty when it could be sent.
   virtual std::string cannotExecuteReason() const = 0;
   virtual behavior_core::CommandTopic topic() const = 0;
-  // Resolves frames, builds and sends the command with this id; returns why it could not.
-  virtual std::string sendCommand(const std::string& command_id, CommandSent& sent) = 0;
+  // Resolves frames, builds and sends the command with this id at now (s, the executor clock);
+  // returns why it could not.
+  virtual std::string sendCommand(const std::string& command_id, double now, CommandSent& sent) = 0;
 
  private:
   void stopCommand(behavior_core::ExecutionContext& context, const std::string& why);

@@ -22,7 +22,7 @@ std::string actionBlocker(const HandActionDefinition& hand, const RobotContext& 
   return jointGoal(hand, robot, degrees);
 }
 
-std::string sendAction(const HandActionDefinition& hand, RobotContext& robot, const std::string& command_id,
+std::string sendAction(const HandActionDefinition& hand, RobotContext& robot, const std::string& command_id, double,
                        CommandSent& sent) {
   RobotLink& link = robot.link;
   std::vector<double> degrees;

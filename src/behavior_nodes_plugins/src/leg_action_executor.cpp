@@ -11,7 +11,7 @@ std::string actionBlocker(const LegActionDefinition& leg, const RobotContext& ro
   return jointCountProblem(leg.jointAnglesDeg, 6, "leg");
 }
 
-std::string sendAction(const LegActionDefinition& leg, RobotContext& robot, const std::string& command_id,
+std::string sendAction(const LegActionDefinition& leg, RobotContext& robot, const std::string& command_id, double,
                        CommandSent& sent) {
   RobotLink& link = robot.link;
   const std::uint8_t part =

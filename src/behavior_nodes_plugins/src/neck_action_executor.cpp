@@ -15,7 +15,7 @@ std::string actionBlocker(const NeckActionDefinition& neck, const RobotContext& 
   return jointCountProblem(neck.jointAnglesDeg, 2, "neck");
 }
 
-std::string sendAction(const NeckActionDefinition& neck, RobotContext& robot, const std::string& command_id,
+std::string sendAction(const NeckActionDefinition& neck, RobotContext& robot, const std::string& command_id, double,
                        CommandSent& sent) {
   RobotLink& link = robot.link;
   behavior_msgs::BodyPartCommand command;

@@ -9,7 +9,7 @@ std::string actionBlocker(const PelvisActionDefinition& pelvis, const RobotConte
   return missingFrame(robot.link, pelvis.parentFrame);
 }
 
-std::string sendAction(const PelvisActionDefinition& pelvis, RobotContext& robot, const std::string& command_id,
+std::string sendAction(const PelvisActionDefinition& pelvis, RobotContext& robot, const std::string& command_id, double,
                        CommandSent& sent) {
   RobotLink& link = robot.link;
   Eigen::Isometry3d parent;

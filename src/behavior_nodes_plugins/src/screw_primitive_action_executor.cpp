@@ -19,7 +19,7 @@ std::string actionBlocker(const ScrewPrimitiveActionDefinition& screw, const Rob
 }
 
 std::string sendAction(const ScrewPrimitiveActionDefinition& screw, RobotContext& robot, const std::string& command_id,
-                       CommandSent& sent) {
+                       double, CommandSent& sent) {
   RobotLink& link = robot.link;
   Eigen::Isometry3d palm, object;
   std::string error;

@@ -15,7 +15,7 @@ std::string actionBlocker(const SpineActionDefinition& spine, const RobotContext
   return jointCountProblem(spine.jointAnglesDeg, 3, "spine");
 }
 
-std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& command_id,
+std::string sendAction(const SpineActionDefinition& spine, RobotContext& robot, const std::string& command_id, double,
                        CommandSent& sent) {
   RobotLink& link = robot.link;
   behavior_msgs::BodyPartCommand command;

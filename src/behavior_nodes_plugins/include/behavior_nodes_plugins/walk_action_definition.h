@@ -44,6 +44,10 @@ class WalkActionDefinition : public behavior_core::ActionDefinition {
         .optional()
         .range(0.0, 10.0)
         .describe("Double-support time before each step; 0 = the robot's /wbc/walking/default_transfer_duration.");
+    fields()
+        .declare("avoidOccupied", &avoidOccupied)
+        .optional()
+        .describe("Refuse a plan whose swing volumes hold occupied voxels of the scene's occupancy map.");
   }
 
   // Dry runs: the steps (authored, or planned from a stance at parentFrame's origin) times the
@@ -58,6 +62,7 @@ class WalkActionDefinition : public behavior_core::ActionDefinition {
   std::vector<FootstepRow> footsteps;
   double swingDuration = 0.0;
   double transferDuration = 0.0;
+  bool avoidOccupied = true;
 };
 
 }  // namespace behavior_nodes_plugins
