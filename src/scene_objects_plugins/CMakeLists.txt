@@ -40,6 +40,7 @@ add_library(scene_objects
   src/region_clear_condition.cpp
   src/scene.cpp
   src/scene_action.cpp
+  src/scene_configuration.cpp
   src/scene_image_update.cpp
   src/scene_shape_queries.cpp
   src/shape_contains_condition.cpp

@@ -14,7 +14,8 @@ using behavior_core::Unit;
 SceneActionDefinition::SceneActionDefinition() {
   fields()
       .declare("operation", &operation)
-      .oneOf({"setup", "freeze", "unfreeze", "delete", "clear"})
+      .oneOf({"setup", "freeze", "unfreeze", "delete", "clear", "freeze_scene", "unfreeze_scene",
+              "configure_detections", "configure_detector"})
       .describe("What to do to the behavior scene.");
   fields().declare("objectName", &objectName).optional().describe("The scene object (its frame: scene/<name>).");
   fields().declare("objectType", &objectType).optional().describe("setup: the object type, e.g. DetectedObject.");
@@ -23,24 +24,49 @@ SceneActionDefinition::SceneActionDefinition() {
       .optional()
       .describe("setup: the object's fields as JSON, e.g. {\"detectionClass\": \"sports_ball\"}.");
   fields()
+      .declare("detector", &detector)
+      .optional()
+      .describe("configure_detector: the detector's name, its topic (e.g. /head_camera/hsv_detections).");
+  fields()
+      .declare("settings", &settings)
+      .optional()
+      .describe(
+          "configure_detections: e.g. {\"stable_confidence\": 0.5}; configure_detector: {\"enabled\": false} or "
+          "{\"min_confidence\": 0.6}.");
+  fields()
       .declare("waitTimeout", &waitTimeout, Unit::Seconds)
       .range(0.0, 600.0)
       .optional()
       .describe("Keep retrying this long before failing (0: once).");
 }
 
+namespace {
+bool isJsonObject(const std::string& text) {
+  auto parsed = nlohmann::ordered_json::parse(text.empty() ? "{}" : text, nullptr, false);
+  return !parsed.is_discarded() && parsed.is_object();
+}
+bool onOneObject(const std::string& operation) {
+  return operation == "setup" || operation == "freeze" || operation == "unfreeze" || operation == "delete";
+}
+}  // namespace
+
 void SceneActionExecutor::update(ExecutionContext&) {
   const auto& d = definition();
-  if (d.operation != "clear" && d.objectName.empty()) {
+  if (onOneObject(d.operation) && d.objectName.empty()) {
     state().setCanExecute(false, "no objectName to " + d.operation);
     return;
   }
-  if (d.operation == "setup") {
-    auto fields = nlohmann::ordered_json::parse(d.objectFields.empty() ? "{}" : d.objectFields, nullptr, false);
-    if (fields.is_discarded() || !fields.is_object()) {
-      state().setCanExecute(false, "objectFields is not a JSON object");
-      return;
-    }
+  if (d.operation == "setup" && !isJsonObject(d.objectFields)) {
+    state().setCanExecute(false, "objectFields is not a JSON object");
+    return;
+  }
+  if (d.operation == "configure_detector" && d.detector.empty()) {
+    state().setCanExecute(false, "no detector to configure");
+    return;
+  }
+  if (d.operation.rfind("configure_", 0) == 0 && !isJsonObject(d.settings)) {
+    state().setCanExecute(false, "settings is not a JSON object");
+    return;
   }
   state().setCanExecute(true);
 }
@@ -54,13 +80,25 @@ std::string SceneActionExecutor::attempt(double now) {
   }
   if (d.operation == "delete") return scene.deleteObject(d.objectName);
   if (d.operation == "clear") return scene.clearObjects();
+  if (d.operation == "freeze_scene" || d.operation == "unfreeze_scene") {
+    for (const auto& name : scene.objectNames()) {
+      std::string error = scene.setObjectFrozen(name, d.operation == "freeze_scene", now);
+      if (!error.empty()) return error;
+    }
+    return "";
+  }
+  if (d.operation == "configure_detections") return scene.configureDetections(d.settings);
+  if (d.operation == "configure_detector") return scene.configureDetector(d.detector, d.settings);
   return "unknown operation '" + d.operation + "'";
 }
 
 LeafResult SceneActionExecutor::finish(ExecutionContext& context, const std::string& error) {
   const auto& d = definition();
   if (error.empty()) {
-    log(context, LogLevel::Info, d.operation + (d.objectName.empty() ? "" : " " + d.objectName) + ": done");
+    const std::string& what = d.operation == "configure_detector" ? d.detector
+                              : onOneObject(d.operation)          ? d.objectName
+                                                                  : "";
+    log(context, LogLevel::Info, d.operation + (what.empty() ? "" : " " + what) + ": done");
     return LeafResult::Succeeded;
   }
   log(context, LogLevel::Error, error);

@@ -41,7 +41,8 @@ DoorPoints doorPoints(const Door& d, double noise_m, unsigned seed = 3) {
   const Eigen::AngleAxisd turn(d.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d spindle(d.face_x, d.spindle_y, d.lever_height);
   // offset: (out of the face toward the camera, toward the hinge, up) from the spindle
-  auto at = [&](double out, double along, double up) {
+  // Returns a vector, not an Eigen expression: one would refer to p and ray after they are gone.
+  auto at = [&](double out, double along, double up) -> Eigen::Vector3f {
     Eigen::Vector3d p = spindle + turn * Eigen::Vector3d(-out, toward_hinge * along, up);
     const Eigen::Vector3d ray = p.normalized();  // from the camera at the origin
     return (p + ray * noise(random)).cast<float>();

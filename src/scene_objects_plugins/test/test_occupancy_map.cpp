@@ -33,7 +33,8 @@ TEST(OccupancyMap, APersonInViewOccupiesWhereItStandsOnly) {
   for (int i = 0; i < 3; ++i) map.insert(*roomCloud(0.1 * i, true));
   const auto person = map.occupiedIn(kPersonRegion);
   EXPECT_GT(person.occupied, 20u);
-  EXPECT_NEAR(person.first.x(), 1.825, 0.05) << "the person's front face";
+  // The front face is at x = 1.8, on a voxel boundary: either voxel's center (1.775, 1.825).
+  EXPECT_NEAR(person.first.x(), 1.8, 0.03) << "the person's front face";
   EXPECT_DOUBLE_EQ(person.stamp, 0.2);
   EXPECT_EQ(map.occupiedIn(kBeside).occupied, 0u);
   // A sphere and a capsule about the same place see it too.

@@ -4,6 +4,8 @@
 // fail with why.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "scene_objects_plugins/scene.h"
 #include "scene_tree_run.h"
 #include "synthetic_room_cloud.h"
@@ -40,7 +42,10 @@ TEST(RegionClearCondition, APersonInTheRegionFailsItAndItsAbsencePassesIt) {
   SceneTreeRun blocked(scene, regionAt(0.0));
   blocked.run(0.25, 0.5);
   EXPECT_TRUE(blocked.leaf(0).leaf.hasFailed);
-  EXPECT_NE(lastLog(blocked.leaf(0)).find("occupied voxels in the box (at most 0), one at (1.78"), std::string::npos)
+  // One at the person's front face, x = 1.8 on a voxel boundary: 1.77 or 1.82, whichever rounding gives.
+  EXPECT_TRUE(
+      std::regex_search(lastLog(blocked.leaf(0)),
+                        std::regex(R"(^\d+ occupied voxels in the box \(at most 0\), one at \(1\.(77|78|82|83), )")))
       << lastLog(blocked.leaf(0));
 
   SceneTreeRun beside(scene, regionAt(1.2));

@@ -54,6 +54,16 @@ class BehaviorScene {
   virtual std::string setObjectFrozen(const std::string& name, bool frozen, double now) = 0;
   virtual std::string deleteObject(const std::string& name) = 0;
   virtual std::string clearObjects() = 0;
+  // The persistent detections' parameters from a JSON object with any of match_distance,
+  // history_window, position_alpha, stable_frequency, stable_confidence.
+  virtual std::string configureDetections(const std::string&) {
+    return "cannot configure detections: this scene tracks none";
+  }
+  // A detector's settings, by its name (its topic), from a JSON object with any of enabled (bool)
+  // and min_confidence (0 to 1: its detections below it are dropped).
+  virtual std::string configureDetector(const std::string& detector, const std::string&) {
+    return "cannot configure detector '" + detector + "': this scene has no detectors";
+  }
 
   // The latest camera cloud's points inside the query's shape. Returns "" or why it cannot count
   // (no perception, no cloud yet, a stale one, an unknown frame); a scene without a camera says so.
@@ -83,6 +93,12 @@ class EmptyScene : public BehaviorScene {
   }
   std::string deleteObject(const std::string& name) override { return "no object '" + name + "'" + kNoPerception; }
   std::string clearObjects() override { return ""; }  // already clear
+  std::string configureDetections(const std::string&) override {
+    return std::string("cannot configure detections") + kNoPerception;
+  }
+  std::string configureDetector(const std::string& detector, const std::string&) override {
+    return "cannot configure detector '" + detector + "'" + kNoPerception;
+  }
   std::string countPointsInShape(const ShapeQuery&, double, ShapeQueryResult&) const override {
     return std::string("cannot count points in a shape") + kNoPerception;
   }

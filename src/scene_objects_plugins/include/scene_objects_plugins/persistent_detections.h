@@ -59,6 +59,7 @@ class PersistentDetections {
   explicit PersistentDetections(PersistentDetectionParams params = {});
 
   const PersistentDetectionParams& params() const { return params_; }
+  void setParams(const PersistentDetectionParams& params) { params_ = params; }
   // One image's detections, taken at stamp. Each raw detection goes to the nearest unmatched
   // track of its class within the gate (closest pairs first), or starts a new track. Raw
   // detections with a non-finite centroid or confidence are ignored.

@@ -62,7 +62,15 @@ class Scene : public behavior_core::BehaviorScene {
     bool stable;
   };
   std::vector<Detection> persistentDetections(double now) const;
-  const PersistentDetectionParams& detectionParams() const { return detections_.params(); }
+  PersistentDetectionParams detectionParams() const;
+  // The detectors feeding the scene, by name (their topics), and what operators set for each.
+  struct DetectorSettings {
+    bool enabled = true;
+    double min_confidence = 0.0;
+  };
+  void declareDetector(const std::string& name);
+  // Settings of a declared detector (defaults for another name).
+  DetectorSettings detectorSettings(const std::string& name) const;
   struct ObjectStatus {
     std::string name, type;
     bool frozen = false;
@@ -83,6 +91,8 @@ class Scene : public behavior_core::BehaviorScene {
   std::string setObjectFrozen(const std::string& name, bool frozen, double now) override;
   std::string deleteObject(const std::string& name) override;
   std::string clearObjects() override;
+  std::string configureDetections(const std::string& params_json) override;  // scene_configuration.cpp
+  std::string configureDetector(const std::string& detector, const std::string& settings_json) override;
   // The latest image cloud's points in the query's shape (scene_shape_queries.cpp).
   std::string countPointsInShape(const behavior_core::ShapeQuery& query, double now,
                                  behavior_core::ShapeQueryResult& result) const override;
@@ -116,6 +126,7 @@ class Scene : public behavior_core::BehaviorScene {
   std::shared_ptr<OccupancyMap> occupancy_;
   FrameLookup lookup_;
   std::vector<Entry> entries_;  // setup order
+  std::map<std::string, DetectorSettings> detectors_;
   std::unique_ptr<View> view_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <pthread.h>
 
+#include <algorithm>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -91,7 +93,10 @@ void RosSceneProvider::initialize(const std::string& name, ros::NodeHandle& node
       params.param<std::string>("camera_info_topic", "/head_camera/color/camera_info");
   subscribers_.push_back(node_handle_->subscribe(camera_info_topic, 1, &RosSceneProvider::onCameraInfo, this));
   for (const auto& topic : detection_topics) {
-    subscribers_.push_back(node_handle_->subscribe(topic, 10, &RosSceneProvider::onDetections, this));
+    scene_->declareDetector(topic);
+    subscribers_.push_back(node_handle_->subscribe<behavior_msgs::DetectionArray>(
+        topic, 10,
+        [this, topic](const behavior_msgs::DetectionArray::ConstPtr& detections) { onDetections(topic, detections); }));
   }
   status_publisher_ = params.advertise<std_msgs::String>("status", 1, true);
   state_publisher_ = params.advertise<behavior_msgs::SceneState>("state", 1, true);
@@ -124,8 +129,22 @@ void RosSceneProvider::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& inf
   intrinsics_ = {info->K[0], info->K[4], info->K[2], info->K[5]};
 }
 
-void RosSceneProvider::onDetections(const behavior_msgs::DetectionArray::ConstPtr& detections) {
-  pending_.push_back(detections);
+// A detector operators disabled is not listened to; one with a confidence floor loses what is below.
+void RosSceneProvider::onDetections(const std::string& detector,
+                                    const behavior_msgs::DetectionArray::ConstPtr& detections) {
+  const Scene::DetectorSettings settings = scene_->detectorSettings(detector);
+  if (!settings.enabled) return;
+  if (settings.min_confidence > 0.0) {
+    auto kept = boost::make_shared<behavior_msgs::DetectionArray>(*detections);
+    auto& list = kept->detections;
+    list.erase(
+        std::remove_if(list.begin(), list.end(),
+                       [&](const behavior_msgs::Detection& d) { return d.confidence < settings.min_confidence; }),
+        list.end());
+    pending_.push_back(kept);
+  } else {
+    pending_.push_back(detections);
+  }
   processPending();
 }
 

@@ -38,7 +38,7 @@ class RosSceneProvider : public behavior_core::SceneProvider {
  private:
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info);
-  void onDetections(const behavior_msgs::DetectionArray::ConstPtr& detections);
+  void onDetections(const std::string& detector, const behavior_msgs::DetectionArray::ConstPtr& detections);
   // Pairs waiting detections with their image's cloud; drops those whose cloud never came.
   void processPending();
   // false when tf2 cannot yet place the image: try again with the next cloud.
