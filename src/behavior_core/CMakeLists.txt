@@ -5,15 +5,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen)
+find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen rosbag rosbag_storage
+  topic_tools tf2_msgs sensor_msgs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
-  LIBRARIES behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros
-  CATKIN_DEPENDS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen
+  LIBRARIES behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros behavior_replay
+  CATKIN_DEPENDS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen rosbag rosbag_storage topic_tools tf2_msgs
+    sensor_msgs
 )
 
 include_directories(include)
@@ -37,6 +39,7 @@ add_library(behavior_core
   src/node_type_registry.cpp
   src/operator_authority.cpp
   src/problem.cpp
+  src/replay_timeline.cpp
   src/tree_executor.cpp
   src/tree_editor.cpp
   src/tree_outline.cpp
@@ -75,8 +78,14 @@ add_executable(behavior_executor src/nodes/behavior_executor_main.cpp src/nodes/
   src/nodes/authority_server.cpp)
 target_link_libraries(behavior_executor behavior_ros behavior_robot_ros behavior_core_plugin_registry)
 
-add_executable(behavior_cli src/tool/behavior_cli.cpp)
-target_link_libraries(behavior_cli behavior_ros behavior_core_plugin_registry)
+# Recording and replay (rosbag): the recorder node and the read-only player behind behavior_cli replay.
+add_library(behavior_replay src/ros/recorded_run.cpp src/ros/replay_player.cpp)
+target_link_libraries(behavior_replay behavior_ros ${catkin_LIBRARIES})
+add_executable(behavior_recorder src/nodes/behavior_recorder.cpp)
+target_link_libraries(behavior_recorder behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
+
+add_executable(behavior_cli src/tool/behavior_cli.cpp src/tool/replay_command.cpp)
+target_link_libraries(behavior_cli behavior_ros behavior_replay behavior_core_plugin_registry)
 
 add_executable(behavior_tool src/tool/behavior_tool.cpp)
 target_link_libraries(behavior_tool behavior_core behavior_core_plugin_registry)
@@ -95,7 +104,8 @@ target_link_libraries(sync_benchmark behavior_ros behavior_core_plugin_registry)
 add_executable(make_bench_tree bench/make_bench_tree.cpp)
 target_link_libraries(make_bench_tree behavior_core behavior_core_plugin_registry)
 
-install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros behavior_tool behavior_executor behavior_cli
+install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros behavior_replay
+  behavior_tool behavior_executor behavior_cli behavior_recorder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -106,7 +116,7 @@ if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
   foreach(feature field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after
                   tree_editor_mirror mirror_table_file operator_authority
-                  edit_log authoring_report)
+                  edit_log authoring_report replay_timeline)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} behavior_core gtest_main)
     add_dependencies(test_${feature} ${catkin_EXPORTED_TARGETS})
@@ -122,9 +132,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(lossy_relay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(lossy_relay ${catkin_LIBRARIES})
   add_dependencies(lossy_relay ${catkin_EXPORTED_TARGETS})
-  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease authoring_log)
+  foreach(feature sync_convergence robot_keeps_task lossy_sync mirror_node authority_lease authoring_log record_replay)
     add_rostest_gtest(test_${feature} test/${feature}.test test/test_${feature}.cpp test/ros_gtest_main.cpp)
     target_link_libraries(test_${feature} behavior_ros behavior_core_plugin_registry)
     add_dependencies(test_${feature} behavior_executor behavior_cli lossy_relay)
   endforeach()
+  target_link_libraries(test_record_replay behavior_replay)
+  add_dependencies(test_record_replay behavior_recorder)
 endif()

@@ -18,6 +18,11 @@
   <depend>tf2_eigen</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>rosbag</depend>
+  <depend>rosbag_storage</depend>
+  <depend>topic_tools</depend>
+  <depend>tf2_msgs</depend>
+  <depend>sensor_msgs</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -16,6 +16,14 @@
   <arg name="authority_config" default="$(find behavior_core)/../../config/operators.yaml"/>
   <!-- Every accepted edit and automatic run, one JSON line each; empty: $ROS_HOME/behavior_edit_log.jsonl. -->
   <arg name="edit_log_file" default=""/>
+  <!-- record:=true records the run for `behavior_cli replay` (behavior_recorder): tree state, edits, scene,
+       controller commands, tf, joint states and the camera at record_camera_rate, one bag named with its
+       start time under record_dir (empty: $ROS_HOME/behavior_recordings). -->
+  <arg name="record" default="false"/>
+  <arg name="record_dir" default=""/>
+  <arg name="record_camera" default="/head_camera/color/image_raw"/>
+  <arg name="record_camera_rate" default="2.0"/>
+  <arg name="record_camera_scale" default="2"/>
   <node pkg="behavior_core" type="behavior_executor" name="$(arg node_name)" output="screen" required="false">
     <param name="behavior" value="$(arg behavior)"/>
     <param name="behaviors_dir" value="$(arg behaviors_dir)"/>
@@ -27,5 +35,13 @@
     <param name="edit_log_file" value="$(arg edit_log_file)"/>
     <rosparam if="$(eval scene_plugin != '')" command="load" ns="scene" file="$(arg scene_config)"/>
     <rosparam command="load" ns="authority" file="$(arg authority_config)"/>
+  </node>
+  <node if="$(arg record)" pkg="behavior_core" type="behavior_recorder" name="$(arg node_name)_recorder"
+        output="screen" required="false">
+    <param name="executor" value="$(arg node_name)"/>
+    <param name="directory" value="$(arg record_dir)"/>
+    <param name="camera" value="$(arg record_camera)"/>
+    <param name="camera_rate" value="$(arg record_camera_rate)"/>
+    <param name="camera_scale" value="$(arg record_camera_scale)"/>
   </node>
 </launch>

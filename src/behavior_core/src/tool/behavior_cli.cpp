@@ -15,6 +15,7 @@
 #include "behavior_core/plugin_node_type_registry.h"
 #include "behavior_core/ros/operator_replica.h"
 #include "behavior_core/tree_outline.h"
+#include "replay_command.h"
 
 using namespace behavior_core;
 using nlohmann::ordered_json;
@@ -33,6 +34,7 @@ int usage() {
                "  load FILE | save [NODE] | list | validate JSON|FILE\n"
                "  authority [status | request | release | take-over REASON...]\n"
                "  authoring-report [--since T]   (T: seconds since the epoch, or 90s, 30m, 2h, 1d ago)\n"
+               "  replay BAG [--rate R] [--start T] [--paused] [--ns NS] | replay-control [--ns NS] ACTION\n"
                "NODE is a node id or name; VALUE is JSON (bare text is taken as a string).\n"
                "Edits need the robot's authority lease; the CLI asks for it when it is free. ID defaults to\n"
                "$BEHAVIOR_OPERATOR, else user@host.\n";
@@ -212,6 +214,7 @@ int main(int argc, char** argv) {
   }
   if (args.empty()) return usage();
   const std::string command = args[0];
+  if (command == "replay" || command == "replay-control") return replayCommand(args);
   auto arg = [&](std::size_t i) -> const std::string& {
     static const std::string none;
     return i < args.size() ? args[i] : none;
