@@ -32,14 +32,17 @@ const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
   {"type": "Wait", "name": "One", "duration": 0.5},
   {"type": "Wait", "name": "Two", "duration": 0.3}]})";
 
-// Subscribers of a topic, from the master.
-int subscriberCount(const std::string& topic) {
+// Whether the master lists node among the topic's subscribers.
+bool subscribes(const std::string& node, const std::string& topic) {
   XmlRpc::XmlRpcValue request, response, payload;
   request[0] = ros::this_node::getName();
-  if (!ros::master::execute("getSystemState", request, response, payload, false)) return -1;
-  for (int i = 0; i < payload[1].size(); ++i)
-    if (std::string(payload[1][i][0]) == topic) return payload[1][i][1].size();
-  return 0;
+  if (!ros::master::execute("getSystemState", request, response, payload, false)) return false;
+  for (int i = 0; i < payload[1].size(); ++i) {
+    if (std::string(payload[1][i][0]) != topic) continue;
+    for (int j = 0; j < payload[1][i][1].size(); ++j)
+      if (std::string(payload[1][i][1][j]) == node) return true;
+  }
+  return false;
 }
 
 double durationOf(OperatorReplica& replica, const std::string& name) {
@@ -78,11 +81,10 @@ TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
   {
     ChildProcess launch({"roslaunch", "behavior_core", "executor.launch", "node_name:=rec_executor",
                          "behaviors_dir:=" + behaviors.path(), "behavior:=Test.json", "record:=true",
-                         "record_dir:=" + record_dir.string(), "record_camera:="});
+                         "record_dir:=" + record_dir.string()});
     OperatorReplica alice(handle, "/rec_executor", registry, "alice");
     ASSERT_TRUE(alice.waitForSync(30.0));
-    // The recorder's bag subscriber and its watching replica, besides alice.
-    ASSERT_TRUE(spinUntil([] { return subscriberCount("/rec_executor/tree_state") >= 3; }, 20.0));
+    ASSERT_TRUE(spinUntil([] { return subscribes("/rec_executor_recorder", "/rec_executor/tree_state"); }, 20.0));
     ASSERT_TRUE(spinUntil(
         [&] {
           for (const auto& entry : fs::directory_iterator(record_dir))
@@ -153,6 +155,8 @@ TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
   answer = control(Control::Request::PAUSE);
   ASSERT_TRUE(answer.success);
   const double paused_at = answer.status.time;
+  EXPECT_GT(paused_at, 0.3);
+  ASSERT_TRUE(spinUntil([&] { return !status.playing && status.time == paused_at; }, 2.0));  // older ones drained
   EXPECT_FALSE(spinUntil([&] { return status.time != paused_at || status.playing; }, 0.5));
 
   // A seek outside the recording is refused, naming the bag and the range.

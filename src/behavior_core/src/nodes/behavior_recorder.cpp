@@ -52,7 +52,8 @@ sensor_msgs::Image shrink(const sensor_msgs::Image& image, int scale) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "behavior_recorder");
   ros::NodeHandle private_handle("~");
-  const std::string executor = private_handle.param<std::string>("executor", "/behavior_executor");
+  const std::string executor =
+      ros::names::resolve(private_handle.param<std::string>("executor", "/behavior_executor"));
   const std::string directory = private_handle.param<std::string>("directory", "").empty()
                                     ? defaultDirectory()
                                     : private_handle.param<std::string>("directory", "");
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
                     "/joint_states"};
   if (!camera.empty() && camera_rate > 0.0) options.topics.push_back(camera_out);
   options.topics.insert(options.topics.end(), extra_topics.begin(), extra_topics.end());
+  for (auto& topic : options.topics) topic = ros::names::resolve(topic);  // the bag names them absolute
   ROS_INFO_STREAM("behavior_recorder: recording " << executor << " to " << directory << "/behavior_<date>.bag");
   rosbag::Recorder recorder(options);
   const int status = recorder.run();

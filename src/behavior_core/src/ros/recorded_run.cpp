@@ -1,5 +1,6 @@
 #include "behavior_core/ros/recorded_run.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -52,10 +53,11 @@ RecordedRun::RecordedRun(const std::string& path) : path_(path), bag_(std::make_
   {
     rosbag::View everything(*bag_);
     for (const rosbag::ConnectionInfo* connection : everything.getConnections()) {
-      if (std::find(all_topics.begin(), all_topics.end(), connection->topic) != all_topics.end()) continue;
-      all_topics.push_back(connection->topic);
-      if (connection->datatype == "behavior_msgs/TreeSnapshot" && endsWith(connection->topic, "/tree_state"))
-        tree_topics.push_back(connection->topic);
+      const std::string& topic = connection->topic;
+      if (std::find(all_topics.begin(), all_topics.end(), topic) != all_topics.end()) continue;
+      all_topics.push_back(topic);
+      if (connection->datatype == "behavior_msgs/TreeSnapshot" && endsWith(topic, "tree_state"))
+        tree_topics.push_back(topic);
     }
     if (everything.size() > 0) {
       begin_ = everything.getBeginTime();
@@ -72,10 +74,13 @@ RecordedRun::RecordedRun(const std::string& path) : path_(path), bag_(std::make_
     throw std::runtime_error(path + ": holds the tree state of " + std::to_string(tree_topics.size()) +
                              " executors (" + tree_topics[0] + ", " + tree_topics[1] + "); replay plays one");
   tree_topic_ = tree_topics.front();
-  executor_ = tree_topic_.substr(0, tree_topic_.size() - std::string("/tree_state").size());
+  executor_ = tree_topic_.substr(0, tree_topic_.size() - std::string("tree_state").size());
+  if (!executor_.empty() && executor_.back() == '/') executor_.pop_back();
+  if (executor_.empty() || executor_.front() != '/') executor_ = "/" + executor_;  // bags may name topics relative
   for (const auto& topic : all_topics) {
     bool sync = topic == tree_topic_;
-    for (const char* suffix : kSyncTopics) sync = sync || topic == executor_ + suffix;
+    const std::string absolute = topic.empty() || topic.front() != '/' ? "/" + topic : topic;
+    for (const char* suffix : kSyncTopics) sync = sync || absolute == executor_ + suffix;
     if (!sync) other_topics_.push_back(topic);
   }
 

@@ -30,6 +30,28 @@ ros::Time wallNow() {
   return ros::Time(now.sec, now.nsec);
 }
 
+// When a replica fed the recording first holds the whole tree (the recorder's watching replica asks
+// for every payload it misses, so this is within a sync period or two of the start).
+double firstCompleteTime(RecordedRun& run, const NodeTypeRegistry& registry) {
+  sync::ReplicaTree replica(registry, 1);
+  rosbag::View view(run.bag(), rosbag::TopicQuery(run.treeTopic()));
+  for (const rosbag::MessageInstance& message : view) {
+    auto snapshot = message.instantiate<behavior_msgs::TreeSnapshot>();
+    if (!snapshot) continue;
+    replica.applySnapshot(*snapshot, 0.0);
+    if (replica.synchronized()) return (message.getTime() - run.begin()).toSec();
+  }
+  throw std::runtime_error(run.path() + ": its tree state never becomes complete (a node's full payload is not " +
+                           "in the recording, or a node type in it is not installed here)");
+}
+
+std::vector<double> changesAfter(const std::vector<double>& changes, double time) {
+  std::vector<double> after;
+  for (double change : changes)
+    if (change > time) after.push_back(change);
+  return after;
+}
+
 }  // namespace
 
 ReplayPlayer::ReplayPlayer(ros::NodeHandle& node_handle, const std::string& bag_path, const NodeTypeRegistry& registry,
@@ -37,7 +59,8 @@ ReplayPlayer::ReplayPlayer(ros::NodeHandle& node_handle, const std::string& bag_
     : run_(std::make_unique<RecordedRun>(bag_path)),
       registry_(registry),
       options_(options),
-      timeline_(run_->duration(), run_->treeChangeTimes()),
+      first_complete_(firstCompleteTime(*run_, registry)),
+      timeline_(run_->duration(), changesAfter(run_->treeChangeTimes(), first_complete_)),
       replay_handle_(node_handle, options.ns),
       executor_handle_(node_handle, options.ns + run_->executor()),
       robot_id_(randomId()) {
@@ -89,15 +112,20 @@ void ReplayPlayer::tick(const ros::WallTimerEvent&) {
 
 void ReplayPlayer::follow(double previous) {
   const double time = timeline_.time();
-  if (time < fed_until_) {
-    rebuild(time);
-  } else if (time - previous > kJumpSeconds) {
-    feedTree(fed_until_, time, false);
+  if (time < previous) {
+    // Back in time: the tree from the start, unless it still shows the first complete tree.
+    if (time > first_complete_ || fed_until_ > first_complete_) {
+      rebuild(time);
+      return;
+    }
     republishLatest(time);
-  } else {
-    feedTree(fed_until_, time, false);
-    republish(previous, time);
+    return;
   }
+  if (time > fed_until_) feedTree(fed_until_, time, false);
+  if (time - previous > kJumpSeconds)
+    republishLatest(time);
+  else
+    republish(previous, time);
 }
 
 void ReplayPlayer::rebuild(double time) {
@@ -107,7 +135,7 @@ void ReplayPlayer::rebuild(double time) {
   sync_ = std::make_unique<sync::RobotTreeSync>(replica_->tree(), robot_id_, randomId());
   published_definitions_.clear();
   layout_.clear();
-  feedTree(0.0, time, true);
+  feedTree(0.0, std::max(time, first_complete_), true);
   republishLatest(time);
 }
 
@@ -175,13 +203,14 @@ void ReplayPlayer::republishLatest(double time) {
 
 void ReplayPlayer::publishRecorded(const rosbag::MessageInstance& message) {
   const std::string& topic = message.getTopic();
+  const std::string relative = !topic.empty() && topic.front() == '/' ? topic.substr(1) : topic;  // under <ns>
   auto publisher = recorded_publishers_.find(topic);
   const bool tf = message.getDataType() == "tf2_msgs/TFMessage" && !isTfStatic(topic);
   if (tf) {
     auto transforms = message.instantiate<tf2_msgs::TFMessage>();
     if (!transforms) return;
     if (publisher == recorded_publishers_.end())
-      publisher = recorded_publishers_.emplace(topic, replay_handle_.advertise<tf2_msgs::TFMessage>(topic.substr(1), 100))
+      publisher = recorded_publishers_.emplace(topic, replay_handle_.advertise<tf2_msgs::TFMessage>(relative, 100))
                       .first;
     // Stamped now: rviz drops transforms older than what it holds, and scrubbing goes back.
     const ros::Time now = wallNow();
@@ -192,7 +221,7 @@ void ReplayPlayer::publishRecorded(const rosbag::MessageInstance& message) {
   auto shape = message.instantiate<topic_tools::ShapeShifter>();
   if (!shape) return;
   if (publisher == recorded_publishers_.end())
-    publisher = recorded_publishers_.emplace(topic, shape->advertise(replay_handle_, topic.substr(1), 10, true)).first;
+    publisher = recorded_publishers_.emplace(topic, shape->advertise(replay_handle_, relative, 10, true)).first;
   publisher->second.publish(*shape);
 }
 

@@ -79,6 +79,7 @@ int play(const std::vector<std::string>& args) {
 }
 
 int control(const std::vector<std::string>& args) {
+  ros::NodeHandle handle;  // held: the node shuts down when its last handle goes
   std::string ns = "/replay";
   std::vector<std::string> rest(args.begin() + 1, args.end());
   if (rest.size() >= 2 && rest[0] == "--ns") {
@@ -116,7 +117,7 @@ int control(const std::vector<std::string>& args) {
     std::cout << describe(*status) << "\n";
     return 0;
   }
-  ros::ServiceClient client = ros::NodeHandle().serviceClient<behavior_msgs::ReplayControl>(ns + "/control");
+  ros::ServiceClient client = handle.serviceClient<behavior_msgs::ReplayControl>(ns + "/control");
   if (!client.waitForExistence(ros::Duration(5.0)) || !client.call(service)) {
     std::cerr << "error: no replay answers on " << ns << "/control (is behavior_cli replay running?)\n";
     return 1;

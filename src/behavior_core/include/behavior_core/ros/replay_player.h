@@ -65,6 +65,7 @@ class ReplayPlayer {
   std::unique_ptr<RecordedRun> run_;
   const NodeTypeRegistry& registry_;
   Options options_;
+  double first_complete_;  // s: the first recorded snapshot with the whole tree; earlier times show it
   ReplayTimeline timeline_;
   double fed_until_ = -1.0;  // s: the tree holds every recorded snapshot up to here
 
