@@ -35,6 +35,8 @@ add_library(rviz_behavior_panel_models
   include/rviz_behavior_panel/unsaved_changes.h
   include/rviz_behavior_panel/scene_panel_widget.h
   src/scene_panel_widget.cpp
+  include/rviz_behavior_panel/replay_timeline_widget.h
+  src/replay_timeline_widget.cpp
 )
 target_link_libraries(rviz_behavior_panel_models Qt5::Widgets nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
 add_dependencies(rviz_behavior_panel_models ${catkin_EXPORTED_TARGETS})  # the scene panel's messages
@@ -73,6 +75,9 @@ add_library(rviz_behavior_panel_widgets
   src/scene_publisher.cpp
   src/pose_gizmo.cpp
   src/footstep_gizmos.cpp
+  src/behavior_panel_read_only.cpp
+  include/rviz_behavior_panel/replay_panel_widget.h
+  src/replay_panel_widget.cpp
 )
 target_link_libraries(rviz_behavior_panel_widgets rviz_behavior_panel_models rviz_behavior_panel_scene ${catkin_LIBRARIES})
 add_dependencies(rviz_behavior_panel_widgets ${catkin_EXPORTED_TARGETS})
@@ -83,6 +88,8 @@ add_library(rviz_behavior_panel
   src/behavior_panel.cpp
   include/rviz_behavior_panel/scene_panel.h
   src/scene_panel.cpp
+  include/rviz_behavior_panel/replay_panel.h
+  src/replay_panel.cpp
   src/plugin_export.cpp
 )
 target_link_libraries(rviz_behavior_panel rviz_behavior_panel_widgets ${catkin_LIBRARIES})
@@ -107,6 +114,10 @@ if(CATKIN_ENABLE_TESTING)
   # The scene panel's tables and edit requests, offscreen, no master.
   catkin_add_gtest(test_scene_panel_widget test/test_scene_panel_widget.cpp)
   target_link_libraries(test_scene_panel_widget rviz_behavior_panel_models Qt5::Test)
+
+  # The replay timeline's buttons and slider, offscreen, no master.
+  catkin_add_gtest(test_replay_timeline_widget test/test_replay_timeline_widget.cpp)
+  target_link_libraries(test_replay_timeline_widget rviz_behavior_panel_models Qt5::Test)
 
   # The panel widget's keyboard routing, offscreen, no master.
   catkin_add_gtest(test_panel_shortcuts test/test_panel_shortcuts.cpp)
@@ -144,4 +155,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_scene_in_rviz PRIVATE FIXTURE_PACKAGES="${CMAKE_CURRENT_SOURCE_DIR}/test/fixture")
   target_link_libraries(test_scene_in_rviz rviz_behavior_panel_models behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
   add_dependencies(test_scene_in_rviz rviz_behavior_panel panel_scene_test_nodes)
+
+  # The replay panel driving a real player (behavior_cli replay of a run recorded in the test), offscreen.
+  catkin_add_executable_with_gtest(test_replay_panel test/test_replay_panel.cpp)
+  add_rostest(test/replay_panel.test DEPENDENCIES test_replay_panel)
+  target_link_libraries(test_replay_panel rviz_behavior_panel_widgets Qt5::Test ${catkin_LIBRARIES})
 endif()

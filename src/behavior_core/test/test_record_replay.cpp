@@ -1,5 +1,5 @@
 // Recording and replay on a real master: executor.launch record:=true records a run with an edit
-// and an automatic run; behavior_cli replay plays the bag back read-only: the replayed tree at a
+// and an automatic run (recorded_test_run.h); behavior_cli replay plays the bag back read-only: the replayed tree at a
 // time is the recorded one (a field before and after the edit), step and pause work, edits of the
 // replay are refused, and bad bags give errors naming the file and the problem.
 #include <gtest/gtest.h>
@@ -13,11 +13,9 @@
 #include <behavior_msgs/ReplayControl.h>
 #include <behavior_msgs/ReplayStatus.h>
 
-#include <nlohmann/json.hpp>
-
-#include <behavior_core/definition_fields.h>
 #include <behavior_core/plugin_node_type_registry.h>
 #include <behavior_core/ros/operator_replica.h>
+#include <behavior_core/testing/recorded_test_run.h>
 
 #include "ros_test_support.h"
 
@@ -28,28 +26,8 @@ using Control = behavior_msgs::ReplayControl;
 
 namespace {
 
-const char* kBehavior = R"({"type": "Sequence", "name": "Root", "children": [
-  {"type": "Wait", "name": "One", "duration": 0.5},
-  {"type": "Wait", "name": "Two", "duration": 0.3}]})";
-
-// Whether the master lists node among the topic's subscribers.
-bool subscribes(const std::string& node, const std::string& topic) {
-  XmlRpc::XmlRpcValue request, response, payload;
-  request[0] = ros::this_node::getName();
-  if (!ros::master::execute("getSystemState", request, response, payload, false)) return false;
-  for (int i = 0; i < payload[1].size(); ++i) {
-    if (std::string(payload[1][i][0]) != topic) continue;
-    for (int j = 0; j < payload[1][i][1].size(); ++j)
-      if (std::string(payload[1][i][1][j]) == node) return true;
-  }
-  return false;
-}
-
 double durationOf(OperatorReplica& replica, const std::string& name) {
-  NodeState* node = replica.replica().tree().findByName(name);
-  if (!node) return -1.0;
-  nlohmann::ordered_json fields = nlohmann::ordered_json::parse(fieldsToJson(node->definition()));
-  return fields.value("duration", -1.0);
+  return behavior_core::testing::durationOf(replica.replica().tree(), name);
 }
 
 Control::Response control(std::uint8_t action, double value = 0.0) {
@@ -72,44 +50,16 @@ std::string cli(const std::string& arguments, int& status) {
 }  // namespace
 
 TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
-  TestBehaviors behaviors(kBehavior);
-  const fs::path record_dir = fs::path(behaviors.path()).parent_path() / ("replay_" + std::to_string(::getpid()));
-  fs::remove_all(record_dir);
+  const fs::path dir = fs::temp_directory_path() / ("record_replay_" + std::to_string(::getpid()));
+  std::string error;
+  const fs::path bag = behavior_core::testing::recordTestRun("rec_executor", dir, error);
+  ASSERT_FALSE(bag.empty()) << error;
+  EXPECT_NE(bag.filename().string().find("behavior_"), std::string::npos);
   ros::NodeHandle handle;
   PluginNodeTypeRegistry registry;
-  fs::path bag;
-  {
-    ChildProcess launch({"roslaunch", "behavior_core", "executor.launch", "node_name:=rec_executor",
-                         "behaviors_dir:=" + behaviors.path(), "behavior:=Test.json", "record:=true",
-                         "record_dir:=" + record_dir.string()});
-    OperatorReplica alice(handle, "/rec_executor", registry, "alice");
-    ASSERT_TRUE(alice.waitForSync(30.0));
-    ASSERT_TRUE(spinUntil([] { return subscribes("/rec_executor_recorder", "/rec_executor/tree_state"); }, 20.0));
-    ASSERT_TRUE(spinUntil(
-        [&] {
-          for (const auto& entry : fs::directory_iterator(record_dir))
-            if (entry.path().string().find(".bag.active") != std::string::npos) return true;
-          return false;
-        },
-        10.0));
-    auto& tree = alice.replica().tree();
-    // The recorded edit: One's duration 0.5 -> 0.2; then an automatic run to the end.
-    spinUntil([] { return false; }, 0.5);  // half a second recorded before the edit
-    ASSERT_EQ(alice.setField(tree.findByName("One")->id(), "duration", "0.2"), "");
-    ASSERT_TRUE(alice.waitForApplied(3.0).empty());
-    ASSERT_EQ(alice.setRootField(sync::RootField::AutomaticExecution, "true"), "");
-    ASSERT_TRUE(alice.waitForApplied(3.0).empty());
-    ASSERT_TRUE(spinUntil([&] { return tree.controls().nextExecutionIndex >= 2; }, 10.0));
-    spinUntil([] { return false; }, 0.5);  // and after the run
-    launch.stop(SIGINT);  // roslaunch stops the recorder, which closes the bag
-  }
-  for (const auto& entry : fs::directory_iterator(record_dir))
-    if (entry.path().extension() == ".bag") bag = entry.path();
-  ASSERT_FALSE(bag.empty()) << "no closed bag in " << record_dir;
-  EXPECT_NE(bag.filename().string().find("behavior_"), std::string::npos);
 
-  ChildProcess player({"rosrun", "behavior_core", "behavior_cli", "replay", bag.string(), "--paused", "--ns",
-                       "/replay_test"});
+  ChildProcess player(
+      {"rosrun", "behavior_core", "behavior_cli", "replay", bag.string(), "--paused", "--ns", "/replay_test"});
   OperatorReplica viewer(handle, "/replay_test/rec_executor", registry, "viewer");
   ASSERT_TRUE(viewer.waitForSync(20.0));
   behavior_msgs::ReplayStatus status;
@@ -182,7 +132,7 @@ TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
   output = cli("replay-control --ns /replay_test seek -5", exit_status);
   EXPECT_EQ(exit_status, 1) << output;
   EXPECT_NE(output.find("outside the recording"), std::string::npos) << output;
-  fs::remove_all(record_dir);
+  fs::remove_all(dir);
 }
 
 TEST(RecordReplay, BadBagsAreRefusedNamingTheFileAndTheProblem) {

@@ -52,8 +52,7 @@ sensor_msgs::Image shrink(const sensor_msgs::Image& image, int scale) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "behavior_recorder");
   ros::NodeHandle private_handle("~");
-  const std::string executor =
-      ros::names::resolve(private_handle.param<std::string>("executor", "/behavior_executor"));
+  const std::string executor = ros::names::resolve(private_handle.param<std::string>("executor", "/behavior_executor"));
   const std::string directory = private_handle.param<std::string>("directory", "").empty()
                                     ? defaultDirectory()
                                     : private_handle.param<std::string>("directory", "");
@@ -68,7 +67,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(directory, error);
   if (error || !std::filesystem::is_directory(directory)) {
     ROS_FATAL_STREAM("behavior_recorder: cannot create the recordings directory " << directory << ": "
-                                                                                 << error.message());
+                                                                                  << error.message());
     return 1;
   }
 
@@ -82,8 +81,8 @@ int main(int argc, char** argv) {
   ros::WallTime last_image;
   ros::Subscriber camera_subscriber;
   if (!camera.empty() && camera_rate > 0.0)
-    camera_subscriber = watch_handle.subscribe<sensor_msgs::Image>(
-        camera, 1, [&](const sensor_msgs::Image::ConstPtr& image) {
+    camera_subscriber =
+        watch_handle.subscribe<sensor_msgs::Image>(camera, 1, [&](const sensor_msgs::Image::ConstPtr& image) {
           const ros::WallTime now = ros::WallTime::now();
           if ((now - last_image).toSec() < 1.0 / camera_rate) return;
           last_image = now;

@@ -41,8 +41,7 @@ std::string treeStateSignature(const behavior_msgs::TreeSnapshot& s) {
 
 RecordedRun::RecordedRun(const std::string& path) : path_(path), bag_(std::make_unique<rosbag::Bag>()) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    throw std::runtime_error(path + ": no such bag file");
+  if (!std::filesystem::is_regular_file(path, error)) throw std::runtime_error(path + ": no such bag file");
   try {
     bag_->open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
@@ -71,8 +70,8 @@ RecordedRun::RecordedRun(const std::string& path) : path_(path), bag_(std::make_
                              "recorded topics: " + (listed.empty() ? "none" : listed) + ")");
   }
   if (tree_topics.size() > 1)
-    throw std::runtime_error(path + ": holds the tree state of " + std::to_string(tree_topics.size()) +
-                             " executors (" + tree_topics[0] + ", " + tree_topics[1] + "); replay plays one");
+    throw std::runtime_error(path + ": holds the tree state of " + std::to_string(tree_topics.size()) + " executors (" +
+                             tree_topics[0] + ", " + tree_topics[1] + "); replay plays one");
   tree_topic_ = tree_topics.front();
   executor_ = tree_topic_.substr(0, tree_topic_.size() - std::string("tree_state").size());
   if (!executor_.empty() && executor_.back() == '/') executor_.pop_back();

@@ -15,11 +15,11 @@ namespace behavior_core {
 
 namespace {
 
-constexpr double kTickRate = 30.0;       // Hz: snapshots and playback, as an executor syncs
-constexpr double kStatusPeriod = 0.1;    // s
-constexpr double kJumpSeconds = 2.0;     // a move this far is a jump: republish the state, not the stream
-constexpr double kLatestWindow = 2.0;    // s of recording searched for each topic's state at a jump
-const ros::Duration kAfter(0, 1);        // a range that starts just after a time
+constexpr double kTickRate = 30.0;     // Hz: snapshots and playback, as an executor syncs
+constexpr double kStatusPeriod = 0.1;  // s
+constexpr double kJumpSeconds = 2.0;   // a move this far is a jump: republish the state, not the stream
+constexpr double kLatestWindow = 2.0;  // s of recording searched for each topic's state at a jump
+const ros::Duration kAfter(0, 1);      // a range that starts just after a time
 
 bool isTfStatic(const std::string& topic) {
   return topic.size() >= 9 && topic.compare(topic.size() - 9, 9, "tf_static") == 0;
@@ -166,7 +166,8 @@ void ReplayPlayer::feedTree(double from, double to, bool include_from) {
     if (definitions.count(&definition)) continue;
     std::string json = definition.filePath() + "\n" + fieldsToJson(definition);
     auto published = published_definitions_.find(&definition);
-    if (published != published_definitions_.end() && published->second != json) ++sync_->metadata().of(definition).revision;
+    if (published != published_definitions_.end() && published->second != json)
+      ++sync_->metadata().of(definition).revision;
     definitions.emplace(&definition, std::move(json));
   }
   published_definitions_ = std::move(definitions);
@@ -174,8 +175,8 @@ void ReplayPlayer::feedTree(double from, double to, bool include_from) {
 
 void ReplayPlayer::republish(double from, double to) {
   if (run_->otherTopics().empty()) return;
-  rosbag::View view(run_->bag(), rosbag::TopicQuery(run_->otherTopics()),
-                    run_->begin() + ros::Duration(from) + kAfter, run_->begin() + ros::Duration(to));
+  rosbag::View view(run_->bag(), rosbag::TopicQuery(run_->otherTopics()), run_->begin() + ros::Duration(from) + kAfter,
+                    run_->begin() + ros::Duration(to));
   for (const rosbag::MessageInstance& message : view) publishRecorded(message);
 }
 
@@ -210,8 +211,8 @@ void ReplayPlayer::publishRecorded(const rosbag::MessageInstance& message) {
     auto transforms = message.instantiate<tf2_msgs::TFMessage>();
     if (!transforms) return;
     if (publisher == recorded_publishers_.end())
-      publisher = recorded_publishers_.emplace(topic, replay_handle_.advertise<tf2_msgs::TFMessage>(relative, 100))
-                      .first;
+      publisher =
+          recorded_publishers_.emplace(topic, replay_handle_.advertise<tf2_msgs::TFMessage>(relative, 100)).first;
     // Stamped now: rviz drops transforms older than what it holds, and scrubbing goes back.
     const ros::Time now = wallNow();
     for (auto& transform : transforms->transforms) transform.header.stamp = now;

@@ -60,6 +60,8 @@ class BehaviorPanelWidget : public QWidget {
   // The part of it the 3D scene took (markers and gizmo).
   double lastSceneSeconds() const { return last_scene_s_; }
   bool selectNode(behavior_core::NodeId id);
+  // A replay (replay_panel_widget.h): no editing controls; what gets through the player refuses.
+  void setReadOnly(bool read_only);
   behavior_core::NodeId selectedNode() const { return selected_; }
 
  public slots:

@@ -1,0 +1,94 @@
+#pragma once
+// For rostests of recording and replay (behavior_core, rviz_behavior_panel): records a short run
+// with `executor.launch record:=true` on the running master and returns the closed bag. The run: a
+// Sequence of two Waits ("One" 0.5 s, "Two" 0.3 s); half a second in, operator "alice" sets One's
+// duration to 0.2 (the edit a replay must show before and after), then runs the tree automatically
+// to its end.
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <ros/ros.h>
+
+#include <nlohmann/json.hpp>
+
+#include "behavior_core/definition_fields.h"
+#include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/ros/operator_replica.h"
+#include "behavior_core/testing/child_process.h"
+
+namespace behavior_core::testing {
+
+// Whether the master lists node among the topic's subscribers.
+inline bool subscribes(const std::string& node, const std::string& topic) {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", request, response, payload, false)) return false;
+  for (int i = 0; i < payload[1].size(); ++i) {
+    if (std::string(payload[1][i][0]) != topic) continue;
+    for (int j = 0; j < payload[1][i][1].size(); ++j)
+      if (std::string(payload[1][i][1][j]) == node) return true;
+  }
+  return false;
+}
+
+// Spins until done() or timeout_s; the value of done() then.
+template <class Done>
+bool spinFor(Done done, double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline && !done()) {
+    ros::spinOnce();
+    ros::WallDuration(0.005).sleep();
+  }
+  return done();
+}
+
+// The recorded run's "duration" of the node named name in a replica's tree; -1 when it has none.
+inline double durationOf(const BehaviorTree& tree, const std::string& name) {
+  const NodeState* node = tree.findByName(name);
+  if (node == nullptr) return -1.0;
+  return nlohmann::ordered_json::parse(fieldsToJson(node->definition())).value("duration", -1.0);
+}
+
+// Records the run into dir (created; the behaviors root goes there too) with the executor named
+// /node_name; returns the bag's path, or "" with what went wrong in error.
+inline std::string recordTestRun(const std::string& node_name, const std::filesystem::path& dir, std::string& error) {
+  namespace fs = std::filesystem;
+  auto fail = [&error](const std::string& why) {
+    error = why;
+    return std::string();
+  };
+  fs::create_directories(dir / "behaviors");
+  std::ofstream(dir / "behaviors" / "Test.json") << R"({"type": "Sequence", "name": "Root", "children": [
+  {"type": "Wait", "name": "One", "duration": 0.5},
+  {"type": "Wait", "name": "Two", "duration": 0.3}]})";
+  const fs::path record_dir = dir / "recordings";
+  ros::NodeHandle handle;
+  PluginNodeTypeRegistry registry;
+  {
+    ChildProcess launch({"roslaunch", "behavior_core", "executor.launch", "node_name:=" + node_name,
+                         "behaviors_dir:=" + (dir / "behaviors").string(), "behavior:=Test.json", "record:=true",
+                         "record_dir:=" + record_dir.string()});
+    const std::string executor = "/" + node_name;
+    OperatorReplica alice(handle, executor, registry, "alice");
+    if (!alice.waitForSync(30.0)) return fail("no tree from " + executor);
+    if (!spinFor([&] { return subscribes(executor + "_recorder", executor + "/tree_state"); }, 20.0))
+      return fail("the recorder never subscribed to " + executor + "/tree_state");
+    spinFor([] { return false; }, 0.5);  // half a second recorded before the edit
+    auto& tree = alice.replica().tree();
+    if (!alice.setField(tree.findByName("One")->id(), "duration", "0.2").empty() || !alice.waitForApplied(3.0).empty())
+      return fail("alice's edit was not applied");
+    if (!alice.setRootField(sync::RootField::AutomaticExecution, "true").empty() || !alice.waitForApplied(3.0).empty())
+      return fail("automatic execution was not applied");
+    if (!spinFor([&] { return tree.controls().nextExecutionIndex >= 2; }, 10.0)) return fail("the run did not finish");
+    spinFor([] { return false; }, 0.5);  // and after the run
+    launch.stop(SIGINT);                 // roslaunch stops the recorder, which closes the bag
+  }
+  for (const auto& entry : fs::directory_iterator(record_dir))
+    if (entry.path().extension() == ".bag") return entry.path().string();
+  return fail("no closed bag in " + record_dir.string());
+}
+
+}  // namespace behavior_core::testing

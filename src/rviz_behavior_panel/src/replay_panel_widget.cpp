@@ -1,0 +1,84 @@
+#include "rviz_behavior_panel/replay_panel_widget.h"
+
+#include <chrono>
+
+#include <QVBoxLayout>
+
+#include <behavior_msgs/ReplayControl.h>
+
+#include "rviz_behavior_panel/behavior_panel_widget.h"
+#include "rviz_behavior_panel/replay_timeline_widget.h"
+
+namespace rviz_behavior_panel {
+
+ReplayPanelWidget::ReplayPanelWidget(QWidget* parent)
+    : QWidget(parent), timeline_(new ReplayTimelineWidget(this)), tree_(new BehaviorPanelWidget(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(timeline_);
+  layout->addWidget(tree_, 1);
+  tree_->setReadOnly(true);
+  timeline_->setSender([this](std::uint8_t action, double time) { send(action, time); });
+  connect(&reply_timer_, &QTimer::timeout, this, &ReplayPanelWidget::collectReplies);
+  reply_timer_.start(50);
+}
+
+ReplayPanelWidget::~ReplayPanelWidget() {
+  for (auto& reply : pending_) reply.wait();  // the calls hold copies, nothing of ours
+}
+
+void ReplayPanelWidget::connectTo(const std::string& ns, SceneOptions options) {
+  ns_ = ns;
+  options.gizmo_topic.clear();
+  options_ = std::move(options);
+  following_.clear();
+  timeline_->showDisconnected(
+      QString::fromStdString("waiting for a replay on " + ns + "/status (behavior_cli replay BAG)"));
+  // rviz spins the global queue on its GUI thread: the status lands here, where the widgets live.
+  status_subscriber_ = node_handle_.subscribe<behavior_msgs::ReplayStatus>(
+      ns + "/status", 1, [this](const behavior_msgs::ReplayStatus::ConstPtr& status) { onStatus(*status); });
+}
+
+void ReplayPanelWidget::onStatus(const behavior_msgs::ReplayStatus& status) {
+  status_ = status;
+  timeline_->showStatus(status);
+  const std::string executor = ns_ + status.executor;
+  if (executor != following_) {
+    following_ = executor;
+    tree_->setSceneOptions(options_);
+    tree_->connectTo(executor);
+    tree_->setReadOnly(true);
+  }
+  emit statusShown();
+}
+
+void ReplayPanelWidget::send(std::uint8_t action, double time) {
+  const std::string service = ns_ + "/control";
+  pending_.push_back(std::async(std::launch::async, [service, action, time] {
+    behavior_msgs::ReplayControl call;
+    call.request.action = action;
+    call.request.time = time;
+    Reply reply;
+    if (!ros::service::call(service, call)) {
+      reply.message = "no answer from " + service + " (is behavior_cli replay running?)";
+    } else {
+      reply.success = call.response.success;
+      reply.message = call.response.message;
+    }
+    return reply;
+  }));
+}
+
+void ReplayPanelWidget::collectReplies() {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (it->wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      ++it;
+      continue;
+    }
+    const Reply reply = it->get();
+    timeline_->showReply(reply.success, QString::fromStdString(reply.message));
+    it = pending_.erase(it);
+  }
+}
+
+}  // namespace rviz_behavior_panel
