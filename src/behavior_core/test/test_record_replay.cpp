@@ -8,7 +8,10 @@
 #include <fstream>
 
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Image.h>
 #include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <behavior_msgs/ReplayControl.h>
 #include <behavior_msgs/ReplayStatus.h>
@@ -57,6 +60,28 @@ TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
   EXPECT_NE(bag.filename().string().find("behavior_"), std::string::npos);
   ros::NodeHandle handle;
   PluginNodeTypeRegistry registry;
+  {
+    // The camera is in the bag downsampled: about 2 Hz, every second pixel; the full stream is not.
+    rosbag::Bag recorded(bag.string(), rosbag::bagmode::Read);
+    rosbag::View everything(recorded);
+    const double seconds = (everything.getEndTime() - everything.getBeginTime()).toSec();
+    std::size_t images = 0, transforms = 0, full_images = 0;
+    for (const rosbag::MessageInstance& message : everything) {
+      if (message.getTopic() == "/head_camera/color/image_raw") ++full_images;
+      if (message.getTopic() == "/tf") ++transforms;
+      if (message.getTopic() != "/head_camera/recorded/image") continue;
+      auto image = message.instantiate<sensor_msgs::Image>();
+      ASSERT_TRUE(image);
+      EXPECT_EQ(image->width, 160u);
+      EXPECT_EQ(image->height, 90u);
+      EXPECT_EQ(image->data.size(), 160u * 90u * 3u);
+      ++images;
+    }
+    EXPECT_GE(images, 1u);
+    EXPECT_LE(images, static_cast<std::size_t>(seconds * 2.0) + 2) << seconds << " s";
+    EXPECT_EQ(full_images, 0u);
+    EXPECT_GT(transforms, 10u);
+  }
 
   ChildProcess player(
       {"rosrun", "behavior_core", "behavior_cli", "replay", bag.string(), "--paused", "--ns", "/replay_test"});
@@ -98,10 +123,22 @@ TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
   EXPECT_TRUE(edit_seen);
   EXPECT_LT(last_time, status.duration);
 
-  // Play moves the time on; pause holds it.
+  // Play moves the time on, and the robot's recorded frames come back under the replay namespace,
+  // restamped now (the live /tf is untouched); pause holds the time.
+  bool replayed_frame = false, live_frame = false;
+  ros::Subscriber replay_tf =
+      handle.subscribe<tf2_msgs::TFMessage>("/replay_test/tf", 10, [&](const tf2_msgs::TFMessage::ConstPtr& message) {
+        for (const auto& transform : message->transforms)
+          replayed_frame = replayed_frame || (transform.child_frame_id == "test_frame" &&
+                                              std::abs((transform.header.stamp - ros::Time::now()).toSec()) < 5.0);
+      });
+  ros::Subscriber live_tf = handle.subscribe<tf2_msgs::TFMessage>(
+      "/tf", 10, [&](const tf2_msgs::TFMessage::ConstPtr&) { live_frame = true; });
   ASSERT_TRUE(control(Control::Request::SEEK, 0.0).success);
   ASSERT_TRUE(control(Control::Request::PLAY).success);
   EXPECT_TRUE(spinUntil([&] { return status.playing && status.time > 0.3; }, 5.0)) << status.time;
+  EXPECT_TRUE(spinUntil([&] { return replayed_frame; }, 5.0));
+  EXPECT_FALSE(live_frame);
   answer = control(Control::Request::PAUSE);
   ASSERT_TRUE(answer.success);
   const double paused_at = answer.status.time;

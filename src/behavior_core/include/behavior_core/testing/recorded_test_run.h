@@ -3,7 +3,8 @@
 // with `executor.launch record:=true` on the running master and returns the closed bag. The run: a
 // Sequence of two Waits ("One" 0.5 s, "Two" 0.3 s); half a second in, operator "alice" sets One's
 // duration to 0.2 (the edit a replay must show before and after), then runs the tree automatically
-// to its end.
+// to its end. Meanwhile a stand-in robot publishes /tf (world -> test_frame) and a 320x180 camera
+// image on /head_camera/color/image_raw at 30 Hz, so the bag holds them as a real run would.
 
 #include <csignal>
 #include <filesystem>
@@ -13,6 +14,9 @@
 #include <ros/ros.h>
 
 #include <nlohmann/json.hpp>
+
+#include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include "behavior_core/definition_fields.h"
 #include "behavior_core/plugin_node_type_registry.h"
@@ -66,6 +70,25 @@ inline std::string recordTestRun(const std::string& node_name, const std::filesy
   {"type": "Wait", "name": "Two", "duration": 0.3}]})";
   const fs::path record_dir = dir / "recordings";
   ros::NodeHandle handle;
+  ros::Publisher tf = handle.advertise<tf2_msgs::TFMessage>("/tf", 10);
+  ros::Publisher camera = handle.advertise<sensor_msgs::Image>("/head_camera/color/image_raw", 2);
+  ros::WallTimer robot = handle.createWallTimer(ros::WallDuration(1.0 / 30.0), [&](const ros::WallTimerEvent&) {
+    tf2_msgs::TFMessage transforms;
+    transforms.transforms.resize(1);
+    transforms.transforms[0].header.stamp = ros::Time::now();
+    transforms.transforms[0].header.frame_id = "world";
+    transforms.transforms[0].child_frame_id = "test_frame";
+    transforms.transforms[0].transform.rotation.w = 1.0;
+    tf.publish(transforms);
+    sensor_msgs::Image image;
+    image.header.stamp = ros::Time::now();
+    image.width = 320;
+    image.height = 180;
+    image.encoding = "rgb8";
+    image.step = 3 * 320;
+    image.data.assign(image.step * image.height, 100);
+    camera.publish(image);
+  });
   PluginNodeTypeRegistry registry;
   {
     ChildProcess launch({"roslaunch", "behavior_core", "executor.launch", "node_name:=" + node_name,
