@@ -9,12 +9,17 @@
   <!-- The first-person overlay (camera image with the scene drawn on it) for rviz's Image display.
        It reads the camera's full image stream: over a thin link, run it on the robot instead. -->
   <arg name="overlay" default="true"/>
+  <!-- With executor:=true, record:=true records the run for behavior_cli replay (executor.launch's option). -->
+  <arg name="record" default="false"/>
+  <arg name="record_dir" default=""/>
 
   <param if="$(arg robot_description)" name="robot_description" textfile="$(dirname)/../config/robots/humanoid.urdf"/>
 
   <include if="$(arg executor)" file="$(find behavior_core)/launch/executor.launch">
     <arg name="behavior" value="$(arg behavior)"/>
     <arg name="behaviors_dir" value="$(dirname)/../config/behaviors"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="record_dir" value="$(arg record_dir)"/>
   </include>
 
   <include if="$(arg overlay)" file="$(find scene_objects_plugins)/launch/scene_overlay.launch"/>

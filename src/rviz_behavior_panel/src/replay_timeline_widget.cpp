@@ -73,6 +73,7 @@ void ReplayTimelineWidget::send(std::uint8_t action, double time) {
 }
 
 void ReplayTimelineWidget::showStatus(const behavior_msgs::ReplayStatus& status) {
+  if (!isEnabled()) message_->clear();  // no longer "waiting for a replay"
   setEnabled(true);
   playing_ = status.playing;
   play_->setText(playing_ ? "Pause" : "Play");

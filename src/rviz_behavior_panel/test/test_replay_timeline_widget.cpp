@@ -103,6 +103,9 @@ TEST(ReplayTimelineWidget, ShowsThePlayersRefusal) {
   f.widget.showDisconnected("waiting for a replay on /replay/status");
   EXPECT_FALSE(f.widget.isEnabled());
   EXPECT_EQ(f.widget.timeText(), "no replay");
+  EXPECT_EQ(f.widget.messageText(), "waiting for a replay on /replay/status");
+  f.widget.showStatus(status(0.0, false));
+  EXPECT_TRUE(f.widget.messageText().isEmpty());
 }
 
 int main(int argc, char** argv) {

@@ -23,6 +23,9 @@
   <arg name="push_delay" default="1.0"/>
   <arg name="push_direction" default="[-1.0, 0.0, 0.0]"/>
   <arg name="wbc_overrides" default=""/>
+  <!-- record:=true records the run for behavior_cli replay (executor.launch's record option). -->
+  <arg name="record" default="false"/>
+  <arg name="record_dir" default=""/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
   <include file="$(find humanoid_wbc)/launch/robot.launch">
     <arg name="world" value="$(arg world)"/>
@@ -37,6 +40,8 @@
     <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
     <arg name="auto" value="true"/>
     <arg name="scene_plugin" value="scene_objects_plugins/RosScene"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="record_dir" value="$(arg record_dir)"/>
   </include>
   <node name="sweep_monitor" pkg="integration_tests" type="sweep_monitor.py" required="true" output="screen">
     <param name="task" value="$(arg task)"/>
