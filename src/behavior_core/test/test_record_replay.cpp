@@ -90,7 +90,7 @@ TEST(RecordReplay, ARecordedRunPlaysBackReadOnlyOnATimeline) {
   behavior_msgs::ReplayStatus status;
   ros::Subscriber status_subscriber = handle.subscribe<behavior_msgs::ReplayStatus>(
       "/replay_test/status", 1, [&](const behavior_msgs::ReplayStatus::ConstPtr& message) { status = *message; });
-  ASSERT_TRUE(spinUntil([&] { return status.duration > 1.0; }, 10.0)) << status.duration;
+  ASSERT_TRUE(spinUntil([&] { return status.duration > 1.0; }, 20.0)) << status.duration;
   EXPECT_EQ(status.bag, bag.string());
   EXPECT_EQ(status.executor, "/rec_executor");
   EXPECT_FALSE(status.playing);

@@ -97,8 +97,10 @@ inline std::string recordTestRun(const std::string& node_name, const std::filesy
     const std::string executor = "/" + node_name;
     OperatorReplica alice(handle, executor, registry, "alice");
     if (!alice.waitForSync(30.0)) return fail("no tree from " + executor);
-    if (!spinFor([&] { return subscribes(executor + "_recorder", executor + "/tree_state"); }, 20.0))
-      return fail("the recorder never subscribed to " + executor + "/tree_state");
+    // The bag's subscriptions (its watching replica subscribes to the tree first): the camera it
+    // records is the last of them.
+    if (!spinFor([&] { return subscribes(executor + "_recorder", "/head_camera/recorded/image"); }, 30.0))
+      return fail("the recorder never subscribed to what it records");
     spinFor([] { return false; }, 0.5);  // half a second recorded before the edit
     auto& tree = alice.replica().tree();
     if (!alice.setField(tree.findByName("One")->id(), "duration", "0.2").empty() || !alice.waitForApplied(3.0).empty())
