@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <ros/callback_queue.h>
@@ -17,6 +18,7 @@
 #include <sensor_msgs/Image.h>
 
 #include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/ros/graph_queries.h"
 #include "behavior_core/ros/operator_replica.h"
 
 namespace {
@@ -75,8 +77,6 @@ int main(int argc, char** argv) {
   ros::CallbackQueue queue;
   ros::NodeHandle watch_handle;
   watch_handle.setCallbackQueue(&queue);
-  behavior_core::PluginNodeTypeRegistry registry;
-  behavior_core::OperatorReplica watcher(watch_handle, executor, registry, "behavior_recorder");
   ros::Publisher camera_publisher = watch_handle.advertise<sensor_msgs::Image>(camera_out, 2);
   ros::WallTime last_image;
   ros::Subscriber camera_subscriber;
@@ -112,7 +112,17 @@ int main(int argc, char** argv) {
   for (auto& topic : options.topics) topic = ros::names::resolve(topic);  // the bag names them absolute
   ROS_INFO_STREAM("behavior_recorder: recording " << executor << " to " << directory << "/behavior_<date>.bag");
   rosbag::Recorder recorder(options);
-  const int status = recorder.run();
+  int status = 0;
+  std::thread recording([&] { status = recorder.run(); });
+  // The watching replica starts once the bag has subscribed to everything: its request for every
+  // node's payload is then answered into the bag, however long the executor has been running.
+  const std::string node = ros::this_node::getName();
+  while (ros::ok() && !behavior_core::subscribes(node, options.topics.back())) ros::WallDuration(0.05).sleep();
+  behavior_core::PluginNodeTypeRegistry registry;
+  std::unique_ptr<behavior_core::OperatorReplica> watcher;
+  if (ros::ok())
+    watcher = std::make_unique<behavior_core::OperatorReplica>(watch_handle, executor, registry, "behavior_recorder");
+  recording.join();
   watch_spinner.stop();
   return status;
 }

@@ -20,23 +20,11 @@
 
 #include "behavior_core/definition_fields.h"
 #include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/ros/graph_queries.h"
 #include "behavior_core/ros/operator_replica.h"
 #include "behavior_core/testing/child_process.h"
 
 namespace behavior_core::testing {
-
-// Whether the master lists node among the topic's subscribers.
-inline bool subscribes(const std::string& node, const std::string& topic) {
-  XmlRpc::XmlRpcValue request, response, payload;
-  request[0] = ros::this_node::getName();
-  if (!ros::master::execute("getSystemState", request, response, payload, false)) return false;
-  for (int i = 0; i < payload[1].size(); ++i) {
-    if (std::string(payload[1][i][0]) != topic) continue;
-    for (int j = 0; j < payload[1][i][1].size(); ++j)
-      if (std::string(payload[1][i][1][j]) == node) return true;
-  }
-  return false;
-}
 
 // Spins until done() or timeout_s; the value of done() then.
 template <class Done>
@@ -95,12 +83,12 @@ inline std::string recordTestRun(const std::string& node_name, const std::filesy
                          "behaviors_dir:=" + (dir / "behaviors").string(), "behavior:=Test.json", "record:=true",
                          "record_dir:=" + record_dir.string()});
     const std::string executor = "/" + node_name;
-    OperatorReplica alice(handle, executor, registry, "alice");
-    if (!alice.waitForSync(30.0)) return fail("no tree from " + executor);
-    // The bag's subscriptions (its watching replica subscribes to the tree first): the camera it
-    // records is the last of them.
+    // The bag's subscriptions (the camera it records is the last of them); then alice's request for
+    // every payload, like the recorder's own watching replica's, is answered into the bag.
     if (!spinFor([&] { return subscribes(executor + "_recorder", "/head_camera/recorded/image"); }, 30.0))
       return fail("the recorder never subscribed to what it records");
+    OperatorReplica alice(handle, executor, registry, "alice");
+    if (!alice.waitForSync(30.0)) return fail("no tree from " + executor);
     spinFor([] { return false; }, 0.5);  // half a second recorded before the edit
     auto& tree = alice.replica().tree();
     if (!alice.setField(tree.findByName("One")->id(), "duration", "0.2").empty() || !alice.waitForApplied(3.0).empty())
