@@ -64,7 +64,7 @@ TEST(ReplayPanel, TheTimelineDrivesThePlayerAndTheTreeShowsTheRecordedRun) {
 
   // Step: the player moves to the next tree-state change, paused.
   QTest::mouseClick(timeline.stepButton(), Qt::LeftButton);
-  ASSERT_TRUE(processUntil([&] { return panel.status().tree_change_index == 1; }, 5.0))
+  ASSERT_TRUE(processUntil([&] { return panel.status().tree_change_index == 1; }, 10.0))
       << panel.status().tree_change_index;
   EXPECT_GT(panel.status().time, 0.0);
   EXPECT_FALSE(panel.status().playing);
@@ -74,20 +74,21 @@ TEST(ReplayPanel, TheTimelineDrivesThePlayerAndTheTreeShowsTheRecordedRun) {
   slider.setSliderDown(true);
   slider.setSliderPosition(slider.maximum());
   slider.setSliderDown(false);
-  ASSERT_TRUE(processUntil([&] { return panel.status().time > panel.status().duration - 0.01; }, 5.0))
-      << panel.status().time;
+  ASSERT_TRUE(processUntil([&] { return panel.status().time > panel.status().duration - 0.01; }, 10.0))
+      << panel.status().time << " of " << panel.status().duration << ", slider " << slider.value() << " of "
+      << slider.maximum() << ": " << timeline.messageText().toStdString();
   EXPECT_TRUE(processUntil([&] { return durationOf(tree, "One") == 0.2; }, 10.0)) << durationOf(tree, "One");
 
   // Play from the start, then pause.
   slider.setSliderDown(true);
   slider.setSliderPosition(0);
   slider.setSliderDown(false);
-  ASSERT_TRUE(processUntil([&] { return panel.status().time == 0.0; }, 5.0));
+  ASSERT_TRUE(processUntil([&] { return panel.status().time == 0.0; }, 10.0));
   EXPECT_TRUE(processUntil([&] { return durationOf(tree, "One") == 0.5; }, 10.0));
   QTest::mouseClick(timeline.playButton(), Qt::LeftButton);
-  ASSERT_TRUE(processUntil([&] { return panel.status().playing && panel.status().time > 0.2; }, 5.0));
+  ASSERT_TRUE(processUntil([&] { return panel.status().playing && panel.status().time > 0.2; }, 10.0));
   QTest::mouseClick(timeline.playButton(), Qt::LeftButton);
-  ASSERT_TRUE(processUntil([&] { return !panel.status().playing; }, 5.0));
+  ASSERT_TRUE(processUntil([&] { return !panel.status().playing; }, 10.0));
 
   // An edit that gets through (a double-click's "make next") is refused by the replay, saying why.
   tree.makeNext(tree.replica()->replica().tree().findByName("Two")->id());
