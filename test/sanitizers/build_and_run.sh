@@ -57,7 +57,7 @@ run() {  # NAME TEST-SOURCE
 }
 
 for feature in field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after \
-               tree_editor_mirror sync_merge operator_authority edit_log authoring_report; do
+               tree_editor_mirror sync_merge operator_authority edit_log authoring_report replay_timeline; do
   run "$feature" "$core/test/test_$feature.cpp"
 done
 flags+=(-DHUMANOID_MIRROR_TABLE="\"$ws/config/robots/humanoid_mirror.yaml\"")
