@@ -24,7 +24,7 @@ ReplayPanelWidget::ReplayPanelWidget(QWidget* parent)
 }
 
 ReplayPanelWidget::~ReplayPanelWidget() {
-  for (auto& reply : pending_) reply.wait();  // the calls hold copies, nothing of ours
+  if (in_flight_.valid()) in_flight_.wait();  // the call holds copies, nothing of ours
 }
 
 void ReplayPanelWidget::connectTo(const std::string& ns, SceneOptions options) {
@@ -53,8 +53,20 @@ void ReplayPanelWidget::onStatus(const behavior_msgs::ReplayStatus& status) {
 }
 
 void ReplayPanelWidget::send(std::uint8_t action, double time) {
+  using Request = behavior_msgs::ReplayControl::Request;
+  if (action == Request::SEEK && !queued_.empty() && queued_.back().first == Request::SEEK)
+    queued_.back().second = time;
+  else
+    queued_.emplace_back(action, time);
+  if (!in_flight_.valid()) startNext();
+}
+
+void ReplayPanelWidget::startNext() {
+  if (queued_.empty()) return;
+  const auto [action, time] = queued_.front();
+  queued_.pop_front();
   const std::string service = ns_ + "/control";
-  pending_.push_back(std::async(std::launch::async, [service, action, time] {
+  in_flight_ = std::async(std::launch::async, [service, action = action, time = time] {
     behavior_msgs::ReplayControl call;
     call.request.action = action;
     call.request.time = time;
@@ -66,19 +78,14 @@ void ReplayPanelWidget::send(std::uint8_t action, double time) {
       reply.message = call.response.message;
     }
     return reply;
-  }));
+  });
 }
 
 void ReplayPanelWidget::collectReplies() {
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    if (it->wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-      ++it;
-      continue;
-    }
-    const Reply reply = it->get();
-    timeline_->showReply(reply.success, QString::fromStdString(reply.message));
-    it = pending_.erase(it);
-  }
+  if (!in_flight_.valid() || in_flight_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  const Reply reply = in_flight_.get();
+  timeline_->showReply(reply.success, QString::fromStdString(reply.message));
+  startNext();
 }
 
 }  // namespace rviz_behavior_panel

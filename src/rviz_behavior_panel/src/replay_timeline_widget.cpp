@@ -51,11 +51,12 @@ ReplayTimelineWidget::ReplayTimelineWidget(QWidget* parent) : QWidget(parent) {
   connect(play_, &QPushButton::clicked, this, [this] { send(playing_ ? Request::PAUSE : Request::PLAY); });
   connect(step_, &QPushButton::clicked, this, [this] { send(Request::STEP); });
   connect(step_back_, &QPushButton::clicked, this, [this] { send(Request::STEP_BACK); });
-  connect(slider_, &QSlider::sliderMoved, this, [this](int) {
+  // sliderMoved comes before the value follows: seek to the position it carries.
+  connect(slider_, &QSlider::sliderMoved, this, [this](int position) {
     const double now = QDateTime::currentMSecsSinceEpoch() / 1000.0;
     if (now - last_scrub_ < kScrubPeriod) return;
     last_scrub_ = now;
-    send(Request::SEEK, sliderSeconds());
+    send(Request::SEEK, position / static_cast<double>(kTicksPerSecond));
   });
   connect(slider_, &QSlider::sliderReleased, this, [this] { send(Request::SEEK, sliderSeconds()); });
   // Clicks on the groove and the keyboard move the slider without dragging it.
@@ -66,7 +67,9 @@ ReplayTimelineWidget::ReplayTimelineWidget(QWidget* parent) : QWidget(parent) {
   setEnabled(false);
 }
 
-double ReplayTimelineWidget::sliderSeconds() const { return slider_->value() / static_cast<double>(kTicksPerSecond); }
+double ReplayTimelineWidget::sliderSeconds() const {
+  return slider_->sliderPosition() / static_cast<double>(kTicksPerSecond);
+}
 
 void ReplayTimelineWidget::send(std::uint8_t action, double time) {
   if (sender_) sender_(action, time);

@@ -4,10 +4,11 @@
 // BehaviorPanelWidget following <ns><executor> read-only, its 3D scene on its own marker topic. The
 // player refuses every edit; the tree widget's editing controls are off besides.
 
+#include <deque>
 #include <future>
 #include <memory>
 #include <string>
-#include <vector>
+#include <utility>
 
 #include <QTimer>
 #include <QWidget>
@@ -47,6 +48,7 @@ class ReplayPanelWidget : public QWidget {
     std::string message;
   };
   void send(std::uint8_t action, double time);
+  void startNext();
   void collectReplies();
   void onStatus(const behavior_msgs::ReplayStatus& status);
 
@@ -58,7 +60,10 @@ class ReplayPanelWidget : public QWidget {
   behavior_msgs::ReplayStatus status_;
   ros::NodeHandle node_handle_;
   ros::Subscriber status_subscriber_;
-  std::vector<std::future<Reply>> pending_;
+  // One call in flight at a time, in order (seeks while scrubbing must not overtake each other);
+  // queued seeks collapse into the newest.
+  std::future<Reply> in_flight_;
+  std::deque<std::pair<std::uint8_t, double>> queued_;
   QTimer reply_timer_;
 };
 
