@@ -65,25 +65,16 @@ void ReplayPanelWidget::startNext() {
   if (queued_.empty()) return;
   const auto [action, time] = queued_.front();
   queued_.pop_front();
-  const std::string service = ns_ + "/control";
-  in_flight_ = std::async(std::launch::async, [service, action = action, time = time] {
-    behavior_msgs::ReplayControl call;
-    call.request.action = action;
-    call.request.time = time;
-    Reply reply;
-    if (!ros::service::call(service, call)) {
-      reply.message = "no answer from " + service + " (is behavior_cli replay running?)";
-    } else {
-      reply.success = call.response.success;
-      reply.message = call.response.message;
-    }
-    return reply;
-  });
+  behavior_msgs::ReplayControl::Request request;
+  request.action = action;
+  request.time = time;
+  in_flight_ =
+      callServiceAsync<behavior_msgs::ReplayControl>(ns_ + "/control", request, "(is behavior_cli replay running?)");
 }
 
 void ReplayPanelWidget::collectReplies() {
   if (!in_flight_.valid() || in_flight_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  const Reply reply = in_flight_.get();
+  const ServiceReply reply = in_flight_.get();
   timeline_->showReply(reply.success, QString::fromStdString(reply.message));
   startNext();
 }

@@ -44,18 +44,7 @@ void ScenePanel::connectToExecutor() {
       [this](const behavior_msgs::SceneState::ConstPtr& state) { widget_->showState(*state); });
   const std::string service = executor + "/scene/edit";
   widget_->setEditSender([this, service](const behavior_msgs::EditScene::Request& request) {
-    pending_.push_back(std::async(std::launch::async, [service, request] {
-      behavior_msgs::EditScene call;
-      call.request = request;
-      EditReply reply;
-      if (!ros::service::call(service, call)) {
-        reply.message = "no answer from " + service + " (is the robot's scene running?)";
-      } else {
-        reply.success = call.response.success;
-        reply.message = call.response.message;
-      }
-      return reply;
-    }));
+    pending_.push_back(callServiceAsync<behavior_msgs::EditScene>(service, request, "(is the robot's scene running?)"));
   });
 }
 
@@ -65,7 +54,7 @@ void ScenePanel::collectReplies() {
       ++it;
       continue;
     }
-    const EditReply reply = it->get();
+    const ServiceReply reply = it->get();
     widget_->showEditResult(reply.success, QString::fromStdString(reply.message));
     it = pending_.erase(it);
   }

@@ -17,6 +17,7 @@
 
 #include <behavior_msgs/ReplayStatus.h>
 
+#include "rviz_behavior_panel/async_service_call.h"
 #include "rviz_behavior_panel/scene_publisher.h"
 
 namespace rviz_behavior_panel {
@@ -43,10 +44,6 @@ class ReplayPanelWidget : public QWidget {
   void statusShown();
 
  private:
-  struct Reply {
-    bool success = false;
-    std::string message;
-  };
   void send(std::uint8_t action, double time);
   void startNext();
   void collectReplies();
@@ -62,7 +59,7 @@ class ReplayPanelWidget : public QWidget {
   ros::Subscriber status_subscriber_;
   // One call in flight at a time, in order (seeks while scrubbing must not overtake each other);
   // queued seeks collapse into the newest.
-  std::future<Reply> in_flight_;
+  std::future<ServiceReply> in_flight_;
   std::deque<std::pair<std::uint8_t, double>> queued_;
   QTimer reply_timer_;
 };

@@ -15,6 +15,8 @@
 #include <behavior_msgs/EditScene.h>
 #include <behavior_msgs/SceneState.h>
 
+#include "rviz_behavior_panel/async_service_call.h"
+
 namespace rviz_behavior_panel {
 
 class ScenePanelWidget;
@@ -30,10 +32,6 @@ class ScenePanel : public rviz::Panel {
   void save(rviz::Config config) const override;
 
  private:
-  struct EditReply {
-    bool success = false;
-    std::string message;
-  };
   void connectToExecutor();
   void collectReplies();
 
@@ -41,7 +39,7 @@ class ScenePanel : public rviz::Panel {
   QString executor_ = "/behavior_executor";
   ros::NodeHandle node_handle_;
   ros::Subscriber state_subscriber_;
-  std::vector<std::future<EditReply>> pending_;
+  std::vector<std::future<ServiceReply>> pending_;
   QTimer reply_timer_;
 };
 
