@@ -191,7 +191,8 @@ void ReplayPlayer::republishLatest(double time) {
   }
   if (streams.empty()) return;
   // Each publisher's last message on each topic: the state of the scene, robot and camera then.
-  const ros::Time from = std::max(run_->begin(), at - ros::Duration(kLatestWindow));
+  // In seconds: a run recorded on sim time starts near 0, and a ros::Time cannot go below it.
+  const ros::Time from(std::max(run_->begin().toSec(), at.toSec() - kLatestWindow));
   rosbag::View view(run_->bag(), rosbag::TopicQuery(streams), from, at);
   std::map<std::pair<std::string, std::string>, rosbag::MessageInstance> latest;
   for (const rosbag::MessageInstance& message : view) {
