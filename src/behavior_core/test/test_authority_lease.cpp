@@ -186,6 +186,11 @@ TEST_F(AuthorityLease, ASilentHolderLosesTheLeaseAndARunningOneKeepsIt) {
 
 TEST_F(AuthorityLease, TheCliShowsTheHolderAndIsRefusedWhileAnotherHoldsIt) {
   std::string output;
+  // Alice's replica renews her 3 s lease from its timer, but each CLI call blocks this thread for a
+  // second or more (several on a loaded machine: CI saw her lease lapse and bob's load land), so her
+  // callbacks run on a thread of their own while the CLI runs.
+  ros::AsyncSpinner alice_renews(1);
+  alice_renews.start();
   ASSERT_EQ(cli("bob", "authority status", output), 0) << output;
   EXPECT_TRUE(contains(output, "\"holder\": \"alice\"")) << output;
   EXPECT_EQ(cli("bob", "set One duration 4.0", output), 1) << output;
@@ -197,5 +202,6 @@ TEST_F(AuthorityLease, TheCliShowsTheHolderAndIsRefusedWhileAnotherHoldsIt) {
   // The CLI holds the lease across its invocations (the same operator id), until it lapses.
   ASSERT_EQ(cli("bob", "set One duration 4.0", output), 0) << output;
   ASSERT_EQ(cli("bob", "authority release", output), 0) << output;
+  alice_renews.stop();
   ASSERT_TRUE(spinUntil([&] { return alice->authorityState().holder.empty(); }, 3.0));
 }
