@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Fault injection: the tf publisher of the frame a running head action is defined in stops mid-motion.
-Asserts that the action fails about max_frame_age (1 s) after the last transform, with "lost mid-action:
+Asserts that the action fails about max_frame_age (1 s of sim time) after the last transform, with "lost mid-action:
 frame 'fault_target' is stale" in its log; that a stop for its command reaches the controller; that
 automatic execution stops and the robot stands; that the leaf then cannot execute, naming the stale
 frame; and that once the frame is published again the behavior runs to its end."""
@@ -45,7 +45,7 @@ class TargetPublisher:
                 transform.child_frame_id = "fault_target"
                 transform.transform.rotation.w = 1.0
                 self.broadcaster.sendTransform(transform)
-                self.last_sent = time.monotonic()
+                self.last_sent = rospy.get_time()  # sim time, as the frame's age is counted
             rate.sleep()
 
 
@@ -65,10 +65,12 @@ class TfFrameMissing(unittest.TestCase):
 
         target.on = False
         wait(lambda: leaves.has(look_id, TreeSnapshot.STATUS_FAILED), 10.0, "'%s' to fail" % look)
-        detection = time.monotonic() - target.last_sent
-        rospy.loginfo("fault_tf_frame_missing: the action failed %.2f s after the frame's last transform", detection)
+        # Ages are counted in sim time (the simulator may run slower than real time on a loaded machine).
+        detection = rospy.get_time() - target.last_sent
+        rospy.loginfo("fault_tf_frame_missing: the action failed %.2f s of sim time after the frame's last transform",
+                      detection)
         self.assertGreater(detection, 0.5 * MAX_FRAME_AGE, "failed before the frame could be stale")
-        self.assertLess(detection, MAX_FRAME_AGE + 1.0)
+        self.assertLess(detection, MAX_FRAME_AGE + 0.6)
         wait(lambda: any("lost mid-action: frame 'fault_target' is stale" in text
                          for text in leaves.logs.get(look_id, [])), 2.0, "the reason in the log")
         wait(lambda: leaves.automatic is False, 2.0, "automatic execution to stop")
