@@ -49,6 +49,9 @@ add_library(scene_objects
   src/shape_count.cpp
 )
 target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
+# The shape count's loop is vectorized at -O3 only (GCC 12 at -O2 leaves it scalar: 4.4 against 0.7 ms
+# on a 921,600-point cloud, docs/benchmarks.md).
+set_source_files_properties(src/shape_count.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_dependencies(scene_objects ${catkin_EXPORTED_TARGETS})
 
 # The plugins (object types, SceneAction). Nothing links it: pluginlib loads it, so its factories

@@ -82,9 +82,15 @@ on_robot rosrun behavior_core lossy_relay _robot:=/bench_executor _operators:=/l
 
 if [ "$mode" != --bench ]; then
   # An operator on the other host: a whole tree, an edit applied and acknowledged, seen on the robot.
-  status=$(on_operators rosrun behavior_core behavior_cli --executor /bench_executor status 2>&1)
-  echo "$status" | grep -q '"behavior": "Bench.json"'
-  check operator_syncs_across_hosts $? "behavior_cli status from the operators' host: $(echo "$status" | tail -2 | tr '"<>&' "'    ")"
+  # The executor loads the 500-node tree after it starts: ask until the status names it (60 s).
+  synced=1
+  for _ in $(seq 1 30); do
+    status=$(on_operators rosrun behavior_core behavior_cli --executor /bench_executor status 2>&1)
+    echo "$status" | grep -q '"behavior": "Bench.json"' && { synced=0; break; }
+    sleep 2
+  done
+  check operator_syncs_across_hosts $synced "behavior_cli status from the operators' host: $(echo "$status" |
+    grep -v '^ *[]}{[]*,\?$' | head -3 | tr '"<>&\n' "'    ;"); executor: $(tail -2 "$dir/executor.log" | tr '"<>&\n' "'    ;")"
   leaf=$(echo "$status" | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["leaves"][0]["name"])' 2>/dev/null)
   edit=$(on_operators rosrun behavior_core behavior_cli --executor /bench_executor --operator remote_alice set "$leaf" duration 3.25 2>&1)
   check operator_edit_applied_across_hosts $? "set from the operators' host: $(echo "$edit" | tail -1 | tr '"<>&' "'    ")"

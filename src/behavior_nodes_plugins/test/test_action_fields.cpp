@@ -23,7 +23,7 @@ const char* kAllActions = R"({"type": "Sequence", "name": "Door", "children": [
    "mode": "goal", "x": -0.6, "y": 0.25, "yawDeg": 15.0,
    "footsteps": [{"side": "left", "x": 0.1, "y": 0.1, "z": 0.0, "yawDeg": 5.0},
                  {"side": "right", "x": 0.2, "y": -0.1, "z": 0.02, "yawDeg": -5.0}],
-   "swingDuration": 0.8, "transferDuration": 0.25},
+   "swingDuration": 0.8, "transferDuration": 0.25, "avoidOccupied": false},
   {"type": "ArmAction", "name": "ReachLeftLever", "executeAfter": "Previous", "side": "left", "mode": "taskspace",
    "preset": "custom", "jointAnglesDeg": [10.0, 20.0, 30.0, -40.0, 5.0, 6.0, 7.0], "parentFrame": "door_lever",
    "x": 0.1, "y": 0.05, "z": -0.02, "rollDeg": 30.0, "pitchDeg": -10.0, "yawDeg": 45.0, "trajectoryDuration": 2.5,
@@ -101,8 +101,8 @@ TEST(ActionFields, EveryActionTypeLoadsAsAnActionWithTheDocumentedFields) {
                           "orientationToleranceDeg",
                           "holdPoseInWorld"};
   EXPECT_EQ(declaredNames("ArmAction"), arm_like);
-  EXPECT_EQ(declaredNames("WalkAction"),
-            (Names{"parentFrame", "mode", "x", "y", "yawDeg", "footsteps", "swingDuration", "transferDuration"}));
+  EXPECT_EQ(declaredNames("WalkAction"), (Names{"parentFrame", "mode", "x", "y", "yawDeg", "footsteps", "swingDuration",
+                                                "transferDuration", "avoidOccupied"}));
   EXPECT_EQ(declaredNames("ScrewPrimitiveAction"),
             (Names{"side", "objectFrame", "screwAxisPose", "translation", "rotationDeg", "maxLinearSpeed",
                    "maxAngularSpeedDeg", "positionTolerance", "orientationToleranceDeg", "holdPoseInWorld"}));

@@ -38,6 +38,91 @@ std::vector<Eigen::Vector3d> boundingCorners(const CountShape& shape) {
   return corners;
 }
 
+struct PixelRect {
+  int u0, v0, u1, v1;  // inclusive
+};
+
+struct ShapeTest {
+  float m[12];  // cloud frame -> the shape's frame, row-major 3x4
+  float r2, half_length;
+  Eigen::Vector3f half;
+
+  ShapeTest(const CountShape& shape)
+      : r2(static_cast<float>(shape.radius * shape.radius)),
+        half_length(static_cast<float>(0.5 * shape.length)),
+        half((0.5 * shape.size).cast<float>()) {
+    const Eigen::Isometry3d to_shape = shape.pose.inverse();
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) m[4 * row + col] = static_cast<float>(to_shape.linear()(row, col));
+      m[4 * row + 3] = static_cast<float>(to_shape.translation()(row));
+    }
+  }
+
+  // Whether the point at xyz (three floats) is inside. No finiteness test: a NaN or infinite
+  // coordinate makes a NaN or infinite q, which fails every comparison of the containment rule.
+  template <CountShape::Kind kind>
+  inline __attribute__((always_inline)) bool contains(const float* xyz) const {
+    const float x = xyz[0], y = xyz[1], z = xyz[2];
+    const Eigen::Vector3f q(m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
+                            m[8] * x + m[9] * y + m[10] * z + m[11]);
+    return insideShape<float>(kind, q, r2, half_length, half);
+  }
+};
+
+// Points inside among the rectangle's; one loop per kind without branches in it, so that the
+// compiler turns it into vector code (8 points at a time where the CPU has AVX2: the clone below).
+template <CountShape::Kind kind>
+inline __attribute__((always_inline)) std::size_t countInRect(const OrganizedCloud& cloud, const PixelRect& rect,
+                                                              const ShapeTest& test) {
+  std::size_t inside = 0;
+  const std::size_t span = std::size_t(rect.u1 - rect.u0 + 1);
+  for (int v = rect.v0; v <= rect.v1; ++v) {
+    const float* xyz = cloud.points[std::size_t(v) * cloud.width + rect.u0].data();
+    std::uint32_t row_inside = 0;
+    for (std::size_t i = 0; i < span; ++i) row_inside += test.contains<kind>(xyz + 3 * i) ? 1u : 0u;
+    inside += row_inside;
+  }
+  return inside;
+}
+
+// With colors: the points inside and their colors summed (only for the HSV bounds; branching).
+template <CountShape::Kind kind>
+std::size_t countAndSumColors(const OrganizedCloud& cloud, const std::uint8_t* colors, const PixelRect& rect,
+                              const ShapeTest& test, Eigen::Vector3d& rgb_sum) {
+  std::size_t inside = 0;
+  std::uint64_t r = 0, g = 0, b = 0;
+  for (int v = rect.v0; v <= rect.v1; ++v) {
+    for (int u = rect.u0; u <= rect.u1; ++u) {
+      const std::size_t index = std::size_t(v) * cloud.width + u;
+      if (!test.contains<kind>(cloud.points[index].data())) continue;
+      ++inside;
+      const std::uint8_t* c = colors + 3 * index;
+      r += c[0], g += c[1], b += c[2];
+    }
+  }
+  rgb_sum = Eigen::Vector3d(double(r), double(g), double(b));
+  return inside;
+}
+
+// The hot loop, compiled twice where GCC can (x86-64 with AVX2 and FMA, and the baseline); the
+// loader picks the clone the CPU runs. Eigen::Vector3f is three packed floats, so a row of the
+// cloud is one float array.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SHAPE_COUNT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SHAPE_COUNT_CLONES
+#endif
+static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "a cloud row must be one float array");
+
+SHAPE_COUNT_CLONES std::size_t countPoints(const OrganizedCloud& cloud, const PixelRect& rect, const ShapeTest& test,
+                                           CountShape::Kind kind) {
+  switch (kind) {
+    case CountShape::Kind::Sphere: return countInRect<CountShape::Kind::Sphere>(cloud, rect, test);
+    case CountShape::Kind::Capsule: return countInRect<CountShape::Kind::Capsule>(cloud, rect, test);
+    default: return countInRect<CountShape::Kind::Box>(cloud, rect, test);
+  }
+}
+
 }  // namespace
 
 ShapeCount countPointsInShape(const OrganizedCloud& cloud, const std::uint8_t* colors, const PinholeIntrinsics& camera,
@@ -66,29 +151,24 @@ ShapeCount countPointsInShape(const OrganizedCloud& cloud, const std::uint8_t* c
     v1 = std::min(v1, static_cast<int>(std::ceil(vmax)));
   }
   if (u1 < u0 || v1 < v0) return count;
-  // Points into the shape's frame: one affine map per point, float for speed.
-  const Eigen::Affine3f to_shape = shape.pose.inverse().cast<float>();
-  const float r2 = static_cast<float>(shape.radius * shape.radius);
-  const float half_length = static_cast<float>(0.5 * shape.length);
-  const Eigen::Vector3f half = (0.5 * shape.size).cast<float>();
-  const CountShape::Kind kind = shape.kind;
-  double r = 0.0, g = 0.0, b = 0.0;
-  for (int v = v0; v <= v1; ++v) {
-    const std::size_t row = std::size_t(v) * cloud.width;
-    for (int u = u0; u <= u1; ++u) {
-      const Eigen::Vector3f& p = cloud.points[row + u];
-      if (!std::isfinite(p.z())) continue;
-      const Eigen::Vector3f q = to_shape * p;
-      if (!insideShape<float>(kind, q, r2, half_length, half)) continue;
-      ++count.points;
-      if (colors != nullptr) {
-        const std::uint8_t* c = colors + 3 * (row + u);
-        r += c[0], g += c[1], b += c[2];
-      }
+  const ShapeTest test(shape);
+  const PixelRect rect{u0, v0, u1, v1};
+  if (colors == nullptr) {
+    count.points = countPoints(cloud, rect, test, shape.kind);
+  } else {
+    Eigen::Vector3d rgb_sum;
+    switch (shape.kind) {
+      case CountShape::Kind::Sphere:
+        count.points = countAndSumColors<CountShape::Kind::Sphere>(cloud, colors, rect, test, rgb_sum);
+        break;
+      case CountShape::Kind::Capsule:
+        count.points = countAndSumColors<CountShape::Kind::Capsule>(cloud, colors, rect, test, rgb_sum);
+        break;
+      default: count.points = countAndSumColors<CountShape::Kind::Box>(cloud, colors, rect, test, rgb_sum); break;
     }
+    if (count.points > 0) count.mean_rgb = rgb_sum / double(count.points);
   }
   count.pixels_visited = std::size_t(u1 - u0 + 1) * std::size_t(v1 - v0 + 1);
-  if (colors != nullptr && count.points > 0) count.mean_rgb = Eigen::Vector3d(r, g, b) / double(count.points);
   return count;
 }
 

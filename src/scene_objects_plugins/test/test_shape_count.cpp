@@ -29,10 +29,10 @@ Scene scene(unsigned seed = 4) {
   for (int v = 0; v < 180; ++v) {
     for (int u = 0; u < 320; ++u) {
       const bool bump = std::abs(u - 160) < 30 && std::abs(v - 90) < 20;
-      const bool hole = (u * 7 + v * 3) % 23 == 0;  // no stereo match
+      const bool hole = (u * 7 + v * 3) % 23 == 0;  // no stereo match: NaN, or infinitely far
       const double z = (bump ? 1.5 : 2.0) + noise(random);
       s.cloud.points.push_back(
-          hole ? Eigen::Vector3f::Constant(std::nanf(""))
+          hole ? Eigen::Vector3f::Constant(u % 2 == 0 ? std::nanf("") : INFINITY)
                : Eigen::Vector3f((u - kCamera.cx) / kCamera.fx * z, (v - kCamera.cy) / kCamera.fy * z, z));
       for (int c = 0; c < 3; ++c) s.colors.push_back(bump ? (c == 0 ? 200 : 20) : 128);
     }

@@ -45,7 +45,8 @@ inline bool insideShape(CountShape::Kind kind, const Eigen::Matrix<Scalar, 3, 1>
     const Scalar dz = q.z() - std::clamp(q.z(), -half_length, half_length);
     return q.x() * q.x() + q.y() * q.y() + dz * dz <= r2;
   }
-  return std::abs(q.x()) <= half.x() && std::abs(q.y()) <= half.y() && std::abs(q.z()) <= half.z();
+  // & rather than &&: no branch, so the count's loop can be vector code.
+  return (std::abs(q.x()) <= half.x()) & (std::abs(q.y()) <= half.y()) & (std::abs(q.z()) <= half.z());
 }
 
 struct ShapeCount {
