@@ -82,7 +82,7 @@ target_include_directories(scene_benchmark PRIVATE test)  # the synthetic door i
 target_link_libraries(scene_benchmark scene_objects)
 
 # The operator's first-person overlay (OpenCV, no ROS) and its node.
-add_library(scene_overlay src/scene_overlay.cpp)
+add_library(scene_overlay src/scene_overlay.cpp src/selected_goal_markers.cpp)
 target_link_libraries(scene_overlay ${OpenCV_LIBS})
 add_dependencies(scene_overlay ${catkin_EXPORTED_TARGETS})  # shape_count.h reaches the message headers
 add_executable(scene_overlay_node src/ros/scene_overlay_node.cpp)
@@ -111,6 +111,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_hsv_ball_detector scene_hsv_detector gtest_main)
   catkin_add_gtest(test_scene_overlay test/test_scene_overlay.cpp)
   target_link_libraries(test_scene_overlay scene_overlay gtest_main)
+  catkin_add_gtest(test_selected_goal_markers test/test_selected_goal_markers.cpp)
+  target_link_libraries(test_selected_goal_markers scene_overlay gtest_main)
   # Everything this package exports loads by name through pluginlib.
   catkin_add_gtest(test_scene_plugin_loading test/test_scene_plugin_loading.cpp)
   target_link_libraries(test_scene_plugin_loading scene_objects_plugin_registry ${catkin_LIBRARIES} gtest_main)

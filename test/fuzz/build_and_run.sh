@@ -65,9 +65,9 @@ compile sync_messages_fuzzer "$core"/src/sync/*.cpp -lroscpp_serialization -lros
   && run sync_messages_fuzzer "$out/sync_corpus" || status=1
 # The behavior scene: its core library (no pluginlib, no ROS node code) on the behavior_core sources.
 scene=$ws/src/scene_objects_plugins
-# Not the color detector nor the overlay (OpenCV, their own gtests) nor the benchmarks; PCL for the door's plane
+# Not the color detector nor the overlay and its selected-goal markers (OpenCV, their own gtests) nor the benchmarks; PCL for the door's plane
 # fit, OctoMap for the occupancy map.
-scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector -e scene_overlay -e _benchmark)
+scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector -e scene_overlay -e selected_goal_markers -e _benchmark)
 pcl_include=$(ls -d /usr/include/pcl-1.* | head -1)
 mkdir -p "$out/scene_corpus"
 # Inputs that once crashed it run first, every time.

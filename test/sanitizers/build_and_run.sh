@@ -69,11 +69,11 @@ for feature in turn_walk_turn_planner footstep_resolution screw_helix joint_pres
 done
 
 # The behavior scene's core library (the sources the scene fuzz target builds: no pluginlib, no ROS
-# node code, not the OpenCV detector or overlay) with PCL for the door's plane fit and OctoMap for the
-# occupancy map, and its gtests.
+# node code, not the OpenCV detector, overlay or selected-goal markers) with PCL for the door's plane
+# fit and OctoMap for the occupancy map, and its gtests.
 scene=$ws/src/scene_objects_plugins
 pcl_include=$(ls -d /usr/include/pcl-1.* | head -1)
-scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector \
+scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector -e selected_goal_markers \
                 -e scene_overlay -e _benchmark)
 flags+=(-I"$scene/include" -I"$pcl_include")
 mkdir -p "$out/scene_obj"

@@ -47,6 +47,7 @@ void BehaviorPanel::connectWidget() {
   SceneOptions options;
   options.marker_topic = marker_topic_.toStdString();
   options.gizmo_topic = gizmo_topic_.toStdString();
+  options.selected_topic = selected_topic_.toStdString();
   options.fixed_frame = [this] { return vis_manager_->getFixedFrame().toStdString(); };
   options.frame_lookup = [buffer](const std::string& target, const std::string& source, tf2::Transform& out) {
     if (!buffer) return false;
@@ -75,6 +76,7 @@ void BehaviorPanel::load(const rviz::Config& config) {
   read("Executor", executor_, false);
   read("Marker Topic", marker_topic_, true);
   read("Gizmo Topic", gizmo_topic_, true);
+  read("Selected Goal Topic", selected_topic_, true);
   if (changed && connected_) connectWidget();
 }
 
@@ -83,6 +85,7 @@ void BehaviorPanel::save(rviz::Config config) const {
   config.mapSetValue("Executor", executor_);
   config.mapSetValue("Marker Topic", marker_topic_);
   config.mapSetValue("Gizmo Topic", gizmo_topic_);
+  config.mapSetValue("Selected Goal Topic", selected_topic_);
 }
 
 }  // namespace rviz_behavior_panel

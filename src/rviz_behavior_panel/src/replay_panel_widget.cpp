@@ -30,6 +30,7 @@ ReplayPanelWidget::~ReplayPanelWidget() {
 void ReplayPanelWidget::connectTo(const std::string& ns, SceneOptions options) {
   ns_ = ns;
   options.gizmo_topic.clear();
+  options.selected_topic.clear();  // the robot's overlay draws the live panel's selection, not a replay's
   options_ = std::move(options);
   following_.clear();
   timeline_->showDisconnected(

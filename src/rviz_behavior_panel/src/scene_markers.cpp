@@ -257,6 +257,19 @@ std::vector<Marker> nodeMarkers(const NodeGeometry& geometry) {
   return out;
 }
 
+visualization_msgs::MarkerArray selectedGoalMarkers(const std::optional<NodeGeometry>& selected) {
+  visualization_msgs::MarkerArray array;
+  Marker clear;
+  clear.action = Marker::DELETEALL;
+  array.markers.push_back(clear);
+  if (!selected) return array;
+  for (Marker& marker : nodeMarkers(*selected)) {
+    marker.ns = "selected";
+    array.markers.push_back(std::move(marker));
+  }
+  return array;
+}
+
 std::vector<Marker> frameMarkers(const std::vector<std::string>& frames) {
   std::vector<Marker> out;
   for (const auto& frame : frames) {

@@ -16,6 +16,8 @@ ScenePublisher::ScenePublisher(ros::NodeHandle& handle, const SceneOptions& opti
           if (!all.markers.empty()) subscriber.publish(all);
         });
   }
+  if (!options_.selected_topic.empty())
+    selected_publisher_ = handle.advertise<visualization_msgs::MarkerArray>(options_.selected_topic, 1, true);
   if (!options_.gizmo_topic.empty()) {
     server_ = std::make_unique<interactive_markers::InteractiveMarkerServer>(options_.gizmo_topic);
     gizmo_ = std::make_unique<PoseGizmo>(*server_, writer);
@@ -26,6 +28,7 @@ ScenePublisher::ScenePublisher(ros::NodeHandle& handle, const SceneOptions& opti
 ScenePublisher::~ScenePublisher() {
   footsteps_.reset();
   gizmo_.reset();
+  if (selected_publisher_ && selected_sent_.markers.size() > 1) selected_publisher_.publish(selectedGoalMarkers({}));
   if (publisher_) {
     visualization_msgs::MarkerArray gone = markers_.clear();
     if (!gone.markers.empty()) publisher_.publish(gone);
@@ -35,12 +38,19 @@ ScenePublisher::~ScenePublisher() {
 void ScenePublisher::update(const behavior_core::BehaviorTree& tree, behavior_core::NodeId selected) {
   const std::string fixed = options_.fixed_frame ? options_.fixed_frame() : std::string("world");
   std::vector<NodeGeometry> scene = readSceneGeometry(tree, selected, fixed);
+  std::optional<NodeGeometry> chosen;
+  for (const auto& geometry : scene)
+    if (geometry.id == selected) chosen = geometry;
   if (gizmo_) {
-    std::optional<NodeGeometry> chosen;
-    for (const auto& geometry : scene)
-      if (geometry.id == selected) chosen = geometry;
     gizmo_->show(chosen);
     footsteps_->show(chosen);
+  }
+  if (selected_publisher_) {
+    visualization_msgs::MarkerArray goal = selectedGoalMarkers(chosen);
+    if (goal.markers != selected_sent_.markers) {  // updates come at the tree's rate; send changes only
+      selected_publisher_.publish(goal);
+      selected_sent_ = std::move(goal);
+    }
   }
   if (!publisher_) return;
   visualization_msgs::MarkerArray changes = markers_.update(scene, options_.frame_lookup, fixed);

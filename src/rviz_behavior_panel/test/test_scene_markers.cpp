@@ -351,3 +351,24 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// The selected node alone, for the first-person overlay: each message starts by clearing the last
+// selection, then carries the node's markers in namespace "selected"; no selection clears only.
+TEST_F(SceneTree, TheSelectedGoalAloneReplacesTheLastSelection) {
+  auto geometry = *readGeometry(node("Reach"), "world");
+  geometry.selected = true;
+  const auto goal = selectedGoalMarkers(geometry);
+  ASSERT_GE(goal.markers.size(), 2u);
+  EXPECT_EQ(goal.markers[0].action, Marker::DELETEALL);
+  const auto node_markers = nodeMarkers(geometry);
+  ASSERT_EQ(goal.markers.size(), node_markers.size() + 1);
+  for (std::size_t i = 1; i < goal.markers.size(); ++i) {
+    EXPECT_EQ(goal.markers[i].ns, "selected");
+    EXPECT_EQ(goal.markers[i].header.frame_id, "door");
+    EXPECT_EQ(goal.markers[i].type, node_markers[i - 1].type);
+  }
+  EXPECT_GE(count(goal.markers, Marker::CUBE), 4);  // the hand, as rviz shows it
+  const auto none = selectedGoalMarkers(std::nullopt);
+  ASSERT_EQ(none.markers.size(), 1u);
+  EXPECT_EQ(none.markers[0].action, Marker::DELETEALL);
+}

@@ -1,6 +1,7 @@
 #include "scene_objects_plugins/scene_overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <utility>
@@ -48,6 +49,83 @@ void tintMask(const OverlayDetection& detection, const cv::Scalar& color, double
       if (!mask[x]) continue;
       for (int c = 0; c < 3; ++c) pixel[x][c] = cv::saturate_cast<std::uint8_t>(keep * pixel[x][c] + tint * color[c]);
     }
+  }
+}
+// A segment whose ends are both in front of the camera; false (nothing drawn) otherwise.
+bool projectSegment(const PinholeIntrinsics& camera, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                    cv::Point2d& pa, cv::Point2d& pb) {
+  return projectToPixel(camera, a, pa) && projectToPixel(camera, b, pb);
+}
+
+void drawPolyline(const PinholeIntrinsics& camera, const std::vector<Eigen::Vector3d>& points, bool closed,
+                  const cv::Scalar& color, cv::Mat& image) {
+  for (std::size_t i = 0; i + 1 < points.size() + (closed ? 1 : 0); ++i) {
+    cv::Point2d a, b;
+    if (projectSegment(camera, points[i], points[(i + 1) % points.size()], a, b))
+      cv::line(image, a, b, color, 1, cv::LINE_AA);
+  }
+}
+
+// A circle of the given radius about the pose's z, at height z, in the camera frame.
+std::vector<Eigen::Vector3d> ring(const Eigen::Isometry3d& pose, double radius, double z) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 24; ++i) {
+    const double angle = 2.0 * M_PI * i / 24;
+    points.push_back(pose * Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), z));
+  }
+  return points;
+}
+
+// Outlines only, so the image under the goal stays visible.
+void drawGoalPart(const PinholeIntrinsics& camera, const OverlayGoalPart& part, cv::Mat& image) {
+  const Eigen::Isometry3d& pose = part.pose_in_camera;
+  const Eigen::Vector3d half = 0.5 * part.scale;
+  switch (part.kind) {
+    case OverlayGoalPart::Kind::Arrow: {
+      // rviz: from points[0] to points[1], else along the pose's x for scale.x.
+      const Eigen::Vector3d from = part.points.size() >= 2 ? pose * part.points[0] : pose.translation();
+      const Eigen::Vector3d to =
+          part.points.size() >= 2 ? pose * part.points[1] : pose * Eigen::Vector3d(part.scale.x(), 0, 0);
+      cv::Point2d a, b;
+      if (projectSegment(camera, from, to, a, b)) cv::arrowedLine(image, a, b, part.color, 2, cv::LINE_AA, 0, 0.2);
+      break;
+    }
+    case OverlayGoalPart::Kind::Box: {
+      std::vector<Eigen::Vector3d> corners;
+      for (int i = 0; i < 8; ++i)
+        corners.push_back(pose * Eigen::Vector3d((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
+                                                 (i & 4 ? 1 : -1) * half.z()));
+      for (int i = 0; i < 8; ++i)
+        for (int bit : {1, 2, 4}) {
+          if (i & bit) continue;  // each edge once: from the corner with the bit clear
+          cv::Point2d a, b;
+          if (projectSegment(camera, corners[i], corners[i | bit], a, b))
+            cv::line(image, a, b, part.color, 1, cv::LINE_AA);
+        }
+      break;
+    }
+    case OverlayGoalPart::Kind::Sphere: {
+      cv::Point2d center;
+      if (!projectToPixel(camera, pose.translation(), center)) break;
+      const int radius = std::max(1, static_cast<int>(std::lround(camera.fx * half.x() / pose.translation().z())));
+      cv::circle(image, center, radius, part.color, 1, cv::LINE_AA);
+      break;
+    }
+    case OverlayGoalPart::Kind::Cylinder: {
+      const auto bottom = ring(pose, half.x(), -half.z()), top = ring(pose, half.x(), half.z());
+      drawPolyline(camera, bottom, true, part.color, image);
+      drawPolyline(camera, top, true, part.color, image);
+      for (std::size_t i = 0; i < bottom.size(); i += bottom.size() / 4)
+        drawPolyline(camera, {bottom[i], top[i]}, false, part.color, image);
+      break;
+    }
+    case OverlayGoalPart::Kind::LineStrip: {
+      std::vector<Eigen::Vector3d> points;
+      for (const auto& p : part.points) points.push_back(pose * p);
+      drawPolyline(camera, points, false, part.color, image);
+      break;
+    }
+    case OverlayGoalPart::Kind::Text: break;  // with the labels
   }
 }
 }  // namespace
@@ -99,7 +177,16 @@ void drawSceneOverlay(const OverlayContent& content, cv::Mat& image) {
     }
     frames.emplace_back(origin, &frame);
   }
+  for (const auto& part : content.goal) drawGoalPart(content.camera, part, image);
   std::vector<cv::Rect> labels;
+  // The selected goal's label first: what the operator is looking for.
+  for (const auto& part : content.goal) {
+    cv::Point2d at;
+    if (part.kind != OverlayGoalPart::Kind::Text ||
+        !projectToPixel(content.camera, part.pose_in_camera.translation(), at))
+      continue;
+    drawLabel(image, part.text, cv::Point(static_cast<int>(at.x), static_cast<int>(at.y)), part.color, labels);
+  }
   for (const auto& [origin, frame] : frames) {
     const std::string label = frame->name + (frame->frozen ? " (frozen)" : "") + (frame->ready ? "" : " (stale)");
     drawLabel(image, label, cv::Point(static_cast<int>(origin.x) + 4, static_cast<int>(origin.y) + 12),

@@ -8,7 +8,8 @@ object's frame where tf2 and the camera's intrinsics project it (its axes in pur
 blue next to the projected origin), and leave the image's pixels away from every box as they were. The overlay
 is saved as a test artifact (~artifact, default test_results/scene_objects_plugins/scene_overlay.png)
 for a person to look at. Waits on
-conditions with a wall-clock ~timeout, never sleeps. Operators' edits (<executor>/scene/edit):
+conditions with a wall-clock ~timeout, never sleeps. A selected goal published as a behavior panel
+does (a sphere on an object's frame) is drawn as a circle where it projects. Operators' edits (<executor>/scene/edit):
 freeze and unfreeze show in the state, a setup and delete of a new object too; an unknown type,
 fields that are not JSON, an unknown operation and deleting a missing object are refused with the
 reason and change nothing.
@@ -24,6 +25,8 @@ import rostest
 from behavior_msgs.msg import DetectionArray, SceneState
 from behavior_msgs.srv import EditScene, EditSceneRequest
 from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker, MarkerArray
 import tf2_ros
 
 
@@ -191,9 +194,64 @@ class SceneOverlay(unittest.TestCase):
                         "%d of %d bottom-row pixels away from the boxes changed" % (len(changed), len(untouched)))
 
 
-    def save_artifact(self, overlay):
+    def test_the_selected_goal_is_drawn_where_it_projects(self):
+        """What a behavior panel publishes for its selected node (DELETEALL, then the node's markers)
+        appears in the overlay: a 20 cm sphere on the yellow ball's frame as a magenta circle about
+        where the frame projects, hollow, with its label."""
+        self.wait_for("objects %s ready" % list(self.objects), self.objects_ready)
+        goal = MarkerArray()
+        goal.markers.append(Marker(action=Marker.DELETEALL))
+        sphere = Marker(ns="selected", id=0, type=Marker.SPHERE, action=Marker.ADD)
+        sphere.header.frame_id = "scene/yellow_ball"
+        sphere.pose.orientation.w = 1.0
+        sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.2
+        sphere.color = ColorRGBA(1.0, 0.0, 1.0, 0.35)
+        label = Marker(ns="selected", id=1, type=Marker.TEXT_VIEW_FACING, action=Marker.ADD, text="SelectedGoal")
+        label.header.frame_id = "scene/yellow_ball"
+        label.pose.orientation.w = 1.0
+        label.scale.z = 0.05
+        label.color = ColorRGBA(1.0, 0.0, 1.0, 1.0)
+        goal.markers += [sphere, label]
+        publisher = rospy.Publisher(rospy.get_param("~selected_goal_topic", "/behavior_selected_goal"), MarkerArray,
+                                    queue_size=1, latch=True)
+        sent = rospy.Time.now()
+        publisher.publish(goal)
+        with self.cond:
+            self.overlays.clear()
+        # An overlay of an image taken a second after the goal was sent: the node has it by then.
+        self.wait_for("an overlay after the selected goal", lambda: any(s > sent + rospy.Duration(1.0) for s in self.overlays))
+        with self.cond:
+            stamp = max(self.overlays)
+            overlay = self.overlays[stamp]
+            k = self.camera_info.K
+        t = self.tf_buffer.lookup_transform(overlay.header.frame_id, "scene/yellow_ball", stamp,
+                                            rospy.Duration(5.0)).transform.translation
+        u, v = k[2] + k[0] * t.x / t.z, k[5] + k[4] * t.y / t.z
+        radius = k[0] * 0.1 / t.z
+
+        def magenta(x, y):
+            i = y * overlay.step + 3 * x
+            b, g, r = overlay.data[i:i + 3]
+            return b > 150 and r > 150 and g < 100
+        ring = inside = 0
+        for y in range(max(0, int(v - radius - 4)), min(overlay.height, int(v + radius + 5))):
+            for x in range(max(0, int(u - radius - 4)), min(overlay.width, int(u + radius + 5))):
+                if not magenta(x, y):
+                    continue
+                d = ((x - u) ** 2 + (y - v) ** 2) ** 0.5
+                ring += abs(d - radius) <= 2.5
+                inside += d < radius - 3
+        self.save_artifact(overlay, "scene_overlay_selected_goal.png")
+        self.assertGreaterEqual(ring, int(2 * radius), "%d magenta pixels on the %.1f px circle about (%.0f, %.0f)"
+                                % (ring, radius, u, v))
+        self.assertLess(inside, ring // 4, "the circle is filled: %d magenta pixels inside it" % inside)
+        publisher.publish(MarkerArray(markers=[Marker(action=Marker.DELETEALL)]))
+
+    def save_artifact(self, overlay, name=None):  # name: another file beside ~artifact
         path = rospy.get_param("~artifact", os.path.join(os.environ.get("ROS_HOME", os.path.expanduser("~/.ros")),
                                                          "test_results", "scene_objects_plugins", "scene_overlay.png"))
+        if name:
+            path = os.path.join(os.path.dirname(path), name)
         import matplotlib  # python3-matplotlib (config/debian-packages.txt)
         matplotlib.use("Agg")
         import matplotlib.image

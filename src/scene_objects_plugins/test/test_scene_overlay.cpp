@@ -1,5 +1,7 @@
 // The first-person overlay (scene_overlay.h): masks tinted by class, tracks and frames projected
 // where the pinhole model puts them, nothing drawn for what is behind the camera.
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -102,4 +104,66 @@ TEST(SceneOverlay, ABadImageOrMaskDrawsNothingAndDoesNotCrash) {
   cv::Mat mono(10, 10, CV_8UC1, cv::Scalar(7));
   EXPECT_NO_THROW(drawSceneOverlay(content, mono));
   EXPECT_EQ(cv::countNonZero(mono != 7), 0);
+}
+
+// The selected action's goal: a hand-sized box, a shape sphere, an arrow and a label, each where
+// the pinhole model puts it, outlines only (the pixels inside stay the image's); parts behind the
+// camera draw nothing.
+TEST(SceneOverlay, DrawsTheSelectedGoalWhereItProjects) {
+  OverlayContent content;
+  content.camera = kCamera;
+  OverlayGoalPart box;
+  box.kind = OverlayGoalPart::Kind::Box;
+  box.pose_in_camera.translation() = Eigen::Vector3d(-0.2, 0.0, 1.0);  // projects to (120, 90)
+  box.scale = Eigen::Vector3d(0.1, 0.1, 0.1);  // 20 px across at 1 m, less the far face's shrink
+  box.color = cv::Scalar(0, 255, 255);
+  content.goal.push_back(box);
+  OverlayGoalPart sphere;
+  sphere.kind = OverlayGoalPart::Kind::Sphere;
+  sphere.pose_in_camera.translation() = Eigen::Vector3d(0.2, 0.0, 1.0);  // (200, 90), 20 px radius
+  sphere.scale = Eigen::Vector3d::Constant(0.2);
+  sphere.color = cv::Scalar(255, 0, 255);
+  content.goal.push_back(sphere);
+  OverlayGoalPart arrow;
+  arrow.kind = OverlayGoalPart::Kind::Arrow;
+  arrow.points = {Eigen::Vector3d(0.0, 0.3, 1.0), Eigen::Vector3d(0.1, 0.3, 1.0)};  // (160, 150) to (180, 150)
+  arrow.color = cv::Scalar(0, 0, 255);
+  content.goal.push_back(arrow);
+  OverlayGoalPart label;
+  label.kind = OverlayGoalPart::Kind::Text;
+  label.pose_in_camera.translation() = Eigen::Vector3d(0.0, -0.3, 1.0);  // (160, 30)
+  label.text = "GraspRight";
+  label.color = cv::Scalar(255, 255, 255);
+  content.goal.push_back(label);
+  OverlayGoalPart behind = sphere;
+  behind.pose_in_camera.translation() = Eigen::Vector3d(0.0, 0.0, -1.0);
+  content.goal.push_back(behind);
+
+  const cv::Mat before = gray();
+  cv::Mat image = before.clone();
+  drawSceneOverlay(content, image);
+  auto isColor = [&](int x, int y, const cv::Scalar& color) {
+    const cv::Vec3b pixel = image.at<cv::Vec3b>(y, x);
+    return std::abs(pixel[0] - color[0]) + std::abs(pixel[1] - color[1]) + std::abs(pixel[2] - color[2]) < 120;
+  };
+  // The box's near face spans 120 +- 10.5 px, its far face 120 +- 9.5: its outline crosses the row
+  // through its center near x = 110 and 130, and its center stays the image's.
+  int box_edge = 0;
+  for (int x = 105; x <= 135; ++x) box_edge += isColor(x, 90, box.color);
+  EXPECT_GE(box_edge, 2);
+  EXPECT_EQ(changedPixels(before, image, cv::Rect(117, 87, 6, 6)), 0);
+  // The sphere's circle: 20 px from its center, left, right, above and below; nothing at its center.
+  for (const cv::Point& at : {cv::Point(180, 90), cv::Point(220, 90), cv::Point(200, 70), cv::Point(200, 110)}) {
+    int hits = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) hits += isColor(at.x + dx, at.y + dy, sphere.color);
+    EXPECT_GT(hits, 0) << "circle near " << at;
+  }
+  EXPECT_EQ(changedPixels(before, image, cv::Rect(195, 85, 10, 10)), 0);
+  // The arrow along its row, and the label's strip where its point projects.
+  for (int x = 162; x <= 175; x += 4) EXPECT_TRUE(isColor(x, 150, arrow.color)) << "arrow at x " << x;
+  EXPECT_GT(changedPixels(before, image, cv::Rect(160, 18, 60, 12)), 100);
+  // Away from every part: untouched (the part behind the camera drew nothing).
+  EXPECT_EQ(changedPixels(before, image, cv::Rect(0, 120, 100, 60)), 0);
+  EXPECT_EQ(changedPixels(before, image, cv::Rect(250, 120, 70, 60)), 0);
 }

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -29,6 +30,10 @@ constexpr const char* kExecuteAfterNamespace = "execute_after";
 
 // One node's markers, ids from 0.
 std::vector<visualization_msgs::Marker> nodeMarkers(const NodeGeometry& geometry);
+// The selected node's markers alone, for views other than rviz's 3D one (the robot's first-person
+// overlay): DELETEALL first, so each message replaces the last selection; then the node's markers
+// in namespace "selected". No selected node (or one without geometry): DELETEALL alone.
+visualization_msgs::MarkerArray selectedGoalMarkers(const std::optional<NodeGeometry>& selected);
 // A triad and the name at the origin of each frame.
 std::vector<visualization_msgs::Marker> frameMarkers(const std::vector<std::string>& frames);
 // From the leaf waited for to the waiting one, in the waiting leaf's frame (lookup bridges frames;

@@ -1,7 +1,8 @@
 #pragma once
 // The panel's 3D authoring scene over ROS: turns the replica's tree into the markers rviz's
 // MarkerArray display shows (only what changed is sent; a display that subscribes later gets
-// everything at once) and keeps the pose gizmo and the footstep gizmos on the selected node.
+// everything at once), publishes the selected node's markers on their own (for the first-person
+// overlay), and keeps the pose gizmo and the footstep gizmos on the selected node.
 // Called on the UI thread.
 
 #include <functional>
@@ -19,8 +20,10 @@ namespace rviz_behavior_panel {
 struct SceneOptions {
   std::string marker_topic = "/behavior_markers";  // empty: no markers
   std::string gizmo_topic = "/behavior_gizmo";     // empty: no gizmo
-  FrameLookup frame_lookup;                        // relates frames for execute-after arrows
-  std::function<std::string()> fixed_frame;        // the view's frame; "world" when unset
+  // The selected node's markers alone (latched; the robot's first-person overlay draws them); empty: none.
+  std::string selected_topic = "/behavior_selected_goal";
+  FrameLookup frame_lookup;                  // relates frames for execute-after arrows
+  std::function<std::string()> fixed_frame;  // the view's frame; "world" when unset
 };
 
 class ScenePublisher {
@@ -35,6 +38,8 @@ class ScenePublisher {
   SceneOptions options_;
   SceneMarkers markers_;
   ros::Publisher publisher_;
+  ros::Publisher selected_publisher_;
+  visualization_msgs::MarkerArray selected_sent_;  // what selected_publisher_ sent last
   std::unique_ptr<interactive_markers::InteractiveMarkerServer> server_;
   std::unique_ptr<PoseGizmo> gizmo_;
   std::unique_ptr<FootstepGizmos> footsteps_;

@@ -2,7 +2,9 @@
 // The operator's first-person view of the scene (paper, "Behavior scene" figure): the camera's
 // color image with each detection's mask tinted by its class, the persistent detections marked
 // stable (filled) or unstable (ring) with their ids, and the scene objects' frames drawn as axes
-// with their names, all projected with the camera's pinhole model. OpenCV only, no ROS.
+// with their names, and the goal of the action the operator selected (the panel's markers of it:
+// hand pose, footsteps, shape volume, screw axis) as outlines, all projected with the camera's
+// pinhole model. OpenCV only, no ROS.
 
 #include <string>
 #include <vector>
@@ -34,13 +36,25 @@ struct OverlayFrame {  // a scene object's frame
   bool ready = true;
 };
 
+// One piece of the selected action's goal, as an rviz marker describes it.
+struct OverlayGoalPart {
+  enum class Kind { Arrow, Box, Sphere, Cylinder, LineStrip, Text };
+  Kind kind = Kind::Box;
+  Eigen::Isometry3d pose_in_camera = Eigen::Isometry3d::Identity();  // optical frame
+  Eigen::Vector3d scale = Eigen::Vector3d::Constant(0.1);            // rviz's: full extents (box, sphere, cylinder)
+  std::vector<Eigen::Vector3d> points;           // arrow (from, to) and line strip, in the pose's frame
+  cv::Scalar color = cv::Scalar(255, 255, 255);  // BGR
+  std::string text;                              // Text: drawn at the pose's origin
+};
+
 struct OverlayContent {
   PinholeIntrinsics camera;  // of the image drawn on (scaled already if the image was)
   std::vector<OverlayDetection> detections;
   std::vector<OverlayTrack> tracks;
   std::vector<OverlayFrame> frames;
-  double axis_length = 0.1;  // m, the drawn frame axes
-  double tint = 0.45;        // share of the class color in a mask's pixels
+  std::vector<OverlayGoalPart> goal;  // the selected action's; drawn over everything else
+  double axis_length = 0.1;           // m, the drawn frame axes
+  double tint = 0.45;                 // share of the class color in a mask's pixels
 };
 
 // A class's color (BGR), the same on every call and in every process: hashed from the name.

@@ -2,9 +2,10 @@
 // color image and its camera_info, every detector's DetectionArray and the behavior scene's state
 // (behavior_msgs/SceneState); publishes `overlay` (sensor_msgs/Image, bgr8, the image's header)
 // once every detector has reported on that image, or ~max_wait s after it came. Scene object frames
-// and persistent detections are placed in the image through tf2 at the image's time.
+// and persistent detections are placed in the image through tf2 at the image's time, and so is the
+// action the operator selected in a behavior panel (its markers on selected_goal_topic).
 // Parameters (private): image_topic, camera_info_topic, detection_topics (list), scene_state_topic,
-// world_frame, max_wait (s), axis_length (m), tint (0..1).
+// selected_goal_topic, world_frame, max_wait (s), axis_length (m), tint (0..1).
 #include <deque>
 #include <set>
 #include <utility>
@@ -20,8 +21,10 @@
 
 #include <behavior_msgs/DetectionArray.h>
 #include <behavior_msgs/SceneState.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "scene_objects_plugins/scene_overlay.h"
+#include "scene_objects_plugins/selected_goal_markers.h"
 
 namespace scene_objects_plugins {
 namespace {
@@ -58,6 +61,9 @@ class SceneOverlayNode {
     subscribers_.push_back(
         nh.subscribe(params.param<std::string>("scene_state_topic", "/behavior_executor/scene/state"), 1,
                      &SceneOverlayNode::onSceneState, this));
+    subscribers_.push_back(nh.subscribe<visualization_msgs::MarkerArray>(
+        params.param<std::string>("selected_goal_topic", "/behavior_selected_goal"), 5,
+        [this](const visualization_msgs::MarkerArray::ConstPtr& update) { selected_goal_.apply(*update); }));
     publisher_ = nh.advertise<sensor_msgs::Image>("overlay", 2);
     flush_timer_ = nh.createWallTimer(ros::WallDuration(0.05), [this](const ros::WallTimerEvent&) { flush(); });
   }
@@ -139,6 +145,9 @@ class SceneOverlayNode {
         content.detections.push_back(detection);
       }
     const std::string& camera_frame = pending.image->header.frame_id;
+    content.goal = selected_goal_.parts([&](const std::string& frame, Eigen::Isometry3d& frame_in_camera) {
+      return lookup(camera_frame, frame, pending.image->header.stamp, frame_in_camera);
+    });
     Eigen::Isometry3d world_in_camera;
     if (!state_ || !lookup(camera_frame, world_frame_, pending.image->header.stamp, world_in_camera)) return content;
     for (const auto& d : state_->detections) {
@@ -181,6 +190,7 @@ class SceneOverlayNode {
   double max_wait_ = 0.5, axis_length_ = 0.1, tint_ = 0.45;
   PinholeIntrinsics camera_;
   behavior_msgs::SceneState::ConstPtr state_;
+  SelectedGoalMarkers selected_goal_;
   std::set<std::string> topics_;
   std::deque<PendingImage> pending_;
   std::vector<ros::Subscriber> subscribers_;
