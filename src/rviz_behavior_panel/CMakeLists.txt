@@ -69,6 +69,8 @@ add_library(rviz_behavior_panel_widgets
   src/behavior_panel_widget.cpp
   src/behavior_panel_structure_edits.cpp
   src/panel_test_hook.cpp
+  include/rviz_behavior_panel/scene_panel_test_hook.h
+  src/scene_panel_test_hook.cpp
   include/rviz_behavior_panel/refusal_listener.h
   src/refusal_listener.cpp
   include/rviz_behavior_panel/scene_publisher.h
@@ -157,6 +159,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_scene_in_rviz PRIVATE FIXTURE_PACKAGES="${CMAKE_CURRENT_SOURCE_DIR}/test/fixture")
   target_link_libraries(test_scene_in_rviz rviz_behavior_panel_models behavior_ros behavior_core_plugin_registry ${catkin_LIBRARIES})
   add_dependencies(test_scene_in_rviz rviz_behavior_panel panel_scene_test_nodes)
+
+  # Two scene panels in a real rviz on a real executor's behavior scene (python test, hooks in the plugin).
+  add_rostest(test/scene_panel_in_rviz.test ARGS artifacts:=${PANEL_ARTIFACTS} DEPENDENCIES rviz_behavior_panel)
 
   # The replay panel driving a real player (behavior_cli replay of a run recorded in the test), offscreen.
   catkin_add_executable_with_gtest(test_replay_panel test/test_replay_panel.cpp)

@@ -24,6 +24,7 @@
   <depend>visualization_msgs</depend>
   <exec_depend>behavior_nodes_plugins</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>scene_objects_plugins</test_depend>
   <test_depend>rosunit</test_depend>
   <export>
     <rviz plugin="${prefix}/plugin_description.xml"/>

@@ -25,12 +25,6 @@ namespace rviz_behavior_panel {
 using nlohmann::json;
 
 namespace {
-std::string topicSafe(const std::string& name) {
-  std::string safe;
-  for (char c : name) safe += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
-  return safe.empty() ? "panel" : safe;
-}
-
 // Rows as the view shows them, depth-first.
 json rows(const BehaviorPanelWidget& panel) {
   json out = json::array();
@@ -53,14 +47,25 @@ json rows(const BehaviorPanelWidget& panel) {
 }
 }  // namespace
 
-std::unique_ptr<PanelTestHook> PanelTestHook::createIfEnabled(BehaviorPanelWidget& panel, const std::string& name) {
+bool testHooksEnabled() {
   const char* enabled = std::getenv("BEHAVIOR_PANEL_TEST_HOOKS");
-  if (enabled == nullptr || std::string(enabled) != "1") return nullptr;
+  return enabled != nullptr && std::string(enabled) == "1";
+}
+
+std::string testHookNamespace(const std::string& panel_name) {
+  std::string safe;
+  for (char c : panel_name)
+    safe += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
+  return "/behavior_panel_test/" + (safe.empty() ? std::string("panel") : safe);
+}
+
+std::unique_ptr<PanelTestHook> PanelTestHook::createIfEnabled(BehaviorPanelWidget& panel, const std::string& name) {
+  if (!testHooksEnabled()) return nullptr;
   return std::make_unique<PanelTestHook>(panel, name);
 }
 
 PanelTestHook::PanelTestHook(BehaviorPanelWidget& panel, const std::string& name) : panel_(panel) {
-  ros::NodeHandle handle("/behavior_panel_test/" + topicSafe(name));
+  ros::NodeHandle handle(testHookNamespace(name));
   state_ = handle.advertise<std_msgs::String>("state", 10, true);
   commands_ = handle.subscribe("command", 50, &PanelTestHook::onCommand, this);
   ROS_INFO_STREAM("[behavior panel] test hooks on " << handle.getNamespace());

@@ -4,6 +4,7 @@
 
 #include <QVBoxLayout>
 
+#include "rviz_behavior_panel/scene_panel_test_hook.h"
 #include "rviz_behavior_panel/scene_panel_widget.h"
 
 namespace rviz_behavior_panel {
@@ -21,6 +22,7 @@ ScenePanel::~ScenePanel() {
 }
 
 void ScenePanel::onInitialize() {
+  test_hook_ = ScenePanelTestHook::createIfEnabled(*widget_, getName().toStdString());
   // rviz loads a panel's config right after initializing it: connect once that is read.
   QTimer::singleShot(0, this, [this] { connectToExecutor(); });
 }

@@ -15,6 +15,11 @@ namespace rviz_behavior_panel {
 
 class BehaviorPanelWidget;
 
+// Whether the environment asks for test hooks (BEHAVIOR_PANEL_TEST_HOOKS=1).
+bool testHooksEnabled();
+// /behavior_panel_test/<the panel's name, lower case, other characters as '_'>: every panel kind's hook.
+std::string testHookNamespace(const std::string& panel_name);
+
 class PanelTestHook {
  public:
   // Null unless BEHAVIOR_PANEL_TEST_HOOKS=1. name: the panel's name, made topic-safe.

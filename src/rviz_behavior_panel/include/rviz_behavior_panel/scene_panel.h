@@ -5,6 +5,7 @@
 // rviz. Several operators' panels see the same scene.
 
 #include <future>
+#include <memory>
 #include <vector>
 
 #include <QTimer>
@@ -20,6 +21,7 @@
 namespace rviz_behavior_panel {
 
 class ScenePanelWidget;
+class ScenePanelTestHook;
 
 class ScenePanel : public rviz::Panel {
   Q_OBJECT
@@ -36,6 +38,7 @@ class ScenePanel : public rviz::Panel {
   void collectReplies();
 
   ScenePanelWidget* widget_;
+  std::unique_ptr<ScenePanelTestHook> test_hook_;
   QString executor_ = "/behavior_executor";
   ros::NodeHandle node_handle_;
   ros::Subscriber state_subscriber_;
