@@ -12,6 +12,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(PCL REQUIRED COMPONENTS common segmentation filters)
 find_package(octomap REQUIRED)
+find_package(Ceres REQUIRED)  # the door's hinge fit (hinge_fit.cpp only)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -47,8 +48,10 @@ add_library(scene_objects
   src/shape_fields.cpp
   src/scene_object.cpp
   src/shape_count.cpp
+  src/hinge_fit.cpp
 )
-target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(scene_objects ${catkin_LIBRARIES} ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES} Ceres::ceres
+                      nlohmann_json::nlohmann_json)
 # The shape count's loop is vectorized at -O3 only (GCC 12 at -O2 leaves it scalar: 4.4 against 0.7 ms
 # on a 921,600-point cloud, docs/benchmarks.md).
 set_source_files_properties(src/shape_count.cpp PROPERTIES COMPILE_OPTIONS "-O3")
@@ -103,7 +106,7 @@ install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CAT
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition scene scene_action scene_image_update)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object hinge_fit shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition scene scene_action scene_image_update)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()

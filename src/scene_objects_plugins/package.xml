@@ -25,6 +25,7 @@
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
   <depend>liboctomap-dev</depend>
+  <depend>libceres-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>

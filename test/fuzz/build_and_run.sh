@@ -66,13 +66,13 @@ compile sync_messages_fuzzer "$core"/src/sync/*.cpp -lroscpp_serialization -lros
 # The behavior scene: its core library (no pluginlib, no ROS node code) on the behavior_core sources.
 scene=$ws/src/scene_objects_plugins
 # Not the color detector nor the overlay and its selected-goal markers (OpenCV, their own gtests) nor the benchmarks; PCL for the door's plane
-# fit, OctoMap for the occupancy map.
+# fit, Ceres for its hinge fit, OctoMap for the occupancy map.
 scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector -e scene_overlay -e selected_goal_markers -e _benchmark)
 pcl_include=$(ls -d /usr/include/pcl-1.* | head -1)
 mkdir -p "$out/scene_corpus"
 # Inputs that once crashed it run first, every time.
 cp "$ws"/test/fuzz/regressions/scene/* "$out/scene_corpus/" 2>/dev/null
 compile scene_fuzzer -I"$scene/include" -I"$pcl_include" $scene_sources -lroscpp_serialization -lrostime \
-  -lpcl_segmentation -lpcl_sample_consensus -lpcl_search -lpcl_kdtree -lpcl_common -loctomap -loctomath \
+  -lpcl_segmentation -lpcl_sample_consensus -lpcl_search -lpcl_kdtree -lpcl_common -loctomap -loctomath -lceres -lglog \
   && run scene_fuzzer "$out/scene_corpus" || status=1
 exit "$status"

@@ -70,7 +70,7 @@ done
 
 # The behavior scene's core library (the sources the scene fuzz target builds: no pluginlib, no ROS
 # node code, not the OpenCV detector, overlay or selected-goal markers) with PCL for the door's plane
-# fit and OctoMap for the occupancy map, and its gtests.
+# fit, Ceres for its hinge fit and OctoMap for the occupancy map, and its gtests.
 scene=$ws/src/scene_objects_plugins
 pcl_include=$(ls -d /usr/include/pcl-1.* | head -1)
 scene_sources=$(ls "$scene"/src/*.cpp | grep -v -e plugin_exports -e plugin_object_type_registry -e hsv_ball_detector -e selected_goal_markers \
@@ -84,9 +84,10 @@ done
 if printf '%s\n' $scene_sources |
      xargs -P 2 -I{} sh -c 'clang++ "$@" -c {} -o "'"$out"'/scene_obj/$(basename {} .cpp).o"' _ "${flags[@]}" \
        > "$out/scene_library.build.log" 2>&1; then
-  scene_libs=(-lpcl_segmentation -lpcl_sample_consensus -lpcl_search -lpcl_kdtree -lpcl_common -loctomap -loctomath)
+  scene_libs=(-lpcl_segmentation -lpcl_sample_consensus -lpcl_search -lpcl_kdtree -lpcl_common -loctomap -loctomath
+              -lceres -lglog)
   for feature in persistent_detections mask_points detected_object composite_frame approach_table door_object \
-                 shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition \
+                 hinge_fit shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition \
                  scene scene_action scene_image_update; do
     run "scene_$feature" "$scene/test/test_$feature.cpp" "${scene_objects[@]}" "${scene_libs[@]}"
   done
