@@ -20,6 +20,13 @@ constexpr double kCapAboveHandle = 0.005;   // m above the handle's top
 constexpr double kExtentPercentile = 0.05;  // robust extremes of the handle's heights
 constexpr std::size_t kEnoughPoints = 5;
 constexpr double kFarEdgePercentile = 0.99;  // of the panel's points along the hinge direction
+// The hinge fit: a frame kept (and a refit) per 2 deg the panel turns, a subsample of its points,
+// the latest frames beside the first. The fit's cost grows with points: 24 x 150 took 20 ms on one
+// core (a door opening at 15 deg/s would cost a third of a core), 16 x 100 takes the figure in
+// docs/benchmarks.md (door_hinge_fit_ms).
+constexpr double kSwingStep = 2.0 * M_PI / 180.0;
+constexpr std::size_t kSwingPoints = 100;
+constexpr std::size_t kSwingFrames = 16;
 
 double percentile(std::vector<double> values, double fraction) {
   const auto at = values.begin() + static_cast<std::ptrdiff_t>(fraction * (values.size() - 1));
@@ -48,6 +55,36 @@ DoorObject::DoorObject() {
       .optional()
       .describe("RANSAC inlier distance of the panel plane.");
   fields().declare("minPanelPoints", &minPanelPoints).range(3, 10000000).optional().describe("Panel points needed.");
+  fields()
+      .declare("trackHinge", &trackHinge)
+      .optional()
+      .describe(
+          "While live, fit the hinge axis and open angle over the frames as the panel turns (parts "
+          "hinge_axis and leaf).");
+}
+
+void DoorObject::trackPanel(const MaskPointsInWorld& panel, double normal_yaw, double stamp,
+                            const Eigen::Vector2d& edge) {
+  if (!swing_.empty() && std::abs(std::remainder(normal_yaw - swing_.back().normal_yaw, 2.0 * M_PI)) < kSwingStep)
+    return;  // not turned since the last frame kept: nothing new to fit
+  PanelObservation frame;
+  frame.stamp = stamp;
+  frame.normal_yaw = normal_yaw;
+  const std::size_t stride = std::max<std::size_t>(1, panel->size() / kSwingPoints);
+  for (std::size_t i = 0; i < panel->size(); i += stride) frame.points.push_back((*panel)[i].cast<double>());
+  swing_.push_back(std::move(frame));
+  if (swing_.size() > kSwingFrames) swing_.erase(swing_.begin() + 1);  // the first one is the reference
+  // From the last fit once there is one, else from the panel's far edge as seen now.
+  const Eigen::Vector2d guess = hinge_fit_status_.empty() ? hinge_.axis_xy : edge;
+  HingeFitResult fit;
+  const std::string error =
+      fitHinge(std::vector<PanelObservation>(swing_.begin(), swing_.end()), guess, HingeFitOptions{}, fit);
+  if (!error.empty()) {
+    if (!hinge_fit_status_.empty()) hinge_fit_status_ = error;  // a failed refit keeps the last good fit
+    return;
+  }
+  hinge_ = fit;
+  hinge_fit_status_.clear();
 }
 
 std::string DoorObject::setup(const SceneView& view, double now) {
@@ -136,10 +173,24 @@ std::string DoorObject::refresh(const SceneView& view, double) {
   };
   std::vector<double> panel_z;
   for (const auto& p : *panel->points) panel_z.push_back(p.z());
-  setFrames({{"", on_face(mechanism_y, height)},
-             {"hinge", on_face(hinge_y, height)},
-             {"panel", on_face(panel_y, median(panel_z))}},
-            std::min(mechanism->last_seen, panel->last_seen));
+  std::vector<ObjectFrame> frames = {{"", on_face(mechanism_y, height)},
+                                     {"hinge", on_face(hinge_y, height)},
+                                     {"panel", on_face(panel_y, median(panel_z))}};
+  if (trackHinge) {
+    const Eigen::Vector3d edge = face * x + hinge_y * y;
+    trackPanel(panel->points, std::atan2(x.y(), x.x()), panel->last_seen, edge.head<2>());
+    if (hinge_fit_status_.empty()) {
+      auto on_axis = [&](double yaw) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        pose.translation() = Eigen::Vector3d(hinge_.axis_xy.x(), hinge_.axis_xy.y(), height);
+        return pose;
+      };
+      frames.push_back({"hinge_axis", on_axis(hinge_.normal_yaw.front())});
+      frames.push_back({"leaf", on_axis(hinge_.normal_yaw.back())});
+    }
+  }
+  setFrames(std::move(frames), std::min(mechanism->last_seen, panel->last_seen));
   fitted_panel_ = panel->points;
   fitted_mechanism_ = mechanism->points;
   return "";

@@ -9,6 +9,8 @@
 //   BENCH octomap_insert_ms points=57600 pixel_step=S value=<median>    one 320x180 room cloud
 //     (synthetic_room_cloud.h: floor, wall 3.5 m, a person 1.8 m ahead) into the occupancy map
 //   BENCH region_clear_query_ms value=<median>                          a doorway-sized box queried
+//   BENCH door_hinge_fit_ms frames=16 points=100 value=<median>         the Door's hinge fit (Ceres) at
+//     its largest: 16 frames of a panel swinging 2 deg apart, 100 points each, 1 cm noise
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "scene_objects_plugins/hinge_fit.h"
 #include "scene_objects_plugins/object_type_registry.h"
 #include "scene_objects_plugins/occupancy_map.h"
 #include "scene_objects_plugins/scene_image_update.h"
@@ -122,6 +125,32 @@ void benchOccupancy(int pixel_step, int runs) {
   std::printf("BENCH region_clear_query_ms pixel_step=%d occupied_seen=%zu value=%.3f\n", pixel_step, occupied,
               median(query_ms));
 }
+void benchHingeFit(int runs) {
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Vector2d axis(1.3, -0.5);
+  std::vector<PanelObservation> frames;
+  for (int i = 0; i < 16; ++i) {
+    PanelObservation frame;
+    frame.normal_yaw = M_PI + 2.0 * i * M_PI / 180.0;
+    const Eigen::Vector2d normal(std::cos(frame.normal_yaw), std::sin(frame.normal_yaw));
+    const Eigen::Vector2d along(-normal.y(), normal.x());
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::Vector2d xy = axis + (0.05 + 0.8 * (k % 10) / 10.0) * along + noise(random) * normal;
+      frame.points.emplace_back(xy.x(), xy.y(), 0.1 + 0.18 * (k / 10));
+    }
+    frames.push_back(std::move(frame));
+  }
+  std::vector<double> ms;
+  HingeFitResult result;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = Clock::now();
+    fitHinge(frames, axis + Eigen::Vector2d(0.04, 0.03), HingeFitOptions{}, result);
+    ms.push_back(msSince(start));
+  }
+  std::printf("BENCH door_hinge_fit_ms frames=16 points=100 axis_error_cm=%.2f value=%.3f\n",
+              100.0 * (result.axis_xy - axis).norm(), median(ms));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,5 +159,6 @@ int main(int argc, char** argv) {
   ok = benchScene(1280, 720, std::max(10, runs / 5)) && ok;
   benchTracker(runs * 20);
   for (int step : {1, 2, 4}) benchOccupancy(step, std::max(10, runs / 2));
+  benchHingeFit(std::max(10, runs / 2));
   return ok ? 0 : 1;
 }

@@ -159,3 +159,39 @@ TEST(DoorObject, FollowsThePanelAndReportsItsDetectionsLoss) {
   EXPECT_FALSE(f.scene.objectReady("door", 10.0, reason));
   EXPECT_NE(reason.find("is lost"), std::string::npos) << reason;
 }
+
+// A live door swinging open about its hinge, 3 deg per look: once it has turned 5 deg the hinge fit
+// places part hinge_axis on the true axis and part leaf at the open angle; a door that has not
+// moved (or has turned less than 5 deg) has neither.
+TEST(DoorObject, TheHingeAxisAndOpenAngleComeFromTheSwing) {
+  const Door closed{};  // hinge on the camera's right: the axis at the panel's far edge, on the face
+  const Eigen::Vector2d axis(closed.face_x, closed.spindle_y - (closed.width - 0.075));
+  auto swung = [&](double open_deg) {  // the door turned about the axis, latch edge toward the camera
+    const Eigen::Rotation2Dd turn(open_deg * M_PI / 180.0);
+    const Eigen::Vector2d spindle = axis + turn * (Eigen::Vector2d(closed.face_x, closed.spindle_y) - axis);
+    return Door{spindle.x(), spindle.y(), open_deg};
+  };
+  Fixture f(closed, 0.004);
+  f.feed(0.0, 1.5);
+  ASSERT_EQ(f.scene.setupObject("Door", "door", "{}", 1.5), "");
+  auto has = [&](const std::string& part) {
+    for (const auto& frame : f.scene.frames())
+      if (frame.object == "door" && frame.part == part) return true;
+    return false;
+  };
+  EXPECT_FALSE(has("hinge_axis"));  // closed: where it turns is not known yet
+  double t = 1.5;
+  for (double open = 3.0; open <= 30.0 + 1e-9; open += 3.0) {
+    f.door = doorPoints(swung(open), 0.004, static_cast<unsigned>(open));
+    f.feed(t + 0.1, t + 0.3);
+    t += 0.3;
+    f.scene.refresh(t);
+    if (open < 5.0) EXPECT_FALSE(has("hinge_axis")) << open << " deg";
+  }
+  ASSERT_TRUE(has("hinge_axis"));
+  const auto hinge_axis = f.frame("hinge_axis"), leaf = f.frame("leaf");
+  EXPECT_LT((hinge_axis.pose_in_world.translation().head<2>() - axis).norm(), 0.02);
+  EXPECT_NEAR(hinge_axis.pose_in_world.translation().z(), closed.lever_height, 0.03);      // at the mechanism's height
+  EXPECT_NEAR(std::remainder(yawDeg(hinge_axis.pose_in_world) - 180.0, 360.0), 0.0, 2.0);  // x: the closed face's
+  EXPECT_NEAR(std::remainder(yawDeg(leaf.pose_in_world) - yawDeg(hinge_axis.pose_in_world), 360.0), 30.0, 2.0);
+}

@@ -14,9 +14,17 @@
 //    the hinge side (the side of the panel's centroid from the mechanism); part panel: the panel's
 //    centroid on the face plane. Both with the mechanism frame's axes.
 // hingeSide() says which side the hinge is on as the camera sees the door: "left" or "right".
+// While the door is live (not frozen) and its panel turns, every 2 deg of turn keeps the panel's
+// points (a subsample) and the hinge fit (hinge_fit.h, Ceres) places the hinge axis and the open
+// angle over them: part hinge_axis (on the axis at the mechanism's height, the axes of the panel
+// as first seen) and part leaf (same origin, turned with the panel: its yaw in hinge_axis is the
+// open angle, + as the latch edge comes toward the first viewpoint), once the panel has turned
+// 5 deg. Frozen, it keeps what it had.
 #include <cstdint>
+#include <deque>
 #include <string>
 
+#include "scene_objects_plugins/hinge_fit.h"
 #include "scene_objects_plugins/scene_object.h"
 
 namespace scene_objects_plugins {
@@ -31,6 +39,7 @@ class DoorObject : public SceneObject {
   std::string mechanismPoint = "rose";  // rose | centroid
   double planeThreshold = 0.04;         // m: RANSAC inlier distance (stereo noise grows with depth)
   int minPanelPoints = 200;
+  bool trackHinge = true;
 
   std::string setup(const SceneView& view, double now) override;
   std::string refresh(const SceneView& view, double now) override;
@@ -43,6 +52,11 @@ class DoorObject : public SceneObject {
   std::uint64_t mechanism_id_ = 0, panel_id_ = 0;
   std::string hinge_side_;
   MaskPointsInWorld fitted_panel_, fitted_mechanism_;  // the points the frames come from
+  // The hinge fit: the panel as first seen, then one frame per degree it turned (the latest ones).
+  void trackPanel(const MaskPointsInWorld& panel, double normal_yaw, double stamp, const Eigen::Vector2d& edge);
+  std::deque<PanelObservation> swing_;
+  std::string hinge_fit_status_ = "the panel has not turned yet";  // "" once fitted
+  HingeFitResult hinge_;
 };
 
 }  // namespace scene_objects_plugins
