@@ -21,7 +21,7 @@ constexpr double kExtentPercentile = 0.05;  // robust extremes of the handle's h
 constexpr std::size_t kEnoughPoints = 5;
 constexpr double kFarEdgePercentile = 0.99;  // of the panel's points along the hinge direction
 // The hinge fit: a frame kept (and a refit) per 2 deg the panel turns, a subsample of its points,
-// the latest frames beside the first. The fit's cost grows with points: 24 x 150 took 20 ms on one
+// at most 16 frames of the widest spread of angles. The fit's cost grows with points: 24 x 150 took 20 ms on one
 // core (a door opening at 15 deg/s would cost a third of a core), 16 x 100 takes the figure in
 // docs/benchmarks.md (door_hinge_fit_ms).
 constexpr double kSwingStep = 2.0 * M_PI / 180.0;
@@ -65,15 +65,28 @@ DoorObject::DoorObject() {
 
 void DoorObject::trackPanel(const MaskPointsInWorld& panel, double normal_yaw, double stamp,
                             const Eigen::Vector2d& edge) {
-  if (!swing_.empty() && std::abs(std::remainder(normal_yaw - swing_.back().normal_yaw, 2.0 * M_PI)) < kSwingStep)
-    return;  // not turned since the last frame kept: nothing new to fit
+  // Turned since the last frame kept (either side of the face: the fit takes the normal's sign from
+  // the swing's continuity)? Else nothing new to fit.
+  if (!swing_.empty() && std::abs(std::remainder(normal_yaw - swing_.back().normal_yaw, M_PI)) < kSwingStep) return;
   PanelObservation frame;
   frame.stamp = stamp;
   frame.normal_yaw = normal_yaw;
   const std::size_t stride = std::max<std::size_t>(1, panel->size() / kSwingPoints);
   for (std::size_t i = 0; i < panel->size(); i += stride) frame.points.push_back((*panel)[i].cast<double>());
   swing_.push_back(std::move(frame));
-  if (swing_.size() > kSwingFrames) swing_.erase(swing_.begin() + 1);  // the first one is the reference
+  if (swing_.size() > kSwingFrames) {
+    // Full: leave out the frame nearest in angle to another (never the first, the reference), so the
+    // frames keep the widest spread of angles the door showed: where it turns is the meeting line
+    // of planes at different angles, poorly placed by many frames near one angle (a door closing).
+    std::size_t crowded = 1;
+    double nearest = M_PI;
+    for (std::size_t i = 1; i < swing_.size(); ++i)
+      for (std::size_t j = 0; j < swing_.size(); ++j) {
+        const double apart = std::abs(std::remainder(swing_[i].normal_yaw - swing_[j].normal_yaw, M_PI));
+        if (j != i && apart < nearest) nearest = apart, crowded = i;
+      }
+    swing_.erase(swing_.begin() + static_cast<std::ptrdiff_t>(crowded));
+  }
   // From the last fit once there is one, else from the panel's far edge as seen now.
   const Eigen::Vector2d guess = hinge_fit_status_.empty() ? hinge_.axis_xy : edge;
   HingeFitResult fit;
@@ -186,8 +199,14 @@ std::string DoorObject::refresh(const SceneView& view, double) {
         pose.translation() = Eigen::Vector3d(hinge_.axis_xy.x(), hinge_.axis_xy.y(), height);
         return pose;
       };
+      // The leaf turns with this image's panel (the fit's frames are 2 deg apart): its points' bearings
+      // about the fitted axis.
+      std::vector<Eigen::Vector3d> points;
+      for (const auto& p : *panel->points) points.push_back(p.cast<double>());
+      double now_yaw = normalYawAboutAxis(points, hinge_, hinge_.normal_yaw.back());
+      if (!std::isfinite(now_yaw)) now_yaw = hinge_.normal_yaw.back();
       frames.push_back({"hinge_axis", on_axis(hinge_.normal_yaw.front())});
-      frames.push_back({"leaf", on_axis(hinge_.normal_yaw.back())});
+      frames.push_back({"leaf", on_axis(now_yaw)});
     }
   }
   setFrames(std::move(frames), std::min(mechanism->last_seen, panel->last_seen));

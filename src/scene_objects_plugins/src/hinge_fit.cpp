@@ -32,16 +32,40 @@ struct OffsetPrior {
 };
 
 double wrap(double angle) { return std::remainder(angle, 2.0 * M_PI); }
+
 }  // namespace
+
+double continuingNormalYaw(double previous, double yaw) { return previous + std::remainder(yaw - previous, M_PI); }
+
+double normalYawAboutAxis(const std::vector<Eigen::Vector3d>& points, const HingeFitResult& fit, double previous_yaw) {
+  // A point d from the axis lies at offset along the normal n(yaw) and s along the face's
+  // direction t (n turned +90 deg): its bearing is yaw + atan2(s, offset), s's sign the side of the
+  // axis it is on (as the previous normal has it).
+  const Eigen::Vector2d previous_t(-std::sin(previous_yaw), std::cos(previous_yaw));
+  const double c = fit.face_offset;
+  std::vector<double> yaws;
+  for (const auto& p : points) {
+    const Eigen::Vector2d d = p.head<2>() - fit.axis_xy;
+    const double r = d.norm();
+    if (!std::isfinite(r) || r < 0.1) continue;
+    const double s = (d.dot(previous_t) >= 0.0 ? 1.0 : -1.0) * std::sqrt(r * r - c * c);
+    yaws.push_back(continuingNormalYaw(previous_yaw, std::atan2(d.y(), d.x()) - std::atan2(s, c)));
+  }
+  if (yaws.size() < 10) return std::nan("");
+  std::nth_element(yaws.begin(), yaws.begin() + yaws.size() / 2, yaws.end());
+  return wrap(yaws[yaws.size() / 2]);
+}
 
 std::string fitHinge(const std::vector<PanelObservation>& frames, const Eigen::Vector2d& axis_guess,
                      const HingeFitOptions& options, HingeFitResult& result) {
   if (frames.size() < options.min_frames)
     return "the panel seen in " + std::to_string(frames.size()) + " frames (at least " +
            std::to_string(options.min_frames) + ")";
-  // The normals unwrapped into one run, so a door swinging through 180 deg stays continuous.
+  // The normals as one continuous run: each frame's within 90 deg of the one before, turned by
+  // 180 deg where its plane fit took the face's other side (a door swung past the camera's line of
+  // sight), and unwrapped, so a door swinging through 180 deg stays continuous.
   std::vector<double> yaw{frames.front().normal_yaw};
-  for (std::size_t i = 1; i < frames.size(); ++i) yaw.push_back(yaw.back() + wrap(frames[i].normal_yaw - yaw.back()));
+  for (std::size_t i = 1; i < frames.size(); ++i) yaw.push_back(continuingNormalYaw(yaw.back(), frames[i].normal_yaw));
   const auto [low, high] = std::minmax_element(yaw.begin(), yaw.end());
   const double spread_deg = (*high - *low) * 180.0 / M_PI;
   if (spread_deg < options.min_angle_spread_deg) {
@@ -83,8 +107,6 @@ std::string fitHinge(const std::vector<PanelObservation>& frames, const Eigen::V
   if (!summary.IsSolutionUsable()) return "the hinge fit did not converge: " + summary.message;
   result.axis_xy = Eigen::Vector2d(axis[0], axis[1]);
   result.face_offset = offset;
-  result.normal_yaw.clear();
-  for (double y : yaw) result.normal_yaw.push_back(wrap(y));
   result.iterations = static_cast<int>(summary.iterations.size());
   double sum = 0.0;
   std::size_t inliers = 0;
@@ -96,6 +118,11 @@ std::string fitHinge(const std::vector<PanelObservation>& frames, const Eigen::V
       ++inliers;
     }
   result.rms = inliers ? std::sqrt(sum / double(inliers)) : 0.0;
+  // With the face on the axis (offset 0) a plane's normal and its opposite fit alike: keep the run
+  // continuous, as it started.
+  for (std::size_t i = 1; i < yaw.size(); ++i) yaw[i] = continuingNormalYaw(yaw[i - 1], yaw[i]);
+  result.normal_yaw.clear();
+  for (double y : yaw) result.normal_yaw.push_back(wrap(y));
   return "";
 }
 

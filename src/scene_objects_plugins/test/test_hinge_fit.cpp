@@ -104,6 +104,45 @@ TEST(HingeFit, AWideSwingFindsAnUnknownFaceOffset) {
   EXPECT_NEAR(result.face_offset, door.face_offset, 0.005);
 }
 
+// A door swung past the camera's line of sight: the plane fit turns the face's normal to the
+// camera, so later frames come with the opposite normal; the fit keeps one continuous swing.
+TEST(HingeFit, AFrameSeenFromTheFacesOtherSideStaysInTheSwing) {
+  SwingingDoor door;
+  std::mt19937 random(23);
+  std::vector<PanelObservation> frames;
+  for (int i = 0; i < 8; ++i) {
+    frames.push_back(observe(door, -5.0 * i * kDeg, 0.1 * i, random, 0.006, 20));
+    if (i >= 5) frames.back().normal_yaw += M_PI;
+  }
+  HingeFitResult result;
+  ASSERT_EQ(fitHinge(frames, door.axis + Eigen::Vector2d(0.03, 0.03), HingeFitOptions{}, result), "");
+  EXPECT_LT((result.axis_xy - door.axis).norm(), 0.01);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    EXPECT_NEAR(std::remainder(result.normal_yaw[i] - (door.closed_normal_yaw - 5.0 * i * kDeg), 2 * M_PI), 0.0,
+                1.0 * kDeg)
+        << "frame " << i;
+}
+
+// One more frame's normal from the fitted axis: the median of its points' bearings, on the swing's
+// side, within half a degree with noise and outliers (a plane fit of the oblique panel is not).
+TEST(HingeFit, TheNormalOfOneMoreFrameComesFromTheAxis) {
+  for (double offset : {0.0, -0.04}) {
+    SwingingDoor door;
+    door.face_offset = offset;
+    HingeFitResult fit;
+    fit.axis_xy = door.axis;
+    fit.face_offset = offset;
+    std::mt19937 random(29);
+    for (double open_deg : {0.0, 12.0, 37.0}) {
+      const PanelObservation frame = observe(door, -open_deg * kDeg, 0.0, random, 0.008, 80);
+      const double expected = door.closed_normal_yaw - open_deg * kDeg;
+      const double yaw = normalYawAboutAxis(frame.points, fit, expected + 0.05);  // the last frame's, 3 deg off
+      EXPECT_NEAR(std::remainder(yaw - expected, 2 * M_PI), 0.0, 0.5 * kDeg) << open_deg << " deg, offset " << offset;
+    }
+  }
+  EXPECT_TRUE(std::isnan(normalYawAboutAxis({}, HingeFitResult{}, 0.0)));
+}
+
 // A wrap of the angles through +-180 deg (a door whose normal looks along -x) is one continuous swing.
 TEST(HingeFit, AnglesAcrossTheWrapAreOneSwing) {
   SwingingDoor door;

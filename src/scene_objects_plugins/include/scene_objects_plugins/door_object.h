@@ -17,9 +17,8 @@
 // While the door is live (not frozen) and its panel turns, every 2 deg of turn keeps the panel's
 // points (a subsample) and the hinge fit (hinge_fit.h, Ceres) places the hinge axis and the open
 // angle over them: part hinge_axis (on the axis at the mechanism's height, the axes of the panel
-// as first seen) and part leaf (same origin, turned with the panel: its yaw in hinge_axis is the
-// open angle, + as the latch edge comes toward the first viewpoint), once the panel has turned
-// 5 deg. Frozen, it keeps what it had.
+// as first seen) and part leaf (same origin, turned with this image's face: its yaw in hinge_axis
+// is the open angle), once the panel has turned 5 deg. Frozen, it keeps what it had.
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -52,7 +51,7 @@ class DoorObject : public SceneObject {
   std::uint64_t mechanism_id_ = 0, panel_id_ = 0;
   std::string hinge_side_;
   MaskPointsInWorld fitted_panel_, fitted_mechanism_;  // the points the frames come from
-  // The hinge fit: the panel as first seen, then one frame per degree it turned (the latest ones).
+  // The hinge fit: the panel as first seen, then a frame per 2 deg it turned (the widest spread).
   void trackPanel(const MaskPointsInWorld& panel, double normal_yaw, double stamp, const Eigen::Vector2d& edge);
   std::deque<PanelObservation> swing_;
   std::string hinge_fit_status_ = "the panel has not turned yet";  // "" once fitted

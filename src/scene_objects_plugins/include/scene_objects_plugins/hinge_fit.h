@@ -38,6 +38,16 @@ struct HingeFitResult {
   int iterations = 0;
 };
 
+// The yaw equal to `yaw` or opposite it (a plane's normal either way) nearest to `previous`: a
+// swinging face's normal kept on one side of it from frame to frame.
+double continuingNormalYaw(double previous, double yaw);
+
+// The face's normal yaw in one more frame once the axis is known: from each point's bearing about
+// the axis (less the face's offset), the median, on the side that continues previous_yaw. Robust
+// where a plane fit of an oblique panel is not (a point of the door frame moves a median little).
+// NaN with fewer than 10 points 10 cm or more from the axis.
+double normalYawAboutAxis(const std::vector<Eigen::Vector3d>& points, const HingeFitResult& fit, double previous_yaw);
+
 // frames in time order; axis_guess: where the hinge is believed to be (the panel's far edge).
 // Returns "" or why there is no fit (too few frames, too little motion, no convergence).
 std::string fitHinge(const std::vector<PanelObservation>& frames, const Eigen::Vector2d& axis_guess,
