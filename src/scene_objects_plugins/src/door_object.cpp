@@ -88,16 +88,13 @@ void DoorObject::trackPanel(const MaskPointsInWorld& panel, double normal_yaw, d
     swing_.erase(swing_.begin() + static_cast<std::ptrdiff_t>(crowded));
   }
   // From the last fit once there is one, else from the panel's far edge as seen now.
-  const Eigen::Vector2d guess = hinge_fit_status_.empty() ? hinge_.axis_xy : edge;
+  const Eigen::Vector2d guess = hinge_fitted_ ? hinge_.axis_xy : edge;
   HingeFitResult fit;
-  const std::string error =
-      fitHinge(std::vector<PanelObservation>(swing_.begin(), swing_.end()), guess, HingeFitOptions{}, fit);
-  if (!error.empty()) {
-    if (!hinge_fit_status_.empty()) hinge_fit_status_ = error;  // a failed refit keeps the last good fit
+  // Not yet (too little turn) or no convergence: a failed refit keeps the last good fit.
+  if (!fitHinge(std::vector<PanelObservation>(swing_.begin(), swing_.end()), guess, HingeFitOptions{}, fit).empty())
     return;
-  }
   hinge_ = fit;
-  hinge_fit_status_.clear();
+  hinge_fitted_ = true;
 }
 
 std::string DoorObject::setup(const SceneView& view, double now) {
@@ -192,7 +189,7 @@ std::string DoorObject::refresh(const SceneView& view, double) {
   if (trackHinge) {
     const Eigen::Vector3d edge = face * x + hinge_y * y;
     trackPanel(panel->points, std::atan2(x.y(), x.x()), panel->last_seen, edge.head<2>());
-    if (hinge_fit_status_.empty()) {
+    if (hinge_fitted_) {
       auto on_axis = [&](double yaw) {
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -54,7 +54,7 @@ class DoorObject : public SceneObject {
   // The hinge fit: the panel as first seen, then a frame per 2 deg it turned (the widest spread).
   void trackPanel(const MaskPointsInWorld& panel, double normal_yaw, double stamp, const Eigen::Vector2d& edge);
   std::deque<PanelObservation> swing_;
-  std::string hinge_fit_status_ = "the panel has not turned yet";  // "" once fitted
+  bool hinge_fitted_ = false;  // hinge_ holds a fit
   HingeFitResult hinge_;
 };
 
