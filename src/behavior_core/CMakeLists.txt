@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS pluginlib roslib roscpp behavior_msgs tf2_ros tf2_eigen rosbag rosbag_storage
-  topic_tools tf2_msgs sensor_msgs)
+  topic_tools tf2_msgs sensor_msgs std_msgs)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)

@@ -23,6 +23,7 @@
   <depend>topic_tools</depend>
   <depend>tf2_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -28,6 +28,7 @@ set(CORE_SOURCES
   src/fall_monitor.cpp
   src/feed_forward.cpp
   src/floor_pose.cpp
+  src/kinematic_robot.cpp
   src/robot_model.cpp
   src/whole_body_ik.cpp
   src/part_command.cpp
@@ -54,20 +55,28 @@ target_include_directories(humanoid_wbc PRIVATE ${catkin_INCLUDE_DIRS} ${urdfdom
 target_link_libraries(humanoid_wbc ${orocos_kdl_LIBRARIES} ${catkin_LIBRARIES} ${urdfdom_LIBRARIES})
 
 # Thin ROS node.
-add_executable(wbc
-  src/nodes/wbc_main.cpp
-  src/nodes/wbc_node.cpp
+# The ROS side shared by the controller node and its kinematic preview.
+add_library(humanoid_wbc_ros STATIC
+  src/nodes/controller_topics.cpp
   src/nodes/wbc_parameters.cpp
   src/nodes/message_conversion.cpp)
+target_include_directories(humanoid_wbc_ros PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(humanoid_wbc_ros humanoid_wbc ${catkin_LIBRARIES})
+add_dependencies(humanoid_wbc_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(wbc src/nodes/wbc_main.cpp src/nodes/wbc_node.cpp)
 target_include_directories(wbc PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(wbc humanoid_wbc ${catkin_LIBRARIES})
-add_dependencies(wbc ${catkin_EXPORTED_TARGETS})
+target_link_libraries(wbc humanoid_wbc_ros humanoid_wbc ${catkin_LIBRARIES})
+
+add_executable(wbc_preview src/nodes/wbc_preview_main.cpp src/nodes/wbc_preview_node.cpp)
+target_include_directories(wbc_preview PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(wbc_preview humanoid_wbc_ros humanoid_wbc ${catkin_LIBRARIES})
 
 # Control-tick cost for ./bench.sh wbc (no ROS).
 add_executable(wbc_benchmark src/wbc_benchmark.cpp)
 target_link_libraries(wbc_benchmark humanoid_wbc)
 
-install(TARGETS wbc wbc_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS wbc wbc_preview wbc_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(TARGETS humanoid_wbc LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -79,6 +88,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_whole_body_ik.cpp
     test/test_part_command_queue.cpp
     test/test_whole_body_controller.cpp
+    test/test_kinematic_robot.cpp
     test/test_stance_correction.cpp
     test/test_controller_parameters.cpp
     test/test_expected_completion.cpp

@@ -19,6 +19,10 @@
   <!-- A frame whose newest transform is older than this (s of ROS time) is stale: actions refuse it,
        and a running action whose frame goes stale stops. -->
   <arg name="max_frame_age" default="1.0"/>
+  <!-- Preview mode: actions command the kinematic preview (humanoid_wbc wbc.launch preview:=true)
+       on this controller namespace, and robot frames resolve to its ghost's under this prefix. -->
+  <arg name="preview_controller_namespace" default="/preview/wbc"/>
+  <arg name="preview_frame_prefix" default="preview/"/>
   <!-- record:=true records the run for `behavior_cli replay` (behavior_recorder): tree state, edits, scene,
        controller commands, tf, joint states and the camera at record_camera_rate, one bag named with its
        start time under record_dir (empty: $ROS_HOME/behavior_recordings). -->
@@ -37,6 +41,8 @@
     <param name="scene_plugin" value="$(arg scene_plugin)"/>
     <param name="edit_log_file" value="$(arg edit_log_file)"/>
     <param name="max_frame_age" value="$(arg max_frame_age)"/>
+    <param name="preview_controller_namespace" value="$(arg preview_controller_namespace)"/>
+    <param name="preview_frame_prefix" value="$(arg preview_frame_prefix)"/>
     <rosparam if="$(eval scene_plugin != '')" command="load" ns="scene" file="$(arg scene_config)"/>
     <rosparam command="load" ns="authority" file="$(arg authority_config)"/>
   </node>

@@ -50,7 +50,8 @@ std::string errors(const CommandStatus& status) {
 
 void ControllerCommandExecutor::update(ExecutionContext&) {
   if (!robot().link.controllerListening(topic())) {
-    state().setCanExecute(false, std::string("no whole-body controller is listening on ") + topicName(topic()));
+    state().setCanExecute(
+        false, std::string("no whole-body controller is listening on ") + robot().link.commandTopicName(topic()));
     return;
   }
   std::string reason = cannotExecuteReason();
@@ -108,7 +109,7 @@ LeafResult ControllerCommandExecutor::poll(ExecutionContext& context) {
   if (!robot().link.controllerListening(topic())) {
     outstanding_ = false;
     log(context, LogLevel::Error,
-        std::string("controller lost: no whole-body controller listens on ") + topicName(topic()) +
+        std::string("controller lost: no whole-body controller listens on ") + robot().link.commandTopicName(topic()) +
             format(" any more (%.2f s into the action)", elapsed));
     return LeafResult::Failed;
   }

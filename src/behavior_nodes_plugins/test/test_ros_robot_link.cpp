@@ -13,6 +13,7 @@
 
 #include <behavior_core/behavior_scene.h>
 #include <behavior_core/offline_robot.h>
+#include <behavior_core/preview_robot_link.h>
 #include <behavior_core/ros/ros_robot_link.h>
 
 #include "behavior_nodes_plugins/pose_math.h"
@@ -46,18 +47,22 @@ const char* kReach = R"({"type": "Sequence", "name": "Root", "children": [
    "x": -0.1, "y": 0.0, "z": 0.05, "pitchDeg": 90.0, "trajectoryDuration": 10.0}]})";
 
 struct ControllerStandIn {
+  explicit ControllerStandIn(const std::string& ns = "/wbc") {
+    command_subscriber =
+        handle.subscribe<BodyPartCommand>(ns + "/body_part_command", 10,
+                                          boost::function<void(const BodyPartCommand::ConstPtr&)>(
+                                              [this](const BodyPartCommand::ConstPtr& m) { commands.push_back(*m); }));
+    stop_subscriber = handle.subscribe<behavior_msgs::WbcStop>(
+        ns + "/stop", 10,
+        boost::function<void(const behavior_msgs::WbcStop::ConstPtr&)>(
+            [this](const behavior_msgs::WbcStop::ConstPtr& m) { stops.push_back(*m); }));
+    status_publisher = handle.advertise<CommandStatus>(ns + "/command_status", 10);
+  }
   ros::NodeHandle handle;
   std::vector<BodyPartCommand> commands;
   std::vector<behavior_msgs::WbcStop> stops;
-  ros::Subscriber command_subscriber =
-      handle.subscribe<BodyPartCommand>("/wbc/body_part_command", 10,
-                                        boost::function<void(const BodyPartCommand::ConstPtr&)>(
-                                            [this](const BodyPartCommand::ConstPtr& m) { commands.push_back(*m); }));
-  ros::Subscriber stop_subscriber = handle.subscribe<behavior_msgs::WbcStop>(
-      "/wbc/stop", 10,
-      boost::function<void(const behavior_msgs::WbcStop::ConstPtr&)>(
-          [this](const behavior_msgs::WbcStop::ConstPtr& m) { stops.push_back(*m); }));
-  ros::Publisher status_publisher = handle.advertise<CommandStatus>("/wbc/command_status", 10);
+  ros::Subscriber command_subscriber, stop_subscriber;
+  ros::Publisher status_publisher;
 
   bool connectedTo(RobotLink& link) {
     return link.controllerListening(CommandTopic::BodyPartCommand) && status_publisher.getNumSubscribers() > 0 &&
@@ -195,6 +200,65 @@ TEST_F(RosRobotLinkTest, AFrameWhosePublisherStopsBecomesStaleAndAStaticOneNever
         return link.frameProblem("perceived_target").empty();
       },
       5.0));
+}
+
+// The executor's preview: a second link on the preview controller's namespace, sharing the tf
+// buffer, that resolves a robot frame to the ghost's (preview/<frame>) where the ghost has it;
+// PreviewRobotLink hands the executors one or the other.
+TEST_F(RosRobotLinkTest, APreviewLinkCommandsThePreviewAndResolvesTheGhostsFramesFirst) {
+  behavior_core::RobotLinkNames names;
+  names.controller_namespace = "/preview/wbc";
+  names.robot_frame_prefix = "preview/";
+  std::shared_ptr<behavior_core::TfFrames> frames = behavior_core::makeTfFrames();
+  std::unique_ptr<RobotLink> robot_link = behavior_core::makeRosRobotLink(handle, 1.0, {}, frames);
+  std::unique_ptr<RobotLink> preview_link = behavior_core::makeRosRobotLink(handle, 1.0, names, frames);
+  behavior_core::PreviewRobotLink switched(*robot_link, *preview_link);
+  ControllerStandIn robot_controller, preview_controller("/preview/wbc");
+  EXPECT_EQ(preview_link->commandTopicName(CommandTopic::Footsteps), "/preview/wbc/footsteps");
+  EXPECT_EQ(switched.commandTopicName(CommandTopic::BodyPartCommand), "/wbc/body_part_command");
+
+  // The ghost's lever lies 0.5 m beside the robot's static one.
+  tf2_ros::TransformBroadcaster broadcaster;
+  const Eigen::Isometry3d ghost_lever = Eigen::Translation3d(0.0, 0.5, 0.0) * kLever;
+  geometry_msgs::TransformStamped ghost = tf2::eigenToTransform(ghost_lever);
+  ghost.header.frame_id = "world";
+  ghost.child_frame_id = "preview/door_lever";
+  ASSERT_TRUE(waitFor(
+      [&] {
+        ghost.header.stamp = ros::Time::now();
+        broadcaster.sendTransform(ghost);
+        return preview_link->hasFrame("preview/door_lever") && robot_link->hasFrame("door_lever") &&
+               preview_controller.connectedTo(*preview_link) && robot_controller.connectedTo(*robot_link);
+      },
+      20.0));
+  Eigen::Isometry3d pose;
+  std::string error;
+  ASSERT_TRUE(preview_link->lookupPose("door_lever", pose, error)) << error;
+  EXPECT_TRUE(pose.isApprox(ghost_lever, 1e-6)) << pose.matrix();
+  ASSERT_TRUE(robot_link->lookupPose("door_lever", pose, error)) << error;
+  EXPECT_TRUE(pose.isApprox(kLever, 1e-6)) << pose.matrix();
+  // A frame the ghost does not have is the world's, the same for both.
+  EXPECT_TRUE(preview_link->hasFrame("world"));
+  EXPECT_FALSE(preview_link->hasFrame("no_such_frame"));
+
+  BodyPartCommand command;
+  command.command_id = "to_robot";
+  switched.send(command);
+  switched.setPreviewing(true);
+  EXPECT_EQ(switched.commandTopicName(CommandTopic::BodyPartCommand), "/preview/wbc/body_part_command");
+  ASSERT_TRUE(switched.lookupPose("door_lever", pose, error)) << error;
+  EXPECT_TRUE(pose.isApprox(ghost_lever, 1e-6));
+  command.command_id = "to_preview";
+  switched.send(command);
+  ASSERT_TRUE(
+      waitFor([&] { return !robot_controller.commands.empty() && !preview_controller.commands.empty(); }, 10.0));
+  EXPECT_EQ(robot_controller.commands.size(), 1u);
+  EXPECT_EQ(robot_controller.commands[0].command_id, "to_robot");
+  EXPECT_EQ(preview_controller.commands.size(), 1u);
+  EXPECT_EQ(preview_controller.commands[0].command_id, "to_preview");
+  preview_controller.report("to_preview", CommandStatus::COMPLETED);
+  ASSERT_TRUE(waitFor([&] { return switched.latestStatus("to_preview").has_value(); }, 10.0));
+  EXPECT_FALSE(robot_link->latestStatus("to_preview").has_value());
 }
 
 int main(int argc, char** argv) {

@@ -12,6 +12,7 @@
   <arg name="overrides" default="" doc="a YAML file of controller parameters loaded after the defaults"/>
   <arg name="controller_required" default="true" doc="false: the launch outlives a dead controller"/>
   <arg name="lockstep" default="true" doc="the simulator waits for each control tick (robust timing on a loaded machine)"/>
+  <arg name="preview" default="true" doc="the controller's kinematic preview (executor preview mode, rviz ghost)"/>
   <include file="$(find bullet_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -26,5 +27,6 @@
   <include file="$(dirname)/wbc.launch">
     <arg name="overrides" value="$(arg overrides)"/>
     <arg name="required" value="$(arg controller_required)"/>
+    <arg name="preview" value="$(arg preview)"/>
   </include>
 </launch>

@@ -10,13 +10,14 @@
 #include <utility>
 #include <vector>
 
+#include "humanoid_wbc/kinematic_robot.h"
 #include "humanoid_wbc/whole_body_controller.h"
 #include "test_support.h"
 
 namespace humanoid_wbc::test {
 
-// The controller in a loop with a perfect robot: measured = desired joints, base where the IK
-// has it. Tests the command logic; the simulator rostests test the physics.
+// The controller in a loop with a perfect robot (kinematic_robot.h). Tests the command logic; the simulator rostests
+// test the physics.
 class ControllerLoop : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -31,12 +32,8 @@ class ControllerLoop : public ::testing::Test {
     tick();
   }
   void tick() {
-    JointTargets targets;
     const double now = state.time;
-    controller->update(state, &targets);
-    state.q = targets.position;
-    state.base_pose = controller->model().basePose();
-    state.time += 0.002;
+    kinematicStep(*controller, &state, 0.002, &targets);
     for (const auto& update : controller->takeStatusUpdates()) {
       last[update.command_id] = update;
       history[update.command_id].push_back({now, update});
@@ -98,6 +95,7 @@ class ControllerLoop : public ::testing::Test {
     return neck;
   }
   MeasuredState state;
+  JointTargets targets;  // of the last tick
   std::unique_ptr<WholeBodyController> controller;
   std::map<std::string, CommandStatusUpdate> last;
   // Every status by command, with the controller time of the tick that reported it.

@@ -112,28 +112,20 @@ TEST_F(ControllerLoop, TheWalkingGainsComeInWhileAPlanWalksAndGoAfter) {
   restartWith(parameters);
   const int knee = controller->model().jointIndex("left_knee");
   const int hip = controller->model().jointIndex("left_hip_pitch");
-  JointTargets targets;
-  auto tickWithTargets = [&] {
-    controller->update(state, &targets);
-    state.q = targets.position;
-    state.base_pose = controller->model().basePose();
-    state.time += 0.002;
-    for (const auto& update : controller->takeStatusUpdates()) last[update.command_id] = update;
-  };
-  for (int i = 0; i < 500; ++i) tickWithTargets();
+  for (int i = 0; i < 500; ++i) tick();
   const double standing_knee_kp = gainsFor(parameters.gains, "left_knee").kp;
   const double hip_kp = targets.kp(hip);
   EXPECT_DOUBLE_EQ(targets.kp(knee), standing_knee_kp);
   controller->submitFootsteps("walk", {stepAhead(FootSide::Left, 0.1), stepAhead(FootSide::Right, 0.1)}, false);
   double stiffest = 0.0;
   for (int i = 0; i < 4000 && last["walk"].state < CommandState::Completed; ++i) {
-    tickWithTargets();
+    tick();
     stiffest = std::max(stiffest, targets.kp(knee));
     EXPECT_DOUBLE_EQ(targets.kp(hip), hip_kp);  // not matched: its own gains throughout
   }
   ASSERT_EQ(last["walk"].state, CommandState::Completed) << last["walk"].reason;
   EXPECT_DOUBLE_EQ(stiffest, 3000.0);
-  for (int i = 0; i < 600; ++i) tickWithTargets();
+  for (int i = 0; i < 600; ++i) tick();
   EXPECT_DOUBLE_EQ(targets.kp(knee), standing_knee_kp);
   EXPECT_DOUBLE_EQ(targets.kd(knee), gainsFor(parameters.gains, "left_knee").kd);
 }
@@ -147,7 +139,6 @@ TEST_F(ControllerLoop, AFallFailsTheWalkAndThePartCommandsAndRefusesNewPlans) {
   EXPECT_TRUE(controller->fallen().empty());
 
   // The measured pelvis lies 0.5 m lower: the robot is down.
-  JointTargets targets;
   state.base_pose.translation().z() -= 0.5;
   controller->update(state, &targets);
   for (const auto& update : controller->takeStatusUpdates()) last[update.command_id] = update;

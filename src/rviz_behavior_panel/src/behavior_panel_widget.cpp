@@ -102,6 +102,7 @@ BehaviorPanelWidget::BehaviorPanelWidget(QWidget* parent)
   connect(execution_, &ExecutionToolbar::stopRequested, this, &BehaviorPanelWidget::stopAll);
   connect(execution_, &ExecutionToolbar::resetFailuresRequested, this, &BehaviorPanelWidget::resetFailures);
   connect(execution_, &ExecutionToolbar::concurrencyToggled, this, &BehaviorPanelWidget::setConcurrency);
+  connect(execution_, &ExecutionToolbar::previewToggled, this, &BehaviorPanelWidget::setPreview);
   connect(execution_, &ExecutionToolbar::makeNextRequested, this, &BehaviorPanelWidget::makeSelectedNext);
   connect(execution_, &ExecutionToolbar::saveRequested, this, &BehaviorPanelWidget::save);
   connect(execution_, &ExecutionToolbar::loadRequested, this, &BehaviorPanelWidget::load);
@@ -316,6 +317,10 @@ void BehaviorPanelWidget::resetFailures() {
 void BehaviorPanelWidget::setConcurrency(bool on) {
   writeRoot(static_cast<int>(RootField::ConcurrencyEnabled), on ? "true" : "false",
             std::string("concurrency ") + (on ? "on" : "off"));
+}
+void BehaviorPanelWidget::setPreview(bool on) {
+  writeRoot(static_cast<int>(RootField::PreviewMode), on ? "true" : "false",
+            std::string("preview ") + (on ? "on" : "off"));
 }
 void BehaviorPanelWidget::makeSelectedNext() { makeNext(selected_); }
 

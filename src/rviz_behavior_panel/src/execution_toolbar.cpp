@@ -29,6 +29,10 @@ ExecutionToolbar::ExecutionToolbar(QWidget* parent) : QWidget(parent) {
   auto* stop = button(this, "stop", "Stop", "Stop all: automatic execution off (executing motions finish)");
   auto* reset = button(this, "reset_failures", "Reset failures", "Clear every failure flag");
   concurrency_ = button(this, "concurrency", "Concurrent", "Concurrency on/off", true);
+  preview_ = button(this, "preview", "Preview",
+                    "Preview mode on/off: actions move the kinematic preview's ghost, the robot holds still "
+                    "(switching halts what runs)",
+                    true);
   auto* next = button(this, "make_next", "Make next", "Make the selected leaf next for execution (or double-click it)");
   save_ = button(this, "save", "Save", "Save the selected node's file and every file it references (Ctrl+S)");
   load_ = new QToolButton(this);
@@ -39,12 +43,13 @@ ExecutionToolbar::ExecutionToolbar(QWidget* parent) : QWidget(parent) {
   load_menu_ = new QMenu(load_);
   load_->setMenu(load_menu_);
   for (QWidget* widget :
-       std::initializer_list<QWidget*>{automatic_, step, stop, next, reset, concurrency_, save_, load_})
+       std::initializer_list<QWidget*>{automatic_, step, stop, next, reset, concurrency_, preview_, save_, load_})
     layout->addWidget(widget);
   layout->addStretch();
 
   connect(automatic_, &QPushButton::toggled, this, &ExecutionToolbar::automaticExecutionToggled);
   connect(concurrency_, &QPushButton::toggled, this, &ExecutionToolbar::concurrencyToggled);
+  connect(preview_, &QPushButton::toggled, this, &ExecutionToolbar::previewToggled);
   connect(step, &QPushButton::clicked, this, &ExecutionToolbar::stepRequested);
   connect(stop, &QPushButton::clicked, this, &ExecutionToolbar::stopRequested);
   connect(reset, &QPushButton::clicked, this, &ExecutionToolbar::resetFailuresRequested);
@@ -56,8 +61,10 @@ ExecutionToolbar::ExecutionToolbar(QWidget* parent) : QWidget(parent) {
 void ExecutionToolbar::showControls(const behavior_core::RootControls& controls) {
   QSignalBlocker block_automatic(automatic_);
   QSignalBlocker block_concurrency(concurrency_);
+  QSignalBlocker block_preview(preview_);
   automatic_->setChecked(controls.automaticExecution);
   concurrency_->setChecked(controls.concurrencyEnabled);
+  preview_->setChecked(controls.previewMode);
 }
 
 void ExecutionToolbar::setBehaviorFiles(const std::vector<std::string>& files) {

@@ -184,6 +184,11 @@ TEST_F(PanelInRviz, AddEditReorderAndAutomaticExecutionReachTheRobot) {
   ASSERT_TRUE(spinUntil([] { return !tree().controls().concurrencyEnabled; }, 5.0));
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "concurrency"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return tree().controls().concurrencyEnabled; }, 5.0));
+  // Preview on and off again (the executor halts nothing here: nothing runs).
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "preview"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return tree().controls().previewMode; }, 5.0));
+  ASSERT_EQ(a_->send({{"op", "click"}, {"button", "preview"}})["error"], "");
+  ASSERT_TRUE(spinUntil([] { return !tree().controls().previewMode; }, 5.0));
   // A single step starts the next leaf and nothing after it.
   ASSERT_EQ(a_->send({{"op", "click"}, {"button", "step"}})["error"], "");
   ASSERT_TRUE(spinUntil([] { return node("Wait 1")->leaf.isExecuting; }, 5.0));

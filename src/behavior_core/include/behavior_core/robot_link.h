@@ -43,6 +43,8 @@ class RobotLink {
 
   // Whether a controller subscribes to the topic (cheap, every tick).
   virtual bool controllerListening(CommandTopic topic) const = 0;
+  // The topic's name on this link, for messages (a preview link's are under its namespace).
+  virtual std::string commandTopicName(CommandTopic topic) const { return topicName(topic); }
   virtual void send(const behavior_msgs::FootstepPlan& plan) = 0;
   virtual void send(const behavior_msgs::BodyPartCommand& command) = 0;
   virtual void send(const behavior_msgs::WbcStop& stop) = 0;

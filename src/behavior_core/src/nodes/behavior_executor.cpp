@@ -4,6 +4,7 @@
 
 #include <behavior_msgs/EditRefusal.h>
 #include <behavior_msgs/TreeSnapshot.h>
+#include <std_msgs/Empty.h>
 
 #include "behavior_core/mirror_table_file.h"
 #include "behavior_core/robot_link.h"
@@ -61,10 +62,18 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
   double sync_rate = private_handle.param("sync_rate", 30.0);
   files_ = std::make_unique<BehaviorFiles>(behaviors_dir, registry_);
   mirror_table_ = loadMirrorTable(private_handle);
-  robot_link_ = makeRosRobotLink(node_handle, private_handle.param("max_frame_age", kDefaultMaxFrameAge));
+  const double max_frame_age = private_handle.param("max_frame_age", kDefaultMaxFrameAge);
+  std::shared_ptr<TfFrames> frames = makeTfFrames();
+  robot_link_ = makeRosRobotLink(node_handle, max_frame_age, {}, frames);
+  RobotLinkNames preview;
+  preview.controller_namespace = private_handle.param<std::string>("preview_controller_namespace", "/preview/wbc");
+  preview.robot_frame_prefix = private_handle.param<std::string>("preview_frame_prefix", "preview/");
+  preview_link_ = makeRosRobotLink(node_handle, max_frame_age, preview, frames);
+  link_ = std::make_unique<PreviewRobotLink>(*robot_link_, *preview_link_);
+  preview_reset_publisher_ = node_handle.advertise<std_msgs::Empty>(preview.controller_namespace + "/reset", 2);
   log_sink_ = std::make_unique<RosconsoleLogSink>();
   BehaviorScene& scene = loadScene(node_handle, private_handle);
-  robot_ = std::make_unique<RobotContext>(RobotContext{*robot_link_, scene, mirror_table_, *log_sink_});
+  robot_ = std::make_unique<RobotContext>(RobotContext{*link_, scene, mirror_table_, *log_sink_});
   tree_.setExecutorFactory(makeExecutorFactory(registry_, *robot_));
   executor_.setObserver(this);
   sync_ = std::make_unique<sync::RobotTreeSync>(tree_, robot_id_, randomId());
@@ -166,8 +175,25 @@ void BehaviorExecutorNode::tick(const ros::TimerEvent&) {
     }
     inbox_.pop_front();
   }
+  if (tree_.controls().previewMode != link_->previewing()) switchPreview(now);
   if (tree_.root() != nullptr) executor_.tick(now);
   sync_->recordRobotWrites(now);
+}
+
+void BehaviorExecutorNode::switchPreview(double now) {
+  const bool on = tree_.controls().previewMode;
+  // What runs was commanded on the other link: it is stopped there (before the switch), and
+  // nothing starts on the new one until the operator says so.
+  if (tree_.root() != nullptr) executor_.haltAll(now);
+  tree_.controls().automaticExecution = false;
+  link_->setPreviewing(on);
+  preview_reset_publisher_.publish(std_msgs::Empty());
+  if (on)
+    ROS_INFO_STREAM("preview on: actions command the kinematic preview on "
+                    << preview_link_->commandTopicName(CommandTopic::BodyPartCommand)
+                    << "; the robot holds still; automatic execution off");
+  else
+    ROS_INFO("preview off: actions command the robot again; automatic execution off");
 }
 
 void BehaviorExecutorNode::publishTree(const ros::TimerEvent&) {

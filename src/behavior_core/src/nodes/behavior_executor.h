@@ -28,6 +28,7 @@
 #include "behavior_core/edit_log.h"
 #include "behavior_core/mirror.h"
 #include "behavior_core/plugin_node_type_registry.h"
+#include "behavior_core/preview_robot_link.h"
 #include "behavior_core/robot_context.h"
 #include "behavior_core/robot_link.h"
 #include "behavior_core/ros/peer_clock_sync.h"
@@ -49,6 +50,9 @@ class BehaviorExecutorNode : public ExecutionObserver {
   void onEdits(const behavior_msgs::OperatorEdits::ConstPtr& edits);
   bool loadFile(const std::string& file, std::string& message);
   void structureChanged();
+  // previewMode changed: halt what runs, turn automatic execution off, switch the executors' link
+  // and reset the preview's ghost to the robot. Nothing moves the robot until the operator starts it.
+  void switchPreview(double now);
   BehaviorScene& loadScene(ros::NodeHandle& node_handle, ros::NodeHandle& private_handle);
   // True (with the reason in message, logged) when operator_id may not make this edit now.
   bool refusedAuthority(const std::string& operator_id, const char* edit, std::string& message);
@@ -81,7 +85,10 @@ class BehaviorExecutorNode : public ExecutionObserver {
   std::unique_ptr<BehaviorFiles> files_;
   // What every executor is given (robot_context.h); declared before the tree, which holds executors.
   MirrorTable mirror_table_;
-  std::unique_ptr<RobotLink> robot_link_;
+  // The robot's link and the kinematic preview's (~preview_controller_namespace); executors get
+  // the one preview mode selects (preview_robot_link.h).
+  std::unique_ptr<RobotLink> robot_link_, preview_link_;
+  std::unique_ptr<PreviewRobotLink> link_;
   // The behavior scene: the SceneProvider plugin ~scene_plugin names, else none (EmptyScene). The
   // loader is declared before the provider, whose code lives in its library.
   EmptyScene empty_scene_;
@@ -102,6 +109,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
 
   ros::Publisher snapshot_publisher_;
   ros::Publisher refusal_publisher_;
+  ros::Publisher preview_reset_publisher_;
   ros::Subscriber edits_subscriber_;
   ros::Timer tick_timer_;
   ros::Timer sync_timer_;

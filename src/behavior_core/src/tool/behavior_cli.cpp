@@ -29,6 +29,7 @@ int usage() {
   std::cerr << "usage: behavior_cli [--executor NAME] [--operator ID] COMMAND\n"
                "  status | tree | get NODE | watch [SECONDS]\n"
                "  auto on|off | step | next INDEX | reset-failures | concurrency on|off\n"
+               "  preview on|off   (actions move the kinematic preview's ghost; the robot holds still)\n"
                "  set NODE FIELD VALUE | add PARENT INDEX JSON|FILE | remove NODE | move NODE PARENT INDEX\n"
                "  mirror NODE   (left <-> right, the robot's ~mirror_node)\n"
                "  undo | redo   (your own last edit, shared by all your CLIs and panels)\n"
@@ -64,6 +65,7 @@ ordered_json statusJson(sync::ReplicaTree& replica) {
   status["automaticExecution"] = tree.controls().automaticExecution;
   status["nextIndex"] = tree.controls().nextExecutionIndex;
   status["concurrencyEnabled"] = tree.controls().concurrencyEnabled;
+  status["previewMode"] = tree.controls().previewMode;
   status["leaves"] = ordered_json::array();
   for (const NodeState* leaf : tree.leaves()) {
     ordered_json entry;
@@ -287,6 +289,8 @@ int main(int argc, char** argv) {
   std::string flag;
   if (command == "auto" && parseOnOff(arg(1), flag))
     return applied(replica.setRootField(sync::RootField::AutomaticExecution, flag));
+  if (command == "preview" && parseOnOff(arg(1), flag))
+    return applied(replica.setRootField(sync::RootField::PreviewMode, flag));
   if (command == "concurrency" && parseOnOff(arg(1), flag))
     return applied(replica.setRootField(sync::RootField::ConcurrencyEnabled, flag));
   if (command == "step") return applied(replica.setRootField(sync::RootField::ManualStepRequested, "true"));

@@ -39,6 +39,7 @@ class RobotModel {
   const Eigen::Isometry3d& basePose() const { return base_pose_; }
   const Eigen::VectorXd& q() const { return q_; }
   Eigen::Isometry3d linkPose(int link) const;
+  const std::string& linkName(int link) const { return links_[link].name; }
   Eigen::Vector3d com() const { return com_; }
   const Eigen::Vector3d& jointAxis(int joint) const { return joint_axis_[joint]; }  // world
 

@@ -78,4 +78,24 @@ behavior_msgs::WalkingLimits walkingLimits(const ControllerParameters& parameter
   return msg;
 }
 
+void measuredJoints(const sensor_msgs::JointState& state, const RobotModel& model, std::vector<int>* state_to_model,
+                    MeasuredState* measured) {
+  if (state_to_model->size() != state.name.size()) {
+    state_to_model->clear();
+    for (const std::string& name : state.name) state_to_model->push_back(model.jointIndex(name));
+  }
+  measured->time = state.header.stamp.toSec();
+  measured->q = Eigen::VectorXd::Zero(model.jointCount());
+  measured->qd = Eigen::VectorXd::Zero(model.jointCount());
+  measured->effort.resize(0);
+  if (state.effort.size() == state.name.size()) measured->effort = Eigen::VectorXd::Zero(model.jointCount());
+  for (size_t i = 0; i < state.name.size(); ++i) {
+    const int j = (*state_to_model)[i];
+    if (j < 0) continue;
+    if (i < state.position.size()) measured->q(j) = state.position[i];
+    if (i < state.velocity.size()) measured->qd(j) = state.velocity[i];
+    if (measured->effort.size() > 0) measured->effort(j) = state.effort[i];
+  }
+}
+
 }  // namespace humanoid_wbc

@@ -39,15 +39,12 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   command_msg_.name = controller_->model().jointNames();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   joint_command_pub_ = nh.advertise<behavior_msgs::JointCommand>("joint_commands", 10);
-  status_pub_ = nh.advertise<behavior_msgs::CommandStatus>("wbc/command_status", 100);
-  // Latched: footstep planners plan nothing until they have the controller's limits.
-  walking_limits_pub_ = nh.advertise<behavior_msgs::WalkingLimits>("wbc/walking_limits", 1, true);
-  walking_limits_pub_.publish(walkingLimits(parameters));
   balance_pub_ = nh.advertise<std_msgs::Float64MultiArray>("wbc/balance", 50);
+  topics_ = std::make_unique<ControllerTopics>(
+      nh, parameters,
+      [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); },
+      [this](const std::string& frame) { return frame == world_frame_ || tf_buffer_._frameExists(frame); }, "wbc");
   joint_state_sub_ = nh.subscribe("joint_states", 1, &WbcNode::onJointState, this, ros::TransportHints().tcpNoDelay());
-  command_sub_ = nh.subscribe("wbc/body_part_command", 50, &WbcNode::onBodyPartCommand, this);
-  footstep_sub_ = nh.subscribe("wbc/footsteps", 20, &WbcNode::onFootsteps, this);
-  stop_sub_ = nh.subscribe("wbc/stop", 20, &WbcNode::onStop, this);
   control_thread_ = std::thread(&WbcNode::controlLoop, this);
   ROS_INFO("wbc: %d joints, %.1f kg; waiting for /joint_states", controller_->model().jointCount(),
            controller_->model().mass());
@@ -69,38 +66,6 @@ void WbcNode::onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
     latest_state_ = msg;
   }
   wake_.notify_one();
-}
-
-void WbcNode::onBodyPartCommand(const behavior_msgs::BodyPartCommand::ConstPtr& msg) {
-  PartCommand command;
-  std::string error = fromMessage(*msg, &command);
-  // Frames unknown to tf fail at once, naming the frame.
-  for (size_t i = 0; error.empty() && i < command.waypoints.size(); ++i) {
-    const std::string& frame = command.waypoints[i].frame_id;
-    if (!frame.empty() && !tf_buffer_._frameExists(frame) && frame != world_frame_)
-      error = "command '" + command.id + "': unknown frame '" + frame + "' (not in tf)";
-  }
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (error.empty()) {
-    inbox_.commands.push_back(command);
-  } else {
-    CommandStatusUpdate refusal;
-    refusal.command_id = msg->command_id;
-    refusal.state = CommandState::Failed;
-    refusal.reason = error;
-    inbox_.refusals.push_back(refusal);
-    ROS_WARN("wbc: %s", error.c_str());
-  }
-}
-
-void WbcNode::onFootsteps(const behavior_msgs::FootstepPlan::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  inbox_.plans.push_back(msg);
-}
-
-void WbcNode::onStop(const behavior_msgs::WbcStop::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  inbox_.stops.push_back(msg->command_ids);
 }
 
 bool WbcNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::string* error) const {
@@ -133,28 +98,6 @@ void WbcNode::controlLoop() {
   }
 }
 
-void WbcNode::applyInbox(Inbox& inbox) {
-  for (const CommandStatusUpdate& refusal : inbox.refusals) publishStatus(refusal);
-  for (const auto& ids : inbox.stops) controller_->stop(ids);
-  for (const PartCommand& command : inbox.commands) controller_->submit(command);
-  for (const auto& plan : inbox.plans) {
-    std::vector<PlannedFootstep> steps;
-    const std::string error = fromMessage(
-        *plan,
-        [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); },
-        &steps);
-    if (!error.empty()) {
-      CommandStatusUpdate refusal;
-      refusal.command_id = plan->command_id;
-      refusal.state = CommandState::Failed;
-      refusal.reason = error;
-      publishStatus(refusal);
-      continue;
-    }
-    controller_->submitFootsteps(plan->command_id, steps, plan->queue_mode == behavior_msgs::FootstepPlan::OVERRIDE);
-  }
-}
-
 void WbcNode::tick(const sensor_msgs::JointState& state) {
   const auto start = std::chrono::steady_clock::now();
   geometry_msgs::TransformStamped base;
@@ -175,24 +118,9 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
     ROS_WARN_THROTTLE(2.0, "wbc: no base pose yet (%s)", e.what());
     return;
   }
-  const RobotModel& model = controller_->model();
-  if (state_to_model_.size() != state.name.size()) {
-    state_to_model_.clear();
-    for (const std::string& name : state.name) state_to_model_.push_back(model.jointIndex(name));
-  }
   MeasuredState measured;
-  measured.time = state.header.stamp.toSec();
+  measuredJoints(state, controller_->model(), &state_to_model_, &measured);
   measured.base_pose = tf2::transformToEigen(base);
-  measured.q = Eigen::VectorXd::Zero(model.jointCount());
-  measured.qd = Eigen::VectorXd::Zero(model.jointCount());
-  if (state.effort.size() == state.name.size()) measured.effort = Eigen::VectorXd::Zero(model.jointCount());
-  for (size_t i = 0; i < state.name.size(); ++i) {
-    const int j = state_to_model_[i];
-    if (j < 0) continue;
-    if (i < state.position.size()) measured.q(j) = state.position[i];
-    if (i < state.velocity.size()) measured.qd(j) = state.velocity[i];
-    if (measured.effort.size() > 0) measured.effort(j) = state.effort[i];
-  }
 
   if (measured.time <= 0.0) {
     // The simulator holds physics (and reports a not yet settled state) until the first
@@ -202,12 +130,8 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
     publishTargets(hold, state.header.stamp);
     return;
   }
-  Inbox inbox;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::swap(inbox, inbox_);
-  }
-  applyInbox(inbox);
+  ControllerTopics::Inbox inbox = topics_->take();
+  topics_->apply(inbox, *controller_);
   JointTargets targets;
   controller_->update(measured, &targets);
 
@@ -240,7 +164,7 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
                       mc.x(), mc.y(), ls.x(), ls.y(), ls.z(), lm.x(), lm.y(), lm.z(),
                       controller_->lastSolveMicroseconds());
   }
-  for (const CommandStatusUpdate& update : controller_->takeStatusUpdates()) publishStatus(update);
+  topics_->publishStatuses(*controller_);
   tick_us_sum_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   ++tick_count_;
 }
@@ -267,21 +191,6 @@ void WbcNode::publishBalance() {
   msg.layout.dim[0].size = msg.data.size();
   msg.layout.dim[0].stride = msg.data.size();
   balance_pub_.publish(msg);
-}
-
-void WbcNode::publishStatus(const CommandStatusUpdate& update) {
-  behavior_msgs::CommandStatus msg;
-  msg.header.stamp = ros::Time::now();
-  msg.command_id = update.command_id;
-  msg.status = static_cast<uint8_t>(update.state);
-  msg.position_error = update.position_error;
-  msg.orientation_error_deg = update.orientation_error_deg;
-  msg.reason = update.reason;
-  if (update.expected_completion > 0) msg.expected_completion = ros::Time(update.expected_completion);
-  if (update.state == CommandState::Failed || update.state == CommandState::Aborted)
-    ROS_INFO("wbc: %s %s: %s", update.command_id.c_str(), update.state == CommandState::Failed ? "failed" : "aborted",
-             update.reason.c_str());
-  status_pub_.publish(msg);
 }
 
 }  // namespace humanoid_wbc

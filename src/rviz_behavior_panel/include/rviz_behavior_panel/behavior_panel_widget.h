@@ -72,6 +72,7 @@ class BehaviorPanelWidget : public QWidget {
   void stopAll();
   void resetFailures();
   void setConcurrency(bool on);
+  void setPreview(bool on);
   void makeSelectedNext();
   void makeNext(behavior_core::NodeId leaf);
   void save();

@@ -32,6 +32,7 @@ class ExecutionToolbar : public QWidget {
   void stopRequested();
   void resetFailuresRequested();
   void concurrencyToggled(bool on);
+  void previewToggled(bool on);
   void makeNextRequested();
   void saveRequested();
   void loadMenuAboutToShow();
@@ -40,6 +41,7 @@ class ExecutionToolbar : public QWidget {
  private:
   QPushButton* automatic_;
   QPushButton* concurrency_;
+  QPushButton* preview_;
   QPushButton* save_;
   QToolButton* load_;
   QMenu* load_menu_;
