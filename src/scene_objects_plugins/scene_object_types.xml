@@ -11,4 +11,7 @@
   <class name="Door" type="scene_objects_plugins::DoorType" base_class_type="scene_objects_plugins::SceneObjectType">
     <description>A door panel and its mechanism from their detections' depth points: the panel face by RANSAC (PCL), frames at the mechanism, the hinge and the panel, and the hinge side.</description>
   </class>
+  <class name="DoorFrame" type="scene_objects_plugins::DoorFrameType" base_class_type="scene_objects_plugins::SceneObjectType">
+    <description>The frame around a Door: the latch-side post by a capsule swept about the hinge, the doorway's frame, the open angle, and push or pull (the swing's side when open, the recess when closed).</description>
+  </class>
 </library>

@@ -90,7 +90,8 @@ void ScenePanelWidget::showState(const behavior_msgs::SceneState& state) {
     const auto& o = state.objects[row];
     setCell(objects_, row, 0, QString::fromStdString(o.name));
     setCell(objects_, row, 1, QString::fromStdString(o.type));
-    const QString ready = o.ready ? "ready" : QString::fromStdString(o.reason);
+    QString ready = o.ready ? "ready" : QString::fromStdString(o.reason);
+    if (!o.summary.empty()) ready += ": " + QString::fromStdString(o.summary);
     setCell(objects_, row, 2, o.frozen ? "frozen, " + ready : ready);
     setCell(objects_, row, 3, seconds(o.age));
     objects_->item(row, 2)->setForeground(o.ready ? palette().text() : QBrush(Qt::red));

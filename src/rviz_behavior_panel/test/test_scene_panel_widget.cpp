@@ -24,6 +24,7 @@ behavior_msgs::SceneState twoObjects() {
   door.frame_id = "scene/door";
   door.frozen = true;
   door.ready = true;
+  door.summary = "hinge on the right";
   door.age = 4.3;
   behavior_msgs::SceneObjectStatus ball;
   ball.name = "ball";
@@ -54,7 +55,7 @@ TEST(ScenePanelWidget, ShowsObjectsAndDetections) {
   widget.showState(twoObjects());
   ASSERT_EQ(widget.objects()->rowCount(), 2);
   EXPECT_EQ(widget.objects()->item(0, 0)->text(), "door");
-  EXPECT_EQ(widget.objects()->item(0, 2)->text(), "frozen, ready");
+  EXPECT_EQ(widget.objects()->item(0, 2)->text(), "frozen, ready: hinge on the right");
   EXPECT_EQ(widget.objects()->item(0, 3)->text(), "4.3");
   EXPECT_EQ(widget.objects()->item(1, 2)->text(), "scene object 'ball' is stale for 2.3 s (timeout 1.0 s)");
   EXPECT_EQ(widget.objects()->item(1, 2)->foreground().color(), QColor(Qt::red));

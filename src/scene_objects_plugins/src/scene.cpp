@@ -260,6 +260,7 @@ std::vector<Scene::ObjectStatus> Scene::objectStatuses(double now) const {
     status.frozen = entry.object->frozen;
     status.stamp = entry.object->hasFrames() ? entry.object->stamp() : 0.0;
     status.ready = readyLocked(entry, now, status.reason);
+    status.summary = entry.object->summary();
     statuses.push_back(status);
   }
   return statuses;

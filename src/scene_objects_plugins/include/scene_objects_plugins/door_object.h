@@ -42,6 +42,7 @@ class DoorObject : public SceneObject {
 
   std::string setup(const SceneView& view, double now) override;
   std::string refresh(const SceneView& view, double now) override;
+  std::string summary() const override { return hinge_side_.empty() ? "" : "hinge on the " + hinge_side_; }
 
   const std::string& hingeSide() const { return hinge_side_; }
   std::uint64_t mechanismId() const { return mechanism_id_; }

@@ -8,9 +8,11 @@
   X(DetectedObject, DetectedObject)           \
   X(CompositeFrame, CompositeFrame)           \
   X(ApproachTable, ApproachTable)             \
-  X(Door, DoorObject)
+  X(Door, DoorObject)                         \
+  X(DoorFrame, DoorFrameObject)
 
 #include "scene_objects_plugins/approach_table.h"
 #include "scene_objects_plugins/composite_frame.h"
 #include "scene_objects_plugins/detected_object.h"
+#include "scene_objects_plugins/door_frame.h"
 #include "scene_objects_plugins/door_object.h"

@@ -73,6 +73,9 @@ class SceneObject {
   // refreshes them first and refuses to delete them under it. Frame names that are no scene
   // object are left out by the scene.
   virtual std::vector<std::string> sourceFrames() const { return {}; }
+  // What perception found beyond the frames, for operators ("push door, hinge on the right,
+  // closed"); empty when there is nothing to say.
+  virtual std::string summary() const { return {}; }
 
   const std::vector<ObjectFrame>& frames() const { return frames_; }
   bool hasFrames() const { return !frames_.empty(); }

@@ -314,6 +314,7 @@ void RosSceneProvider::publishState(double now) {
     object.frozen = o.frozen;
     object.ready = o.ready;
     object.reason = o.reason;
+    object.summary = o.summary;
     object.age = o.stamp > 0.0 ? now - o.stamp : -1.0;
     state.objects.push_back(object);
   }
