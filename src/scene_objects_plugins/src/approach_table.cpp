@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "scene_objects_plugins/robust_statistics.h"
+
 namespace scene_objects_plugins {
 
 using behavior_core::FieldKind;
@@ -57,8 +59,7 @@ EdgeSearch searchEdge(const std::vector<Eigen::Vector3d>& points, const Eigen::V
     // The top's height: the median of what the capsule holds (mostly the top near the edge).
     std::vector<double> heights;
     for (const auto* p : held) heights.push_back(p->z());
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    const double top_z = heights[heights.size() / 2];
+    const double top_z = median(std::move(heights));
     // Every band point up to the capsule's front near that height, slid along its camera ray onto
     // it: stereo noise moves a point along its ray, so this takes most of it out.
     std::vector<double> ahead;

@@ -4,23 +4,19 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scene_objects_plugins/robust_statistics.h"
+
 namespace scene_objects_plugins {
 
 using behavior_core::Unit;
 
 namespace {
-constexpr double kRecessHalfWidth = 0.025;                     // m across the strip over the hinge post
-constexpr double kRecessBehind = 0.2, kRecessAhead = 0.3;      // m of the strip behind and in front of the face
-constexpr double kMinReach = 0.2;                              // m from hinge to mechanism: a door panel
+constexpr double kRecessHalfWidth = 0.025;                 // m across the strip over the hinge post
+constexpr double kRecessBehind = 0.2, kRecessAhead = 0.3;  // m of the strip behind and in front of the face
+constexpr double kMinReach = 0.2;                          // m from hinge to mechanism: a door panel
 // Either side of the opening: points within kSideBand of the first plane, from kSideGap to
 // kSideReach beyond the hinge and beyond the latch edge.
 constexpr double kSideBand = 0.25, kSideGap = 0.02, kSideReach = 0.5;  // m
-
-double median(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 double angleDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI;

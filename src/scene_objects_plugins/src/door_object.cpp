@@ -5,6 +5,7 @@
 
 #include "scene_objects_plugins/detected_object.h"
 #include "scene_objects_plugins/plane_fit.h"
+#include "scene_objects_plugins/robust_statistics.h"
 
 namespace scene_objects_plugins {
 
@@ -28,13 +29,6 @@ constexpr double kSwingStep = 2.0 * M_PI / 180.0;
 constexpr std::size_t kSwingPoints = 100;
 constexpr std::size_t kSwingFrames = 16;
 
-double percentile(std::vector<double> values, double fraction) {
-  const auto at = values.begin() + static_cast<std::ptrdiff_t>(fraction * (values.size() - 1));
-  std::nth_element(values.begin(), at, values.end());
-  return *at;
-}
-
-double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
 }  // namespace
 
 DoorObject::DoorObject() {

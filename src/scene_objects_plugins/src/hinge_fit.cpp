@@ -6,6 +6,8 @@
 
 #include <ceres/ceres.h>
 
+#include "scene_objects_plugins/robust_statistics.h"
+
 namespace scene_objects_plugins {
 
 namespace {
@@ -52,8 +54,7 @@ double normalYawAboutAxis(const std::vector<Eigen::Vector3d>& points, const Hing
     yaws.push_back(continuingNormalYaw(previous_yaw, std::atan2(d.y(), d.x()) - std::atan2(s, c)));
   }
   if (yaws.size() < 10) return std::nan("");
-  std::nth_element(yaws.begin(), yaws.begin() + yaws.size() / 2, yaws.end());
-  return wrap(yaws[yaws.size() / 2]);
+  return wrap(median(std::move(yaws)));
 }
 
 std::string fitHinge(const std::vector<PanelObservation>& frames, const Eigen::Vector2d& axis_guess,

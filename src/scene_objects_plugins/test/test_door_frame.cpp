@@ -91,9 +91,12 @@ struct Fixture {
   explicit Fixture(const Door& d, bool with_door = true) {
     const Eigen::Isometry3d mechanism = onFace(d, d.panelWidth() - d.mechanism_inset), hinge = onFace(d, 0.0);
     scene.setFrameLookup([=](const std::string& frame, Eigen::Isometry3d& pose) -> std::string {
-      if (with_door && frame == "door") pose = mechanism;
-      else if (with_door && frame == "door/hinge") pose = hinge;
-      else return "tf2: no " + frame;
+      if (with_door && frame == "door")
+        pose = mechanism;
+      else if (with_door && frame == "door/hinge")
+        pose = hinge;
+      else
+        return "tf2: no " + frame;
       return "";
     });
   }
@@ -138,7 +141,8 @@ TEST(DoorFrame, AClosedPullDoorIsFlushWithItsPosts) {
     f.scene.setCloud(doorCloud(d, 0.005));
     ASSERT_EQ(f.setup(), "");
     expectDoorway(f, d, 1.0);
-    EXPECT_EQ(f.summary(), std::string("pull door, hinge on the ") + (right ? "right" : "left") + ", closed (0 deg)") << f.summary();
+    EXPECT_EQ(f.summary(), std::string("pull door, hinge on the ") + (right ? "right" : "left") + ", closed (0 deg)")
+        << f.summary();
   }
 }
 
@@ -151,7 +155,8 @@ TEST(DoorFrame, AClosedPushDoorSitsInsetBetweenItsPosts) {
     f.scene.setCloud(doorCloud(d, 0.005));
     ASSERT_EQ(f.setup(), "");
     expectDoorway(f, d, 1.0);
-    EXPECT_EQ(f.summary(), std::string("push door, hinge on the ") + (right ? "right" : "left") + ", closed (0 deg)") << f.summary();
+    EXPECT_EQ(f.summary(), std::string("push door, hinge on the ") + (right ? "right" : "left") + ", closed (0 deg)")
+        << f.summary();
   }
 }
 
@@ -168,7 +173,8 @@ TEST(DoorFrame, AnOpenDoorIsPushOrPullByTheSideItSwungTo) {
         ASSERT_EQ(f.setup(), "") << "push " << push << " right " << right << " open " << open;
         const std::string summary = f.summary();
         std::smatch found;
-        ASSERT_TRUE(std::regex_match(summary, found, std::regex("(push|pull) door, hinge on the (right|left), open (\\d+) deg")))
+        ASSERT_TRUE(std::regex_match(summary, found,
+                                     std::regex("(push|pull) door, hinge on the (right|left), open (\\d+) deg")))
             << summary;
         EXPECT_EQ(found[1], push ? "push" : "pull") << summary << ", open " << open;
         EXPECT_EQ(found[2], right ? "right" : "left") << summary;

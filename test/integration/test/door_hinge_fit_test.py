@@ -6,8 +6,12 @@ opens and closes again samples the simulator's hinge angle (ground truth, read o
 Door's parts through tf2: the yaw of scene/door/leaf in scene/door/hinge_axis (the open angle) must
 follow the true angle within ~angle_tolerance_deg wherever the door is open ~min_open_deg or more,
 and scene/door/hinge_axis must lie within ~axis_tolerance of the true hinge axis (~truth_hinge_frame,
-level distance). Waits on conditions with a wall-clock ~timeout, never sleeps."""
+level distance). With ~door_frame (a DoorFrame object's name), its summary on the scene's state must
+say ~opens ("pull") and, wherever the door is open ~min_frame_open_deg or more, "open N deg" with N
+within ~frame_angle_tolerance_deg of the true angle. Waits on conditions with a wall-clock ~timeout,
+never sleeps."""
 import math
+import re
 import sys
 import threading
 import time
@@ -16,7 +20,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
-from behavior_msgs.msg import SimObjectStateArray
+from behavior_msgs.msg import SceneState, SimObjectStateArray
 from behavior_msgs.srv import SimApplyWrench, SimApplyWrenchRequest
 from geometry_msgs.msg import Point, Vector3, Wrench
 
@@ -35,6 +39,10 @@ class DoorHingeFit(unittest.TestCase):
         self.buffer = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.buffer)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_truth, queue_size=2)
+        self.door_frame = rospy.get_param("~door_frame", "")
+        self.frame_summaries = []  # (perception stamp s, DoorFrame summary)
+        if self.door_frame:
+            rospy.Subscriber("/behavior_executor/scene/state", SceneState, self.on_scene, queue_size=5)
         rospy.wait_for_service("/sim/apply_wrench", self.timeout)
         self.wrench = rospy.ServiceProxy("/sim/apply_wrench", SimApplyWrench)
 
@@ -45,6 +53,32 @@ class DoorHingeFit(unittest.TestCase):
                 self.history.append((message.header.stamp.to_sec(), abs(self.truth.joint_position[0])))
                 del self.history[:-3000]
             self.cond.notify_all()
+
+    def on_scene(self, message):
+        with self.cond:
+            for o in message.objects:
+                if o.name == self.door_frame and o.ready and o.age >= 0.0:
+                    self.frame_summaries.append((message.header.stamp.to_sec() - o.age, o.summary))
+
+    def check_door_frame(self):
+        """The DoorFrame's kind and open angle against the true angle when its cloud was taken."""
+        opens = rospy.get_param("~opens", "pull")
+        min_open = rospy.get_param("~min_frame_open_deg", 15.0)
+        with self.cond:
+            samples = [(self.truth_at(t), summary) for t, summary in self.frame_summaries]
+        errors = []
+        for truth, summary in samples:
+            if truth is None:
+                continue
+            self.assertTrue(summary.startswith(opens + " door"), summary)
+            found = re.search(r"open (\d+) deg", summary)
+            if math.degrees(truth) >= min_open:
+                self.assertIsNotNone(found, "the door is open %.0f deg: %s" % (math.degrees(truth), summary))
+                errors.append(abs(float(found.group(1)) - math.degrees(truth)))
+        self.assertTrue(errors, "no DoorFrame summary while the door was open %.0f deg or more" % min_open)
+        print("door frame: %d summaries, %d open %.0f deg or more: angle error mean %.1f, max %.1f deg"
+              % (len(samples), len(errors), min_open, sum(errors) / len(errors), max(errors)))
+        self.assertLessEqual(max(errors), rospy.get_param("~frame_angle_tolerance_deg", 6.0))
 
     def truth_at(self, stamp):  # under the lock: the true angle when the image was taken
         before = [h for h in self.history if h[0] <= stamp]
@@ -128,6 +162,8 @@ class DoorHingeFit(unittest.TestCase):
         level = math.hypot(a.x, a.y)
         print("hinge_axis from the true axis: %.3f m level (x %+.3f y %+.3f)" % (level, a.x, a.y))
         self.assertLessEqual(level, rospy.get_param("~axis_tolerance", 0.03))
+        if self.door_frame:
+            self.check_door_frame()
 
 
 if __name__ == "__main__":

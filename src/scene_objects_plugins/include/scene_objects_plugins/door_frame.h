@@ -25,10 +25,10 @@ class DoorFrameObject : public SceneObject {
  public:
   DoorFrameObject();
 
-  std::string door;               // the Door object it extends
-  double mechanismInset = 0.075;  // m from the mechanism to the panel's latch edge
-  double postOffset = 0.06;       // m beyond the latch edge: the capsule's circle
-  double capsuleRadius = 0.06;    // m
+  std::string door;                               // the Door object it extends
+  double mechanismInset = 0.075;                  // m from the mechanism to the panel's latch edge
+  double postOffset = 0.06;                       // m beyond the latch edge: the capsule's circle
+  double capsuleRadius = 0.06;                    // m
   double capsuleBelow = 0.6, capsuleAbove = 0.5;  // m under and over the mechanism's height
   double sweepStepDeg = 5.0, maxSweepDeg = 90.0;
   int minPostPoints = 150;

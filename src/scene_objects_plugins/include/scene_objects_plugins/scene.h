@@ -77,7 +77,7 @@ class Scene : public behavior_core::BehaviorScene {
     bool ready = false;
     std::string reason;   // why it is not ready ("" when ready)
     std::string summary;  // what perception found beyond the frames (SceneObject::summary)
-    double stamp = 0.0;  // of the perception its frames come from (0: none yet)
+    double stamp = 0.0;   // of the perception its frames come from (0: none yet)
   };
   // Every object in setup order, ready as objectReady() says: for operators' views.
   std::vector<ObjectStatus> objectStatuses(double now) const;
