@@ -20,7 +20,7 @@ using namespace scene_objects_plugins;
 
 namespace {
 
-const char* kTypes[] = {"DetectedObject", "CompositeFrame", "ApproachTable", "Door", "DoorPanel"};
+const char* kTypes[] = {"DetectedObject", "CompositeFrame", "ApproachTable", "Door", "DoorFrame", "DoorPanel"};
 const char* kClasses[] = {"sports_ball", "cup", "door_lever", "door_panel", ""};
 const char* kNames[] = {"ball", "cup", "approach", "hybrid", "pelvis", "scene/ball", "ball/part", ""};
 const char* kShapes[] = {"sphere", "capsule", "box", "cone"};
@@ -100,7 +100,7 @@ void fuzzScene(FuzzedDataProvider& in) {
         break;
       }
       case 1: {  // a setup with arbitrary JSON, or with fields built from known keys
-        std::string type = pick(in, kTypes, 5);
+        std::string type = pick(in, kTypes, 6);
         std::string name = in.ConsumeBool() ? pick(in, kNames, 8) : in.ConsumeRandomLengthString(12);
         std::string fields = in.ConsumeRandomLengthString(256);
         if (in.ConsumeBool()) {
@@ -119,6 +119,13 @@ void fuzzScene(FuzzedDataProvider& in) {
                  {"range", in.ConsumeFloatingPointInRange<double>(-1.0, 6.0)},
                  {"leftFoot", "pelvis"},
                  {"rightFoot", in.ConsumeBool() ? "pelvis" : pick(in, kNames, 8)}};
+          } else if (type == "DoorFrame") {
+            j = {{"door", pick(in, kNames, 8)},
+                 {"minPostPoints", in.ConsumeIntegralInRange<int>(-5, 50)},
+                 {"minRecessPoints", in.ConsumeIntegralInRange<int>(-5, 20)},
+                 {"capsuleRadius", in.ConsumeFloatingPointInRange<double>(-0.1, 2.0)},
+                 {"postOffset", in.ConsumeFloatingPointInRange<double>(-0.1, 1.0)},
+                 {"maxSweepDeg", in.ConsumeFloatingPointInRange<double>(-10.0, 200.0)}};
           } else {
             for (const char* key : {"detectionClass", "rule"}) j.erase(key);
           }

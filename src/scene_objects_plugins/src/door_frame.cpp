@@ -150,9 +150,13 @@ std::string DoorFrameObject::refresh(const SceneView& view, double now) {
   // panel's own plane. Then through the medians of what the camera sees either side of the opening
   // (the posts' and the wall's near faces, at one depth): the post's visible faces bias the first,
   // and a push door's hinge lies at the far face, behind the near faces.
-  const Eigen::Vector2d face_normal = mechanism.linear().col(0).head<2>().normalized();  // toward the camera
+  const Eigen::Vector2d level_x = mechanism.linear().col(0).head<2>();
+  if (level_x.norm() < 0.3) return "door '" + door + "': its frame's x is not level (is it a Door?)";
+  const Eigen::Vector2d face_normal = level_x.normalized();  // toward the camera
   Eigen::Vector2d panel_plane(face_normal.y(), -face_normal.x());
   if (panel_plane.dot(to_latch) < 0.0) panel_plane = -panel_plane;
+  if ((post - h).norm() < kMinReach)
+    return printed("the latch-side post lies only %.2f m from the hinge", (post - h).norm());
   Eigen::Vector2d along = (post - h).normalized();
   if (angleDeg(to_latch, along) < openThresholdDeg) along = panel_plane;
   Eigen::Vector2d on_plane = h;
@@ -167,8 +171,13 @@ std::string DoorFrameObject::refresh(const SceneView& view, double now) {
     }
     const auto enough = static_cast<std::size_t>(minRecessPoints);
     if (hinge_x.size() >= enough && latch_x.size() >= enough) {
-      on_plane = Eigen::Vector2d(median(hinge_x), median(hinge_y));
-      along = (Eigen::Vector2d(median(latch_x), median(latch_y)) - on_plane).normalized();
+      const Eigen::Vector2d hinge_side(median(hinge_x), median(hinge_y));
+      const Eigen::Vector2d latch_side(median(latch_x), median(latch_y));
+      // The two sides lie at least the panel's width apart, unless stray points fooled the medians.
+      if ((latch_side - hinge_side).norm() >= latch_edge) {
+        on_plane = hinge_side;
+        along = (latch_side - hinge_side).normalized();
+      }
     }
   }
   const Eigen::Vector2d eye = cloud->viewpoint.head<2>();
