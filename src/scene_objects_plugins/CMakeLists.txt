@@ -33,6 +33,7 @@ add_library(scene_objects
   src/detected_object.cpp
   src/door_object.cpp
   src/door_frame.cpp
+  src/door_route.cpp
   src/mask_points.cpp
   src/object_stable_condition.cpp
   src/occupancy_map.cpp
@@ -107,7 +108,7 @@ install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CAT
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.
-  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object door_frame hinge_fit shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition scene scene_action scene_image_update)
+  foreach(feature persistent_detections mask_points detected_object composite_frame approach_table door_object door_frame door_route hinge_fit shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition scene scene_action scene_image_update)
     catkin_add_gtest(test_${feature} test/test_${feature}.cpp)
     target_link_libraries(test_${feature} scene_objects gtest_main)
   endforeach()

@@ -11,6 +11,9 @@
   <class name="RegionClearCondition" type="scene_objects_plugins::RegionClearConditionType" base_class_type="behavior_core::NodeType">
     <description>Succeeds when a sphere, capsule or box posed in a frame holds at most maxOccupiedVoxels occupied voxels of the scene's occupancy map.</description>
   </class>
+  <class name="DoorRoute" type="scene_objects_plugins::DoorRouteType" base_class_type="behavior_core::NodeType">
+    <description>Routes a door traversal: makes the node for the door the DoorFrame perceives (right or left hinge, pull or push) next.</description>
+  </class>
 </library>
 <library path="lib/libscene_objects_ros">
   <class name="scene_objects_plugins/RosScene" type="scene_objects_plugins::RosSceneProvider" base_class_type="behavior_core::SceneProvider">

@@ -76,7 +76,8 @@ std::vector<Problem> validateReferences(const NodeDefinition& root, const std::s
           report(located, "executeAfter " + message);
       } else {
         if (target.empty()) {
-          report(located, "field '" + field->name() + "' names no node");
+          // An optional reference may name none (DoorRoute: no behavior for that door kind).
+          if (field->spec().required) report(located, "field '" + field->name() + "' names no node");
         } else if (!definitions_by_name.count(target) || definitions_by_name[target].empty()) {
           report(located, "field '" + field->name() + "': no node named '" + target + "'");
         } else if (auto message = ambiguity(target); !message.empty()) {

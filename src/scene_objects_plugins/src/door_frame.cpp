@@ -220,6 +220,15 @@ std::string DoorFrameObject::refresh(const SceneView& view, double now) {
   return "";
 }
 
+std::string DoorFrameObject::property(const std::string& key) const {
+  if (!hasFrames()) return "";
+  if (key == "kind") return push_ ? "push" : "pull";
+  if (key == "hinge_side") return hinge_side_;
+  if (key == "open_deg") return printed("%.1f", open_deg_);
+  if (key == "open") return open_deg_ >= openThresholdDeg ? "true" : "false";
+  return "";
+}
+
 std::string DoorFrameObject::summary() const {
   if (!hasFrames()) return "";
   return std::string(push_ ? "push" : "pull") + " door, hinge on the " + hinge_side_ +

@@ -1,10 +1,11 @@
 // The plugins of this package: the built-in scene object types (from the one list,
-// object_type_list.h) and the node types SceneAction, ShapeContainsCondition, ObjectStableCondition
-// and RegionClearCondition
+// object_type_list.h) and the node types SceneAction, ShapeContainsCondition, ObjectStableCondition,
+// RegionClearCondition and DoorRoute
 // (scene_object_types.xml, behavior_core_plugins.xml). The ROS scene provider exports itself
 // (src/ros/ros_scene_provider.cpp).
 #include <pluginlib/class_list_macros.hpp>
 
+#include "scene_objects_plugins/door_route.h"
 #include "scene_objects_plugins/object_stable_condition.h"
 #include "scene_objects_plugins/object_type_list.h"
 #include "scene_objects_plugins/region_clear_condition.h"
@@ -25,3 +26,4 @@ PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::SceneActionType, behavior_core::No
 PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::ShapeContainsConditionType, behavior_core::NodeType)
 PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::ObjectStableConditionType, behavior_core::NodeType)
 PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::RegionClearConditionType, behavior_core::NodeType)
+PLUGINLIB_EXPORT_CLASS(scene_objects_plugins::DoorRouteType, behavior_core::NodeType)

@@ -236,6 +236,17 @@ bool Scene::objectReady(const std::string& name, double now, std::string& reason
   return readyLocked(*entry, now, reason);
 }
 
+std::string Scene::objectProperty(const std::string& name, const std::string& key, std::string& value) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Entry* entry = findLocked(name);
+  if (entry == nullptr) return "no scene object '" + name + "'";
+  value = entry->object->property(key);
+  if (value.empty())
+    return "scene object '" + name + "' (" + entry->object->typeName() + ") has no property '" + key + "'" +
+           (entry->object->hasFrames() ? "" : " yet");
+  return "";
+}
+
 bool Scene::readyLocked(const Entry& entry, double now, std::string& reason) const {
   const SceneObject& object = *entry.object;
   if (!object.hasFrames()) {

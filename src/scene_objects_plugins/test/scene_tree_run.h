@@ -1,5 +1,5 @@
 #pragma once
-// A tree of the scene's leaves (SceneAction and the conditions) under a Sequence, run
+// A tree of the scene's leaves (SceneAction, the conditions, DoorRoute) under a Sequence, run
 // through the real tree executor with a scene injected in its RobotContext as the executor node does.
 #include <filesystem>
 #include <functional>
@@ -14,6 +14,7 @@
 #include <behavior_core/offline_robot.h>
 #include <behavior_core/tree_executor.h>
 
+#include "scene_objects_plugins/door_route.h"
 #include "scene_objects_plugins/object_stable_condition.h"
 #include "scene_objects_plugins/region_clear_condition.h"
 #include "scene_objects_plugins/scene_action.h"
@@ -34,6 +35,7 @@ inline const behavior_core::StaticNodeTypeRegistry& sceneLeafTypes() {
         "ObjectStableCondition");
     r.add<scene_objects_plugins::RegionClearConditionDefinition, scene_objects_plugins::RegionClearConditionExecutor>(
         "RegionClearCondition");
+    r.add<scene_objects_plugins::DoorRouteDefinition, scene_objects_plugins::DoorRouteExecutor>("DoorRoute");
     return r;
   }();
   return registry;

@@ -65,6 +65,13 @@ class BehaviorScene {
     return "cannot configure detector '" + detector + "': this scene has no detectors";
   }
 
+  // What an object perceived beyond its frames, by key (a DoorFrame's "kind": "push"), into value.
+  // Returns "" or why there is none (no such object, no such property, not perceived yet).
+  virtual std::string objectProperty(const std::string& name, const std::string& key, std::string& value) const {
+    (void)value;
+    return "scene object '" + name + "' has no property '" + key + "': this scene keeps no object properties";
+  }
+
   // The latest camera cloud's points inside the query's shape. Returns "" or why it cannot count
   // (no perception, no cloud yet, a stale one, an unknown frame); a scene without a camera says so.
   virtual std::string countPointsInShape(const ShapeQuery&, double, ShapeQueryResult&) const {

@@ -41,6 +41,8 @@ class DoorFrameObject : public SceneObject {
   std::string refresh(const SceneView& view, double now) override;
   std::vector<std::string> sourceFrames() const override { return {door}; }
   std::string summary() const override;
+  // "kind": push | pull; "hinge_side": left | right; "open_deg"; "open": true | false.
+  std::string property(const std::string& key) const override;
 
   bool push() const { return push_; }
   double openAngleDeg() const { return open_deg_; }  // >= 0

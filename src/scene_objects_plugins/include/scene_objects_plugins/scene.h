@@ -87,6 +87,7 @@ class Scene : public behavior_core::BehaviorScene {
   // behavior_core::BehaviorScene
   std::vector<std::string> objectNames() const override;
   bool objectReady(const std::string& name, double now, std::string& reason) const override;
+  std::string objectProperty(const std::string& name, const std::string& key, std::string& value) const override;
   std::string setupObject(const std::string& type, const std::string& name, const std::string& fields_json,
                           double now) override;
   std::string setObjectFrozen(const std::string& name, bool frozen, double now) override;

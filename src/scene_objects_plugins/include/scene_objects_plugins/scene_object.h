@@ -76,6 +76,9 @@ class SceneObject {
   // What perception found beyond the frames, for operators ("push door, hinge on the right,
   // closed"); empty when there is nothing to say.
   virtual std::string summary() const { return {}; }
+  // One perceived property by key, what node types route on (a DoorFrame's "kind"); "" when the
+  // object has none by that key or has not perceived it yet.
+  virtual std::string property(const std::string& /*key*/) const { return {}; }
 
   const std::vector<ObjectFrame>& frames() const { return frames_; }
   bool hasFrames() const { return !frames_.empty(); }
