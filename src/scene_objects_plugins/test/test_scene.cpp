@@ -64,8 +64,9 @@ TEST(Scene, RefusesBadNamesTypesAndFields) {
   Scene scene(builtinObjectTypes());
   EXPECT_EQ(scene.setupObject("DetectedObject", "a/b", "{}", 0.0),
             "scene object name 'a/b' is not 1-64 letters, digits, '_' or '-'");
-  EXPECT_EQ(scene.setupObject("DoorPanel", "door", "{}", 0.0),
-            "unknown scene object type 'DoorPanel' (known: ApproachTable, CompositeFrame, DetectedObject, Door)");
+  EXPECT_EQ(
+      scene.setupObject("DoorPanel", "door", "{}", 0.0),
+      "unknown scene object type 'DoorPanel' (known: ApproachTable, CompositeFrame, DetectedObject, Door, DoorFrame)");
   EXPECT_EQ(scene.setupObject("DetectedObject", "b", "[1, 2]", 0.0), "the fields of 'b' are not a JSON object");
   EXPECT_EQ(scene.setupObject("DetectedObject", "b", "{\"detectionClass\": ", 0.0),
             "the fields of 'b' are not a JSON object");
