@@ -18,6 +18,13 @@ constexpr double kMinReach = 0.2;                          // m from hinge to me
 // kSideReach beyond the hinge and beyond the latch edge.
 constexpr double kSideBand = 0.25, kSideGap = 0.02, kSideReach = 0.5;  // m
 
+// The median of each coordinate; points must not be empty.
+Eigen::Vector2d medianPoint(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> xs, ys;
+  for (const auto& p : points) xs.push_back(p.x()), ys.push_back(p.y());
+  return {median(std::move(xs)), median(std::move(ys))};
+}
+
 double angleDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI;
 }
@@ -130,12 +137,12 @@ std::string DoorFrameObject::refresh(const SceneView& view, double now) {
     const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
     const double bearing = panel_bearing + step * sweepStepDeg * M_PI / 180.0;
     const Eigen::Vector2d center = h + circle * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-    std::vector<double> xs, ys;
+    std::vector<Eigen::Vector2d> inside;
     for (const auto& p : band)
-      if ((p - center).norm() <= capsuleRadius) xs.push_back(p.x()), ys.push_back(p.y());
-    most = std::max(most, xs.size());
-    if (xs.size() < static_cast<std::size_t>(minPostPoints)) continue;
-    post = Eigen::Vector2d(median(xs), median(ys));
+      if ((p - center).norm() <= capsuleRadius) inside.push_back(p);
+    most = std::max(most, inside.size());
+    if (inside.size() < static_cast<std::size_t>(minPostPoints)) continue;
+    post = medianPoint(inside);
     found = true;
   }
   if (!found) {
@@ -162,17 +169,17 @@ std::string DoorFrameObject::refresh(const SceneView& view, double now) {
   Eigen::Vector2d on_plane = h;
   {
     const Eigen::Vector2d across(-along.y(), along.x());
-    std::vector<double> hinge_x, hinge_y, latch_x, latch_y;
+    std::vector<Eigen::Vector2d> hinge_points, latch_points;
     for (const auto& p : band_all) {
       const double t = (p - h).dot(along);
       if (std::abs((p - h).dot(across)) > kSideBand) continue;
-      if (t < -kSideGap && t > -kSideReach) hinge_x.push_back(p.x()), hinge_y.push_back(p.y());
-      if (t > latch_edge + kSideGap && t < latch_edge + kSideReach) latch_x.push_back(p.x()), latch_y.push_back(p.y());
+      if (t < -kSideGap && t > -kSideReach) hinge_points.push_back(p);
+      if (t > latch_edge + kSideGap && t < latch_edge + kSideReach) latch_points.push_back(p);
     }
     const auto enough = static_cast<std::size_t>(minRecessPoints);
-    if (hinge_x.size() >= enough && latch_x.size() >= enough) {
-      const Eigen::Vector2d hinge_side(median(hinge_x), median(hinge_y));
-      const Eigen::Vector2d latch_side(median(latch_x), median(latch_y));
+    if (hinge_points.size() >= enough && latch_points.size() >= enough) {
+      const Eigen::Vector2d hinge_side = medianPoint(hinge_points);
+      const Eigen::Vector2d latch_side = medianPoint(latch_points);
       // The two sides lie at least the panel's width apart, unless stray points fooled the medians.
       if ((latch_side - hinge_side).norm() >= latch_edge) {
         on_plane = hinge_side;

@@ -44,10 +44,6 @@ class DoorFrameObject : public SceneObject {
   // "kind": push | pull; "hinge_side": left | right; "open_deg"; "open": true | false.
   std::string property(const std::string& key) const override;
 
-  bool push() const { return push_; }
-  double openAngleDeg() const { return open_deg_; }  // >= 0
-  const std::string& hingeSide() const { return hinge_side_; }
-
  private:
   bool push_ = false;
   double open_deg_ = 0.0;
