@@ -11,6 +11,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
 
+# The Python side (src/behavior_core: leaf_timeline) for the Python tools.
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES behavior_core behavior_core_plugin_registry behavior_sync behavior_ros behavior_robot_ros behavior_replay
@@ -112,6 +115,8 @@ install(TARGETS behavior_core behavior_core_plugin_registry behavior_sync behavi
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# One line per leaf as it starts and ends, and a summary: the headless demo's output.
+catkin_install_python(PROGRAMS scripts/behavior_progress DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature; trees are written inline; no ROS master.
@@ -140,4 +145,6 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_link_libraries(test_record_replay behavior_replay)
   add_dependencies(test_record_replay behavior_recorder)
+  # Python: the leaf timeline the progress printer, the trials and the integration tests read.
+  add_rostest(test/leaf_timeline.test)
 endif()

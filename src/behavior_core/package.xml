@@ -24,6 +24,7 @@
   <depend>tf2_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
+  <exec_depend>rospy</exec_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -8,9 +8,11 @@ catkin_package()
 # Test-only helpers, runnable with rosrun from the source tree and installed beside the tests'
 # launch pieces: door_sweep (seeded sweeps of a behavior), its per-run monitor and launch file,
 # plot_balance.py (figures from the controller's /wbc/balance).
-catkin_install_python(PROGRAMS scripts/door_sweep scripts/sweep_monitor.py scripts/plot_balance.py scripts/plot_arm_joints.py
+# trials (seeded episodes of the tasks: CSV, Markdown report, plots; its scoring: trials_report.py).
+catkin_install_python(PROGRAMS scripts/door_sweep scripts/trials scripts/sweep_monitor.py scripts/plot_balance.py scripts/plot_arm_joints.py
   scripts/lever_frame_publisher.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/trials_report.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

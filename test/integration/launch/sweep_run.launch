@@ -1,11 +1,11 @@
-<!-- One run of door_sweep (rosrun integration_tests door_sweep): the door tests' pieces
-     (simulator + whole-body controller, the executor running the behavior automatically) with a
-     seed, and sweep_monitor.py, which writes the outcome to result_file and ends the launch.
-     The camera is on and the executor hosts the behavior scene: the behaviors run on perceived
-     frames. task: door or carry (which adds the OpenCV color detector). -->
+<!-- One run of door_sweep (rosrun integration_tests door_sweep): the demo (launch/demo.launch:
+     simulator + whole-body controller, the behavior scene, the executor running the behavior
+     automatically) on a world with a seed, and sweep_monitor.py, which writes the outcome to
+     result_file and ends the launch. The behaviors run on perceived frames. task: door or carry
+     (how the run is scored; the demo adds the OpenCV ball detector on the ball worlds). -->
 <launch>
   <arg name="world"/>
-  <arg name="behavior"/>
+  <arg name="behavior" default="" doc="empty: the one the demo runs for the world"/>
   <arg name="seed" default="0"/>
   <arg name="task" default="door"/>
   <arg name="ball" default="ball_1"/>
@@ -27,21 +27,15 @@
   <arg name="record" default="false"/>
   <arg name="record_dir" default=""/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
-  <include file="$(find humanoid_wbc)/launch/robot.launch">
-    <arg name="world" value="$(arg world)"/>
-    <arg name="seed" value="$(arg seed)"/>
-    <arg name="camera" value="true"/>
-    <arg name="headless" value="true"/>
-    <arg name="overrides" value="$(arg wbc_overrides)"/>
-  </include>
-  <include if="$(eval task == 'carry')" file="$(find scene_objects_plugins)/launch/hsv_ball_detector.launch"/>
-  <include file="$(find behavior_core)/launch/executor.launch">
+  <include file="$(dirname)/../../../launch/demo.launch">
+    <arg name="task" value="$(arg world)"/>
     <arg name="behavior" value="$(arg behavior)"/>
-    <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
-    <arg name="auto" value="true"/>
-    <arg name="scene_plugin" value="scene_objects_plugins/RosScene"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="progress" value="false"/>
+    <arg name="wbc_overrides" value="$(arg wbc_overrides)"/>
     <arg name="record" value="$(arg record)"/>
     <arg name="record_dir" value="$(arg record_dir)"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
   <node name="sweep_monitor" pkg="integration_tests" type="sweep_monitor.py" required="true" output="screen">
     <param name="task" value="$(arg task)"/>

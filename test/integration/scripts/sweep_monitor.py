@@ -25,7 +25,8 @@ import time
 import xml.etree.ElementTree as ElementTree
 
 import rospy
-from behavior_msgs.msg import CommandStatus, SimContactArray, SimObjectStateArray, TreeSnapshot
+from behavior_core.leaf_timeline import LeafTimeline
+from behavior_msgs.msg import CommandStatus, LeafEvent, SimContactArray, SimObjectStateArray, TreeSnapshot
 from behavior_msgs.srv import SimApplyWrench, SimApplyWrenchRequest
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
@@ -53,11 +54,8 @@ class SweepMonitor:
         self.push_direction = rospy.get_param("~push_direction", [-1.0, 0.0, 0.0])
         self.progress_file = rospy.get_param("~progress_file", "")
         self.result_file = rospy.get_param("~result_file")
-        self.names, self.logs = {}, {}
-        self.executing, self.started = set(), {}  # leaf names; leaf name -> sim time it started
-        self.finished = False
-        self.finish_time = None
-        self.failed_leaf = None
+        self.timeline = LeafTimeline()  # what the leaves did, and when (sim time)
+        self.executing = set()  # names of the leaves executing now
         self.fall = self.fall_leaf = None
         self.failed_at = None  # wall time the failed leaf was seen
         self.last_failed_status = None
@@ -79,6 +77,7 @@ class SweepMonitor:
             self.balance_log = open(path, "w")
             rospy.Subscriber("/wbc/balance", Float64MultiArray, self.on_balance, queue_size=50)
         rospy.Subscriber("/behavior_executor/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
+        rospy.Subscriber("/behavior_executor/leaf_events", LeafEvent, self.on_event, queue_size=200)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
         rospy.Subscriber("/wbc/command_status", CommandStatus, self.on_status, queue_size=100)
         if self.joint_log:  # 500 Hz into Python: only when asked for (failures read one message)
@@ -126,7 +125,7 @@ class SweepMonitor:
                     hinge = dict(zip(state.joint_name, state.joint_position)).get("hinge", 0.0)
                     self.hinge_deg = math.degrees(hinge)
                     self.max_open_deg = max(self.max_open_deg, self.hinge_deg)
-                elif state.name == self.ball and self.task == "carry" and not self.finished:
+                elif state.name == self.ball and self.task == "carry" and not self.timeline.finished:
                     position = (state.pose.position.x, state.pose.position.y)
                     if self.ball_start is None:
                         self.ball_start = position
@@ -199,39 +198,30 @@ class SweepMonitor:
 
     def on_tree(self, snapshot):
         with self.lock:
-            for payload in snapshot.full_payloads:  # only what changed: names accumulate
-                try:
-                    self.names[payload.id] = json.loads(payload.definition_json).get("name", "")
-                except ValueError:
-                    pass
-                for entry in payload.log:
-                    # The tree's own closing "failed" says less than the reason logged before it.
-                    generic = entry.text.startswith("failed") and payload.id in self.logs
-                    if entry.level >= entry.WARN and not generic:
-                        self.logs[payload.id] = entry.text
-            executing = set()
-            for node_id, bits in zip(snapshot.ids, snapshot.status_bits):
-                name = self.names.get(node_id, "#%d" % node_id)
-                if bits & TreeSnapshot.STATUS_FAILED and self.failed_leaf is None:
-                    self.failed_leaf = (node_id, name)
-                    self.say("leaf '%s' failed" % name)
-                if bits & TreeSnapshot.STATUS_EXECUTING and not snapshot.child_counts[snapshot.ids.index(node_id)]:
-                    executing.add(name)
-            for name in executing - self.executing:
-                self.started[name] = rospy.get_time()
+            for time_s, name, word, _ in self.timeline.on_snapshot(snapshot, rospy.get_time()):
                 self.say("leaf '%s' executing" % name)
-            self.executing = executing
-            finished = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
-            if finished and not self.finished:
+            self.executing = set(self.timeline.executing_names())
+
+    def on_event(self, event):
+        with self.lock:
+            failed_before = self.timeline.first_failed
+            _, name, word, _ = self.timeline.on_event(event, event.stamp.to_sec())
+            self.executing = set(self.timeline.executing_names())
+            if word == "started":
+                self.say("leaf '%s' executing" % name)
+            elif word == "failed" and failed_before is None:
+                self.say("leaf '%s' failed" % name)
+            elif word == "complete":
                 self.say("behavior finished")
-                self.finish_time = rospy.get_time()
-            self.finished = finished
+
+    def leaf_started(self, name):  # under the lock: the sim time the leaf first started, or None
+        return next((run.start for run in self.timeline.runs if run.name == name), None)
 
     def maybe_push(self):
         if self.push_newtons <= 0 or self.push is not None:
             return
         with self.lock:
-            start = self.started.get(self.push_leaf)
+            start = self.leaf_started(self.push_leaf)
             if start is None or rospy.get_time() < start + self.push_delay:
                 return
         d = self.push_direction
@@ -260,20 +250,20 @@ class SweepMonitor:
         while not rospy.is_shutdown():
             self.maybe_push()
             with self.lock:
-                read_joints = self.failed_leaf is not None and self.joints_at_failure is None
+                read_joints = self.timeline.first_failed is not None and self.joints_at_failure is None
             if read_joints:  # outside the lock: the callbacks go on meanwhile
                 self.joints_at_failure = self.joints_at_limits() or {}
             with self.lock:
                 if self.fall is not None:
                     outcome = "fell"
                     break
-                if self.failed_leaf is not None:
+                if self.timeline.first_failed is not None:
                     # A fall fails the leaves too; its report may come a moment later.
                     self.failed_at = self.failed_at or time.monotonic()
                     if time.monotonic() > self.failed_at + 1.0:
                         outcome = "leaf failed"
                         break
-                if self.finished and self.finish_time is not None and rospy.get_time() >= self.finish_time + self.settle:
+                if self.timeline.finished and rospy.get_time() >= self.timeline.finish_time + self.settle:
                     outcome = "finished"
                     break
             if time.monotonic() - begin > self.timeout:
@@ -285,13 +275,14 @@ class SweepMonitor:
         with self.lock:
             result = {"outcome": outcome, "finished": outcome == "finished", "fall": self.fall,
                       "sim_s": rospy.get_time(), "wall_s": wall_s, "push": self.push,
-                      "min_pelvis_z": self.min_pelvis, "executing": sorted(self.executing)}
+                      "min_pelvis_z": self.min_pelvis, "executing": sorted(self.executing),
+                      "timeline": self.timeline.as_lists()}
             if self.fall is not None:
                 result["failed_leaf"] = self.fall_leaf
                 result["failed_reason"] = self.fall
-            elif self.failed_leaf is not None:
-                result["failed_leaf"] = self.failed_leaf[1]
-                result["failed_reason"] = self.logs.get(self.failed_leaf[0]) or self.last_failed_status
+            elif self.timeline.first_failed is not None:
+                result["failed_leaf"] = self.timeline.first_failed[1]
+                result["failed_reason"] = self.timeline.failure_reason() or self.last_failed_status
                 result["joints_at_limits"] = self.joints_at_failure
             if self.task == "door":
                 result["max_open_deg"] = self.max_open_deg

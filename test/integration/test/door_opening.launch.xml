@@ -1,6 +1,6 @@
-<!-- Shared by the door tests: simulator (head camera on) + whole-body controller, the executor
-     hosting the behavior scene and running the behavior automatically (its door frame is
-     perceived: scene/door), and the test. Included with arguments. -->
+<!-- Shared by the door tests: the demo's bring-up (launch/demo.launch: simulator with the head
+     camera, whole-body controller, the executor hosting the behavior scene and running the behavior
+     automatically; its door frame is perceived: scene/door) and the test. Included with arguments. -->
 <launch>
   <arg name="world"/>
   <arg name="behavior"/>
@@ -11,17 +11,13 @@
   <!-- false: the test starts the behavior itself (after its edits). -->
   <arg name="auto" default="true"/>
   <arg name="test_type" default="door_opening_test.py"/>
-  <include file="$(find humanoid_wbc)/launch/robot.launch">
-    <arg name="world" value="$(arg world)"/>
-    <arg name="seed" value="$(arg seed)"/>
-    <arg name="camera" value="true"/>
-    <arg name="headless" value="true"/>
-  </include>
-  <include file="$(find behavior_core)/launch/executor.launch">
+  <include file="$(dirname)/../../../launch/demo.launch">
+    <arg name="task" value="$(arg world)"/>
     <arg name="behavior" value="$(arg behavior)"/>
-    <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="auto" value="$(arg auto)"/>
-    <arg name="scene_plugin" value="scene_objects_plugins/RosScene"/>
+    <arg name="progress" value="false"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
   </include>
   <test test-name="$(arg test_name)" pkg="integration_tests" type="$(arg test_type)" time-limit="300">
     <param name="door" value="door"/>

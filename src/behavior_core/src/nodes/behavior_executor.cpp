@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include <behavior_msgs/EditRefusal.h>
+#include <behavior_msgs/LeafEvent.h>
 #include <behavior_msgs/TreeSnapshot.h>
 #include <std_msgs/Empty.h>
 
@@ -94,6 +95,8 @@ BehaviorExecutorNode::BehaviorExecutorNode(ros::NodeHandle& node_handle, ros::No
 
   snapshot_publisher_ = private_handle.advertise<behavior_msgs::TreeSnapshot>("tree_state", 5);
   refusal_publisher_ = private_handle.advertise<behavior_msgs::EditRefusal>("edit_refusals", 20);
+  // Queue of 100: a burst of instant leaves in one tick (scene actions, checkpoints) loses none.
+  leaf_event_publisher_ = private_handle.advertise<behavior_msgs::LeafEvent>("leaf_events", 100);
   edits_subscriber_ = private_handle.subscribe("operator_edits", 50, &BehaviorExecutorNode::onEdits, this,
                                                ros::TransportHints().tcpNoDelay());
   services_.push_back(private_handle.advertiseService("load", &BehaviorExecutorNode::onLoad, this));
@@ -375,23 +378,54 @@ bool BehaviorExecutorNode::onValidate(behavior_msgs::ValidateBehavior::Request& 
   return true;
 }
 
+namespace {
+
+// The leaf's latest warning or error: why it failed, for the leaf events.
+std::string latestProblem(const NodeState& leaf) {
+  std::string reason;
+  for (const LogEntry& entry : leaf.log.entries())
+    if (entry.level >= LogLevel::Warn) reason = entry.text;
+  return reason;
+}
+
+}  // namespace
+
+void BehaviorExecutorNode::publishLeafEvent(std::uint8_t event, const NodeState* leaf) {
+  behavior_msgs::LeafEvent message;
+  message.stamp = ros::Time::now();
+  message.event = event;
+  message.node_id = leaf ? leaf->id() : 0;
+  message.index = leaf ? leaf->leaf.index : -1;
+  if (leaf) {
+    message.name = leaf->definition().name;
+    message.type = leaf->definition().typeName();
+    if (event == behavior_msgs::LeafEvent::FAILED || event == behavior_msgs::LeafEvent::HALTED)
+      message.reason = latestProblem(*leaf);
+  }
+  leaf_event_publisher_.publish(message);
+}
+
 void BehaviorExecutorNode::onStart(double, const NodeState& leaf) {
   ROS_INFO_STREAM("start [" << leaf.leaf.index << "] " << leaf.definition().name);
+  publishLeafEvent(behavior_msgs::LeafEvent::STARTED, &leaf);
 }
 void BehaviorExecutorNode::onFinish(double, const NodeState& leaf, bool succeeded) {
   if (succeeded)
     ROS_INFO_STREAM("success [" << leaf.leaf.index << "] " << leaf.definition().name);
   else
     ROS_WARN_STREAM("failure [" << leaf.leaf.index << "] " << leaf.definition().name);
+  publishLeafEvent(succeeded ? behavior_msgs::LeafEvent::SUCCEEDED : behavior_msgs::LeafEvent::FAILED, &leaf);
 }
 void BehaviorExecutorNode::onHalted(double, const NodeState& leaf) {
   ROS_WARN_STREAM("automatic execution stopped at failed leaf [" << leaf.leaf.index << "] " << leaf.definition().name);
+  publishLeafEvent(behavior_msgs::LeafEvent::HALTED, &leaf);
   EditLogEntry run{0, "", "run", leaf.id(), leaf.definition().name};
   run.outcome = "failed";
   logEdit(std::move(run));
 }
 void BehaviorExecutorNode::onSequenceComplete(double) {
   ROS_INFO("behavior complete");
+  publishLeafEvent(behavior_msgs::LeafEvent::BEHAVIOR_COMPLETE, nullptr);
   EditLogEntry run{0, "", "run"};
   run.outcome = "succeeded";
   logEdit(std::move(run));

@@ -73,11 +73,13 @@ class BehaviorExecutorNode : public ExecutionObserver {
   // ~undo: the asking operator's own last edit undone or redone (behavior_executor_undo.cpp).
   bool onUndo(behavior_msgs::UndoEdit::Request& request, behavior_msgs::UndoEdit::Response& response);
 
-  // ExecutionObserver: execution events go to rosconsole.
+  // ExecutionObserver: execution events go to rosconsole and ~leaf_events.
   void onStart(double t, const NodeState& leaf) override;
   void onFinish(double t, const NodeState& leaf, bool succeeded) override;
   void onHalted(double t, const NodeState& leaf) override;
   void onSequenceComplete(double t) override;
+  // One message on ~leaf_events; leaf is null for BEHAVIOR_COMPLETE.
+  void publishLeafEvent(std::uint8_t event, const NodeState* leaf);
 
   // Declared first: the plugin libraries must outlive every definition and executor.
   PluginNodeTypeRegistry registry_;
@@ -109,6 +111,7 @@ class BehaviorExecutorNode : public ExecutionObserver {
 
   ros::Publisher snapshot_publisher_;
   ros::Publisher refusal_publisher_;
+  ros::Publisher leaf_event_publisher_;  // ~leaf_events: every start and end, as it happens
   ros::Publisher preview_reset_publisher_;
   ros::Subscriber edits_subscriber_;
   ros::Timer tick_timer_;

@@ -1,0 +1,1 @@
+"""behavior_core's Python side: leaf_timeline (what a running executor's leaves did, and when)."""
