@@ -1,8 +1,8 @@
 # Right-hinged door that opens toward the robot, with a spring closer.
 name: door_right_pull
 robot:
-  pose: {x: -1.3, y: 0.0, yaw_deg: 0.0}   # soles' midpoint on the floor; the robot faces +x
-  randomize: {x: 0.1, y: 0.1, yaw_deg: 5.0}
+  pose: {x: -2.0, y: 0.0, yaw_deg: 0.0}   # soles' midpoint on the floor, 2 m before the doorway; the robot faces +x
+  randomize: {x: 0.5, y: 0.2, yaw_deg: 8.0}   # starts 1.5 - 2.5 m out (the paper's approach)
 objects:
   - name: door
     type: door

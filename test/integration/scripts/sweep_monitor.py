@@ -7,6 +7,8 @@ the pelvis while a named leaf executes, and writes the outcome as JSON to ~resul
 Outcome: finished (the behavior ran to its end), max_open_deg (door), carried_m / held (carry),
 fall (the controller's reason, or the ground-truth pelvis below MIN_PELVIS_HEIGHT), failed_leaf
 and its reason (the leaf's last warning or error log), sim_s, wall_s, push (what was applied),
+timeline (every leaf run: name, type, start, end, outcome), start (the robot's first ground-truth
+pose: x, y, yaw_deg) and start_distance_m (doors: from the doorway's middle),
 door_contacts (doors: every body that touched the panel or lever, or a robot link that touched the
 door's frame, from /sim/ground_truth/contacts: the largest force, the door angle and the leaf when
 the contact first passed CONTACT_NEWTONS).
@@ -61,6 +63,8 @@ class SweepMonitor:
         self.last_failed_status = None
         self.max_open_deg = self.hinge_deg = 0.0
         self.min_pelvis = None
+        self.start = None  # the robot's first ground-truth pose: [x, y, yaw_deg]
+        self.door_position = None  # the door's (its doorway middle on the floor): [x, y]
         self.ball_start, self.ball_now = None, None
         self.grasped = self.dropped = self.held = False
         self.push = None
@@ -118,10 +122,16 @@ class SweepMonitor:
             for state in message.objects:
                 if state.name == "robot":
                     z = state.pose.position.z
+                    if self.start is None:
+                        q = state.pose.orientation
+                        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+                        self.start = [state.pose.position.x, state.pose.position.y, math.degrees(yaw)]
                     self.min_pelvis = z if self.min_pelvis is None else min(self.min_pelvis, z)
                     if z <= MIN_PELVIS_HEIGHT and self.fall is None:
                         self.set_fall("pelvis %.2f m above the floor (ground truth)" % z)
                 elif state.name == self.door and self.task == "door":
+                    if self.door_position is None:
+                        self.door_position = [state.pose.position.x, state.pose.position.y]
                     hinge = dict(zip(state.joint_name, state.joint_position)).get("hinge", 0.0)
                     self.hinge_deg = math.degrees(hinge)
                     self.max_open_deg = max(self.max_open_deg, self.hinge_deg)
@@ -276,7 +286,10 @@ class SweepMonitor:
             result = {"outcome": outcome, "finished": outcome == "finished", "fall": self.fall,
                       "sim_s": rospy.get_time(), "wall_s": wall_s, "push": self.push,
                       "min_pelvis_z": self.min_pelvis, "executing": sorted(self.executing),
-                      "timeline": self.timeline.as_lists()}
+                      "timeline": self.timeline.as_lists(), "start": self.start}
+            if self.start and self.door_position:
+                result["start_distance_m"] = math.hypot(self.start[0] - self.door_position[0],
+                                                        self.start[1] - self.door_position[1])
             if self.fall is not None:
                 result["failed_leaf"] = self.fall_leaf
                 result["failed_reason"] = self.fall

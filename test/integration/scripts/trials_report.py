@@ -43,7 +43,8 @@ def episode_row(task, result, phase_table):
     row = {"task": task, "seed": result.get("seed"), "success": bool(result.get("success")),
            "outcome": result.get("outcome", ""), "failed_leaf": result.get("failed_leaf") or "",
            "failed_reason": (result.get("failed_reason") or "").replace("\n", " "),
-           "fall": "yes" if result.get("fall") else "no", "total_s": total,
+           "fall": "yes" if result.get("fall") else "no", "start_distance_m": result.get("start_distance_m"),
+           "total_s": total,
            "max_open_deg": result.get("max_open_deg"), "carried_m": result.get("carried_m"),
            "wall_s": result.get("wall_s")}
     for phase, seconds in phases:
@@ -188,11 +189,14 @@ def markdown(summary, rows, pictures, command):
         lines.append("")
     for title, picture in pictures:
         lines += ["## %s" % title, "", "![%s](%s)" % (title, os.path.basename(picture)), ""]
-    lines += ["## Episodes", "", "| task | seed | ok | total (s) | phases (s) | failed leaf |", "|---|---|---|---|---|---|"]
+    lines += ["## Episodes", "", "| task | seed | start distance (m) | ok | total (s) | phases (s) | failed leaf |",
+              "|---|---|---|---|---|---|---|"]
     for row in rows:
         phases = ", ".join("%s %s" % (k[len("phase_"):], fmt(v)) for k, v in row.items() if k.startswith("phase_"))
-        lines.append("| %s | %s | %s | %s | %s | %s |" % (row["task"], row["seed"], "yes" if row["success"] else "no",
-                                                        fmt(row["total_s"]), phases, row["failed_leaf"] or "-"))
+        distance = row.get("start_distance_m")
+        lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (
+            row["task"], row["seed"], "-" if distance is None else "%.2f" % distance, "yes" if row["success"] else "no",
+            fmt(row["total_s"]), phases, row["failed_leaf"] or "-"))
     return "\n".join(lines) + "\n"
 
 
