@@ -89,6 +89,9 @@ class LeafTimelineTest(unittest.TestCase):
         self.assertEqual([r[0] for r in timeline.as_lists()], ["Turn lever", "Pull door open"])
         self.assertEqual(timeline.runs[1].end, 3.0)
         self.assertTrue(timeline.finished)
+        self.assertEqual(timeline.finish_time, 3.0)
+        timeline.on_snapshot(tree({4: EXECUTING}), 4.0)  # run again (a restarted executor)
+        self.assertFalse(timeline.finished)
 
     def test_a_bad_definition_json_keeps_the_old_name(self):
         timeline = LeafTimeline()
@@ -109,6 +112,15 @@ class PhaseTimesTest(unittest.TestCase):
 
     def test_door_phases(self):
         self.assertEqual(phase_times(self.RUNS, self.DOOR), [("approach", 13.0), ("unlatch", 2.0), ("open", 5.0)])
+
+    def test_a_list_names_each_door_kinds_leaf(self):
+        push = [r[:] for r in self.RUNS]
+        push[3][0] = "Push door wide"
+        phases = [dict(p) for p in self.DOOR]
+        phases[2] = {"phase": "open", "from": ["Pull door open", "Push door wide"],
+                     "until": ["Pull door open", "Push door wide"]}
+        self.assertEqual(phase_times(push, phases), [("approach", 13.0), ("unlatch", 2.0), ("open", 5.0)])
+        self.assertEqual(phase_times(self.RUNS, phases), [("approach", 13.0), ("unlatch", 2.0), ("open", 5.0)])
 
     def test_the_last_phase_ends_with_the_last_leaf_without_until(self):
         self.assertEqual(phase_times(self.RUNS, [{"phase": "all", "from": ""}]), [("all", 22.0)])

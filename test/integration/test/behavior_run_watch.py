@@ -1,11 +1,11 @@
 """What the integration tests watch while the executor runs a behavior on the simulator: the
 behavior tree's state (finished, or which leaf failed) and, from the simulator's ground truth
 (which only tests read), the robot's lowest pelvis height and the objects' states."""
-import json
 import threading
 import time
 
 import rospy
+from behavior_core.leaf_timeline import LeafTimeline
 from behavior_msgs.msg import SimObjectStateArray, TreeSnapshot
 
 MIN_PELVIS_HEIGHT = 0.6  # m; below it the robot has fallen
@@ -14,11 +14,11 @@ MIN_PELVIS_HEIGHT = 0.6  # m; below it the robot has fallen
 class BehaviorRunWatch:
     def __init__(self, executor="/behavior_executor"):
         self.lock = threading.Lock()
+        self.timeline = LeafTimeline()  # from the tree state's samples: finished, the first failed leaf
         self.finished = False
         self.failed_leaf = None
         self.min_pelvis = None
         self.objects = {}  # name -> latest SimObjectState
-        self.names = {}
         self.object_callbacks = []
         rospy.Subscriber(executor + "/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
@@ -35,16 +35,10 @@ class BehaviorRunWatch:
 
     def on_tree(self, snapshot):
         with self.lock:
-            for payload in snapshot.full_payloads:  # only what changed: names accumulate
-                try:
-                    self.names[payload.id] = json.loads(payload.definition_json).get("name", "")
-                except ValueError:
-                    pass
-            for node_id, bits in zip(snapshot.ids, snapshot.status_bits):
-                if bits & TreeSnapshot.STATUS_FAILED and self.failed_leaf is None:
-                    self.failed_leaf = self.names.get(node_id, "#%d" % node_id)
-            executing = any(bits & TreeSnapshot.STATUS_EXECUTING for bits in snapshot.status_bits)
-            self.finished = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
+            self.timeline.on_snapshot(snapshot, time.monotonic())
+            self.finished = self.timeline.finished
+            if self.timeline.first_failed is not None:
+                self.failed_leaf = self.timeline.first_failed[1]
 
     def problem(self):
         """Why the run has already failed (a fall, a failed leaf), or None."""

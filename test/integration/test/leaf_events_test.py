@@ -19,13 +19,15 @@ BEHAVIOR = "examples/DoorLike.json"
 
 
 def leaf_names(node):
-    """The file's leaves in depth-first order, file references read from the behaviors root."""
+    """The leaves a run with no failure executes, depth-first, file references read from the behaviors
+    root: a Fallback runs only its first child when that succeeds."""
     root = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "..", "config", "behaviors")
     if "file" in node:
         with open(os.path.join(root, node["file"])) as f:
             node = json.load(f)
     if "children" in node:
-        return [name for child in node["children"] for name in leaf_names(child)]
+        children = node["children"][:1] if node.get("type") == "Fallback" else node["children"]
+        return [name for child in children for name in leaf_names(child)]
     return [node["name"]]
 
 

@@ -110,9 +110,11 @@ class LeafTimeline:
                 run.end, run.outcome = now, "failed" if bits & STATUS_FAILED else "succeeded"
             if bits & STATUS_FAILED and self.first_failed is None:
                 self.first_failed = (node_id, self.name(node_id))
-        done = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
-        if done and not self.finished and not self.evented:  # no event stream: the samples say
-            self.finished, self.finish_time = True, now
+        if not self.evented:  # no event stream: the samples say (a restarted executor may undo it)
+            done = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
+            if done and not self.finished:
+                self.finish_time = now
+            self.finished = done
         return seen
 
     def read_structure(self, snapshot):
@@ -148,8 +150,9 @@ def phase_times(runs, phases):
     """Phase durations from leaf runs ([name, type, start, end, outcome] lists, in start order).
     phases: dicts {phase, from, until} as config/tasks/phases.yaml holds them: a phase runs from the
     first start of its `from` leaf (empty: the first leaf's) to the start of the next phase's, the last
-    to the last end of its `until` leaf (empty: the last leaf's end). Returns [(phase, seconds, or
-    None when a boundary leaf never ran or the run ended before it)]."""
+    to the last end of its `until` leaf (empty: the last leaf's end); `from` and `until` may list leaf
+    names (one per kind of task: the first of them that ran counts). Returns [(phase, seconds, or None
+    when a boundary leaf never ran or the run ended before it)]."""
     if not runs:
         return [(p["phase"], None) for p in phases]
     starts, ends = {}, {}
@@ -157,10 +160,15 @@ def phase_times(runs, phases):
         starts.setdefault(name, start)
         if end is not None:
             ends[name] = end
-    marks = [starts.get(p["from"]) if p.get("from") else runs[0][2] for p in phases]
+
+    def first_of(names, times):
+        names = [names] if isinstance(names, str) else names
+        return next((times[n] for n in names if n in times), None)
+
+    marks = [first_of(p["from"], starts) if p.get("from") else runs[0][2] for p in phases]
     until = phases[-1].get("until") if phases else None
     finished = [end for _n, _t, _s, end, _o in runs if end is not None]
-    marks.append(ends.get(until) if until else (max(finished) if finished else None))
+    marks.append(first_of(until, ends) if until else (max(finished) if finished else None))
     result = []
     for i, p in enumerate(phases):
         low, high = marks[i], marks[i + 1]

@@ -2,10 +2,27 @@
 
 #include <behavior_msgs/CommandStatus.h>
 #include <behavior_msgs/WalkingLimits.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
 
 #include "message_conversion.h"
 
 namespace humanoid_wbc {
+
+bool resolveThroughTf(const tf2_ros::Buffer& buffer, const std::string& world_frame, const std::string& lookup_frame,
+                      const FramePose& pose, Eigen::Isometry3d* world, std::string* error) {
+  if (pose.frame_id == world_frame) {
+    *world = pose.pose;
+    return true;
+  }
+  try {
+    *world = tf2::transformToEigen(buffer.lookupTransform(world_frame, lookup_frame, ros::Time(0))) * pose.pose;
+    return true;
+  } catch (const tf2::TransformException& e) {
+    *error = "unknown frame '" + pose.frame_id + "': " + e.what();
+    return false;
+  }
+}
 
 ControllerTopics::ControllerTopics(ros::NodeHandle& nh, const ControllerParameters& parameters, FrameResolver resolver,
                                    FrameKnown frame_known, std::string log_name)

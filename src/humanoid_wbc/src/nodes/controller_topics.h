@@ -16,7 +16,18 @@
 
 #include "humanoid_wbc/whole_body_controller.h"
 
+namespace tf2_ros {
+class Buffer;
+}
+
 namespace humanoid_wbc {
+
+// A command pose in the world through tf: the controller's and the preview's FrameResolver. The
+// world frame itself needs no lookup; any other is looked up as lookup_frame (the preview's ghost
+// frame for a robot frame, else the pose's own), newest transform. On failure error names the pose's
+// frame and tf's reason.
+bool resolveThroughTf(const tf2_ros::Buffer& buffer, const std::string& world_frame, const std::string& lookup_frame,
+                      const FramePose& pose, Eigen::Isometry3d* world, std::string* error);
 
 class ControllerTopics {
  public:

@@ -69,19 +69,7 @@ void WbcNode::onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
 }
 
 bool WbcNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::string* error) const {
-  if (pose.frame_id == world_frame_) {
-    *world = pose.pose;
-    return true;
-  }
-  try {
-    const geometry_msgs::TransformStamped transform =
-        tf_buffer_.lookupTransform(world_frame_, pose.frame_id, ros::Time(0));
-    *world = tf2::transformToEigen(transform) * pose.pose;
-    return true;
-  } catch (const tf2::TransformException& e) {
-    *error = "unknown frame '" + pose.frame_id + "': " + e.what();
-    return false;
-  }
+  return resolveThroughTf(tf_buffer_, world_frame_, pose.frame_id, pose, world, error);
 }
 
 void WbcNode::controlLoop() {

@@ -70,18 +70,8 @@ std::string WbcPreviewNode::ghostFrame(const std::string& frame) const {
 }
 
 bool WbcPreviewNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::string* error) const {
-  if (pose.frame_id == world_frame_) {
-    *world = pose.pose;
-    return true;
-  }
-  const std::string frame = ghostFrame(pose.frame_id);
-  try {
-    *world = tf2::transformToEigen(tf_buffer_.lookupTransform(world_frame_, frame, ros::Time(0))) * pose.pose;
-    return true;
-  } catch (const tf2::TransformException& e) {
-    *error = "unknown frame '" + pose.frame_id + "': " + e.what();
-    return false;
-  }
+  // The world frame is shared; a robot frame is the ghost's (preview/<link>) where tf has it.
+  return resolveThroughTf(tf_buffer_, world_frame_, ghostFrame(pose.frame_id), pose, world, error);
 }
 
 bool WbcPreviewNode::robotState(MeasuredState* state, std::string* why) {
