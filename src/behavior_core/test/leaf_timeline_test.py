@@ -81,6 +81,13 @@ class LeafTimelineTest(unittest.TestCase):
         timeline.on_snapshot(tree({2: EXECUTING}, next_node=2), 6.1)
         self.assertEqual(len(timeline.runs), 1)
 
+    def test_a_run_seen_before_its_name_takes_the_name_when_it_comes(self):
+        timeline = LeafTimeline()
+        timeline.on_snapshot(tree({4: EXECUTING}), 1.0)  # no payloads yet
+        self.assertEqual(timeline.runs[0].name, "#4")
+        timeline.on_snapshot(tree({4: EXECUTING}, payloads=NAMES), 1.1)
+        self.assertEqual(timeline.as_lists(), [["Turn lever", "ScrewPrimitiveAction", 1.0, None, "running"]])
+
     def test_without_events_the_samples_time_the_runs(self):
         timeline = LeafTimeline()
         timeline.on_snapshot(tree({4: EXECUTING}, payloads=NAMES), 1.0)
@@ -121,6 +128,9 @@ class PhaseTimesTest(unittest.TestCase):
                      "until": ["Pull door open", "Push door wide"]}
         self.assertEqual(phase_times(push, phases), [("approach", 13.0), ("unlatch", 2.0), ("open", 5.0)])
         self.assertEqual(phase_times(self.RUNS, phases), [("approach", 13.0), ("unlatch", 2.0), ("open", 5.0)])
+
+    def test_an_origin_starts_the_first_phase(self):
+        self.assertEqual(phase_times(self.RUNS, self.DOOR, origin=0.0)[0], ("approach", 14.0))
 
     def test_the_last_phase_ends_with_the_last_leaf_without_until(self):
         self.assertEqual(phase_times(self.RUNS, [{"phase": "all", "from": ""}]), [("all", 22.0)])

@@ -32,6 +32,8 @@
     <arg name="behavior" value="$(arg behavior)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="progress" value="false"/>
+    <!-- sweep_monitor turns automatic execution on once it hears the executor: no leaf goes unseen. -->
+    <arg name="auto" value="false"/>
     <arg name="wbc_overrides" value="$(arg wbc_overrides)"/>
     <arg name="record" value="$(arg record)"/>
     <arg name="record_dir" value="$(arg record_dir)"/>
@@ -39,6 +41,7 @@
   </include>
   <node name="sweep_monitor" pkg="integration_tests" type="sweep_monitor.py" required="true" output="screen">
     <param name="task" value="$(arg task)"/>
+    <param name="start_behavior" value="true"/>
     <param name="ball" value="$(arg ball)"/>
     <param name="hand" value="$(arg hand)"/>
     <param name="result_file" value="$(arg result_file)"/>

@@ -7,7 +7,8 @@ the pelvis while a named leaf executes, and writes the outcome as JSON to ~resul
 Outcome: finished (the behavior ran to its end), max_open_deg (door), carried_m / held (carry),
 fall (the controller's reason, or the ground-truth pelvis below MIN_PELVIS_HEIGHT), failed_leaf
 and its reason (the leaf's last warning or error log), sim_s, wall_s, push (what was applied),
-timeline (every leaf run: name, type, start, end, outcome), start (the robot's first ground-truth
+timeline (every leaf run: name, type, start, end, outcome), started_s (~start_behavior: the sim time
+automatic execution was turned on), start (the robot's first ground-truth
 pose: x, y, yaw_deg) and start_distance_m (doors: from the doorway's middle),
 door_contacts (doors: every body that touched the panel or lever, or a robot link that touched the
 door's frame, from /sim/ground_truth/contacts: the largest force, the door angle and the leaf when
@@ -18,10 +19,13 @@ Parameters: ~task (door | carry), ~door, ~ball, ~hand, ~min_open_deg, ~min_dista
 ~push_newtons, ~push_duration, ~push_leaf, ~push_delay (s of sim time after the leaf starts),
 ~push_direction ([x, y, z] in the world), ~balance_log (CSV of /wbc/balance, empty: none),
 ~joint_log (CSV of the ~hand arm's joints from /joint_states at 50 Hz, empty: none),
-~progress_file (one line per event, appended; empty: stdout).
+~progress_file (one line per event, appended; empty: stdout), ~start_behavior (turn automatic
+execution on with behavior_cli once this monitor hears the executor: the timeline starts at the
+first leaf).
 """
 import json
 import math
+import subprocess
 import threading
 import time
 import xml.etree.ElementTree as ElementTree
@@ -64,6 +68,7 @@ class SweepMonitor:
         self.max_open_deg = self.hinge_deg = 0.0
         self.min_pelvis = None
         self.start = None  # the robot's first ground-truth pose: [x, y, yaw_deg]
+        self.started_s = None  # sim time automatic execution was turned on (~start_behavior)
         self.door_position = None  # the door's (its doorway middle on the floor): [x, y]
         self.ball_start, self.ball_now = None, None
         self.grasped = self.dropped = self.held = False
@@ -81,7 +86,8 @@ class SweepMonitor:
             self.balance_log = open(path, "w")
             rospy.Subscriber("/wbc/balance", Float64MultiArray, self.on_balance, queue_size=50)
         rospy.Subscriber("/behavior_executor/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
-        rospy.Subscriber("/behavior_executor/leaf_events", LeafEvent, self.on_event, queue_size=200)
+        self.event_subscriber = rospy.Subscriber("/behavior_executor/leaf_events", LeafEvent, self.on_event,
+                                                 queue_size=200)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
         rospy.Subscriber("/wbc/command_status", CommandStatus, self.on_status, queue_size=100)
         if self.joint_log:  # 500 Hz into Python: only when asked for (failures read one message)
@@ -254,9 +260,38 @@ class SweepMonitor:
             return 0.0
         return math.hypot(self.ball_now[0] - self.ball_start[0], self.ball_now[1] - self.ball_start[1])
 
+    def start_behavior(self, timeout=60.0):
+        """Turns automatic execution on once this monitor hears the executor's leaf events, so the
+        timeline holds every leaf from the first (the launch starts the executor with auto off).
+        Returns why it could not, or None."""
+        deadline = time.monotonic() + timeout
+        while self.event_subscriber.get_num_connections() == 0:
+            if time.monotonic() > deadline or rospy.is_shutdown():
+                return "no connection to /behavior_executor/leaf_events within %.0f s" % timeout
+            time.sleep(0.1)
+        reply = ""
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            asked = rospy.get_time()  # the behavior cannot start before it is asked to
+            result = subprocess.run(["rosrun", "behavior_core", "behavior_cli", "auto", "on"], stdout=subprocess.PIPE,
+                                    stderr=subprocess.STDOUT, universal_newlines=True, timeout=30)
+            if result.returncode == 0:
+                with self.lock:
+                    self.started_s = asked
+                self.say("automatic execution on")
+                return None
+            reply = result.stdout.strip()
+            time.sleep(0.5)
+        return "behavior_cli auto on failed: " + reply
+
     def run(self):
         begin = time.monotonic()
         outcome = "timeout"
+        if rospy.get_param("~start_behavior", False):
+            trouble = self.start_behavior()
+            if trouble:
+                self.say(trouble)
+                self.write("not started: " + trouble, time.monotonic() - begin)
+                return
         while not rospy.is_shutdown():
             self.maybe_push()
             with self.lock:
@@ -287,6 +322,8 @@ class SweepMonitor:
                       "sim_s": rospy.get_time(), "wall_s": wall_s, "push": self.push,
                       "min_pelvis_z": self.min_pelvis, "executing": sorted(self.executing),
                       "timeline": self.timeline.as_lists(), "start": self.start}
+            if self.started_s is not None:
+                result["started_s"] = self.started_s
             if self.start and self.door_position:
                 result["start_distance_m"] = math.hypot(self.start[0] - self.door_position[0],
                                                         self.start[1] - self.door_position[1])

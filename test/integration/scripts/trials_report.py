@@ -37,9 +37,12 @@ def kind_of(task):
 def episode_row(task, result, phase_table):
     kind, _ = kind_of(task)
     timeline = result.get("timeline") or []
-    phases = phase_times(timeline, phase_table.get(kind, []))
+    # From when the behavior was started: sweep_monitor turns automatic execution on (started_s); a
+    # run without it started with the executor at sim time 0.
+    origin = result.get("started_s", 0.0)
+    phases = phase_times(timeline, phase_table.get(kind, []), origin=origin)
     ends = [run[3] for run in timeline if run[3] is not None]
-    total = (max(ends) - timeline[0][2]) if timeline and ends else None
+    total = (max(ends) - origin) if timeline and ends else None
     row = {"task": task, "seed": result.get("seed"), "success": bool(result.get("success")),
            "outcome": result.get("outcome", ""), "failed_leaf": result.get("failed_leaf") or "",
            "failed_reason": (result.get("failed_reason") or "").replace("\n", " "),
@@ -63,6 +66,7 @@ def summarize(rows):
         good = [r for r in episodes if r["success"]]
         entry = {"episodes": len(episodes), "successes": len(good), "rate": len(good) / len(episodes),
                  "falls": sum(1 for r in episodes if r["fall"] == "yes"),
+                 "start_m": [r["start_distance_m"] for r in episodes if r.get("start_distance_m") is not None],
                  "failures": [(r["seed"], r["failed_leaf"] or r["outcome"], r["failed_reason"])
                               for r in episodes if not r["success"]], "times": {}}
         keys = ["total_s"] + sorted({k for r in episodes for k in r if k.startswith("phase_")},
@@ -169,15 +173,17 @@ def markdown(summary, rows, pictures, command):
     lines = ["# Trials", "",
              "Seeded episodes of the paper's tasks on the simulated robot, headless, scored from the",
              "simulator's ground truth (which the behaviors never read). Written by `%s`." % command, ""]
-    lines += ["| task | episodes | succeeded | rate | falls | total median / worst (s) | phases median / worst (s) |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["| task | episodes | succeeded | rate | falls | total median / worst (s) | phases median / worst (s) | "
+              "start distance (m) |", "|---|---|---|---|---|---|---|---|"]
     for task, entry in summary.items():
         total = entry["times"].get("total_s")
         phases = "; ".join("%s %s / %s" % (k[len("phase_"):], fmt(v[0]), fmt(v[1]))
                            for k, v in entry["times"].items() if k.startswith("phase_"))
-        lines.append("| %s | %d | %d | %.2f | %d | %s | %s |" % (
+        start = entry["start_m"]
+        lines.append("| %s | %d | %d | %.2f | %d | %s | %s | %s |" % (
             task, entry["episodes"], entry["successes"], entry["rate"], entry["falls"],
-            "%s / %s" % (fmt(total[0]), fmt(total[1])) if total else "-", phases or "-"))
+            "%s / %s" % (fmt(total[0]), fmt(total[1])) if total else "-", phases or "-",
+            "%.2f - %.2f" % (min(start), max(start)) if start else "-"))
     lines += ["", "The paper's figures: " + "; ".join(
         "%s %.0f s (%s)" % (p["robot"], p["total"], ", ".join("%s %.0f" % kv for kv in p["phases"].items()) or
                             "no phases") for p in PAPER.values()) + ".", ""]

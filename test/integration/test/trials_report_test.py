@@ -22,8 +22,8 @@ def door_run(seed, walk_s, success=True):
                 ["Pull door open", "ScrewPrimitiveAction", 4.0 + walk_s, 9.0 + walk_s, "succeeded" if success else "failed"]]
     if success:
         timeline.append(["Right arm home", "ArmAction", 9.0 + walk_s, 10.5 + walk_s, "succeeded"])
-    result = {"seed": seed, "success": success, "outcome": "finished" if success else "leaf failed",
-              "fall": None, "max_open_deg": 40.0 if success else 3.0, "timeline": timeline}
+    result = {"seed": seed, "success": success, "start_distance_m": 1.5 + walk_s / 20.0, "outcome": "finished" if success else "leaf failed",
+              "fall": None, "max_open_deg": 40.0 if success else 3.0, "timeline": timeline, "started_s": 0.2}
     if not success:
         result.update(failed_leaf="Pull door open", failed_reason="the grasp slipped | twice")
     return result
@@ -58,6 +58,7 @@ class TrialsReport(unittest.TestCase):
             with open(os.path.join(out, "trials.md")) as f:
                 report = f.read()
             self.assertIn("| door_right_pull | 3 | 2 | 0.67 | 0 | 22.3 / 24.3 |", report)
+            self.assertIn("| 2.00 - 2.20 |\n", report)  # the start distances' range, failed episodes too
             self.assertIn("| door_right_pull | 3 | Pull door open | the grasp slipped / twice |", report)
             self.assertIn("![Phase times beside the paper's](trials_phases.png)", report)
             for picture in ("trials_phases.png", "trials_gantt.png"):

@@ -98,6 +98,9 @@ class LeafTimeline:
                 generic = entry.text.startswith("failed") and payload.id in self.reasons
                 if entry.level >= WARN and not generic:
                     self.reasons[payload.id] = entry.text
+        for run in self.runs:  # runs seen before their node's payload arrived get its name now
+            if run.name.startswith("#") and run.node_id in self.names:
+                run.name, run.type = self.names[run.node_id], self.types.get(run.node_id, run.type)
         self.read_structure(snapshot)
         executing = False
         for node_id, count, bits in zip(snapshot.ids, snapshot.child_counts, snapshot.status_bits):
@@ -146,13 +149,14 @@ class LeafTimeline:
         return [run.as_list() for run in self.runs]
 
 
-def phase_times(runs, phases):
+def phase_times(runs, phases, origin=None):
     """Phase durations from leaf runs ([name, type, start, end, outcome] lists, in start order).
     phases: dicts {phase, from, until} as config/tasks/phases.yaml holds them: a phase runs from the
     first start of its `from` leaf (empty: the first leaf's) to the start of the next phase's, the last
     to the last end of its `until` leaf (empty: the last leaf's end); `from` and `until` may list leaf
-    names (one per kind of task: the first of them that ran counts). Returns [(phase, seconds, or None
-    when a boundary leaf never ran or the run ended before it)]."""
+    names (one per kind of task: the first of them that ran counts). origin: when the first phase
+    starts if not at the first leaf's start (when the behavior was started). Returns [(phase, seconds,
+    or None when a boundary leaf never ran or the run ended before it)]."""
     if not runs:
         return [(p["phase"], None) for p in phases]
     starts, ends = {}, {}
@@ -165,7 +169,8 @@ def phase_times(runs, phases):
         names = [names] if isinstance(names, str) else names
         return next((times[n] for n in names if n in times), None)
 
-    marks = [first_of(p["from"], starts) if p.get("from") else runs[0][2] for p in phases]
+    first = runs[0][2] if origin is None else origin
+    marks = [first_of(p["from"], starts) if p.get("from") else first for p in phases]
     until = phases[-1].get("until") if phases else None
     finished = [end for _n, _t, _s, end, _o in runs if end is not None]
     marks.append(first_of(until, ends) if until else (max(finished) if finished else None))
