@@ -217,8 +217,10 @@ def write_report(results_by_task, phase_table, out_dir, command, name="trials"):
     phases_png = os.path.join(out_dir, name + "_phases.png")
     plot_phases(summary, phases_png)
     pictures.append(("Phase times beside the paper's", phases_png))
-    example = next(((task, r) for task, results in results_by_task.items() for r in results
-                    if r.get("success") and r.get("timeline")), None)
+    # The Gantt chart shows a door episode where there is one: the paper's main task.
+    candidates = [(task, r) for task, results in results_by_task.items() for r in results
+                  if r.get("success") and r.get("timeline")]
+    example = min(candidates, key=lambda c: (not c[0].startswith("door_"), c[0] != "door_right_pull"), default=None)
     if example:
         gantt_png = os.path.join(out_dir, name + "_gantt.png")
         plot_gantt(example[0], example[1], gantt_png)
