@@ -15,10 +15,8 @@ from behavior_core.leaf_timeline import phase_times
 # The paper's figures (its results tables and task sections), s: the bar the trials are held to.
 PAPER = {
     "door pull": {"robot": "Alex, right pull door", "phases": {"approach": 12.0, "unlatch": 4.0, "open": 15.0,
-                                                              "traverse": 14.0}, "total": 45.0,
-                  "target_total": 27.0, "target_note": "Nadia pulls a door in 27 s"},
-    "door push": {"robot": "Alex, push door", "phases": {}, "total": 34.0, "target_total": 15.0,
-                  "target_note": "Nadia pushes a push-bar door in 14 s"},
+                                                              "traverse": 14.0}, "total": 45.0},
+    "door push": {"robot": "Alex, push door", "phases": {}, "total": 34.0},
 }
 
 
@@ -28,14 +26,12 @@ def load_phase_table(path):
 
 
 def kind_of(task):
-    """The task's phase list in config/tasks/phases.yaml and its line of PAPER."""
-    if task.startswith("door_") or task.startswith("break_room"):
-        return "door", ("door push" if task.endswith("_push") else "door pull")
-    return "carry", None
+    """The task's phase list in config/tasks/phases.yaml."""
+    return "door" if task.startswith("door_") or task.startswith("break_room") else "carry"
 
 
 def episode_row(task, result, phase_table):
-    kind, _ = kind_of(task)
+    kind = kind_of(task)
     timeline = result.get("timeline") or []
     # From when the behavior was started: sweep_monitor turns automatic execution on (started_s); a
     # run without it started with the executor at sim time 0.
@@ -69,8 +65,8 @@ def summarize(rows):
                  "start_m": [r["start_distance_m"] for r in episodes if r.get("start_distance_m") is not None],
                  "failures": [(r["seed"], r["failed_leaf"] or r["outcome"], r["failed_reason"])
                               for r in episodes if not r["success"]], "times": {}}
-        keys = ["total_s"] + sorted({k for r in episodes for k in r if k.startswith("phase_")},
-                                    key=lambda k: list(episodes[0]).index(k) if k in episodes[0] else 99)
+        phases = [k for k in episodes[0] if k.startswith("phase_")]  # every row has the task kind's phases
+        keys = ["total_s"] + phases
         for key in keys:
             values = [r[key] for r in good if r.get(key) is not None]
             if values:
