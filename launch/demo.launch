@@ -20,6 +20,7 @@
   <arg name="record" default="false" doc="record the run for behavior_cli replay"/>
   <arg name="record_dir" default=""/>
   <arg name="config_dir" default="$(dirname)/../config"/>
+  <arg name="nodelets" default="true" doc="simulator, controller and ball detector as nodelets in one robot process"/>
 
   <!-- The one table of which behavior runs each task. An unknown task stops the launch before
        anything starts, with "no behavior runs task X (tasks: ...; or give behavior:=FILE)". -->
@@ -37,8 +38,11 @@
     <arg name="camera" value="true"/>
     <arg name="headless" value="true"/>
     <arg name="overrides" value="$(arg wbc_overrides)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
   </include>
-  <include if="$(arg balls)" file="$(find scene_objects_plugins)/launch/hsv_ball_detector.launch"/>
+  <include if="$(arg balls)" file="$(find scene_objects_plugins)/launch/hsv_ball_detector.launch">
+    <arg name="manager" value="$(eval 'robot_manager' if nodelets else '')"/>
+  </include>
   <include file="$(find behavior_core)/launch/executor.launch">
     <arg name="behavior" value="$(arg task_behavior)"/>
     <arg name="behaviors_dir" value="$(arg config_dir)/behaviors"/>

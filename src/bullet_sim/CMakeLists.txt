@@ -3,7 +3,8 @@ project(bullet_sim)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosgraph_msgs sensor_msgs geometry_msgs std_srvs behavior_msgs tf2_ros tf2_eigen)
+find_package(catkin REQUIRED COMPONENTS roscpp rosgraph_msgs sensor_msgs geometry_msgs std_srvs behavior_msgs tf2_ros tf2_eigen
+  nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -37,17 +38,25 @@ target_include_directories(bullet_sim PRIVATE src ${BULLET_INCLUDE_DIRS} ${urdfd
 target_compile_options(bullet_sim PRIVATE ${BULLET_CFLAGS_OTHER})
 target_link_libraries(bullet_sim PRIVATE ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} yaml-cpp)
 
-# Thin ROS wrappers.
-add_executable(sim
-  src/nodes/sim_main.cpp
+# Thin ROS wrappers: the sim node, run by the `sim` executable and by the bullet_sim/Sim nodelet.
+add_library(bullet_sim_node STATIC
   src/nodes/sim_node.cpp
   src/nodes/robot_interface.cpp
   src/nodes/ground_truth_publisher.cpp
   src/nodes/camera_publisher.cpp
   src/nodes/sim_services.cpp)
+set_target_properties(bullet_sim_node PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(bullet_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(bullet_sim_node bullet_sim ${catkin_LIBRARIES})
+add_dependencies(bullet_sim_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(sim src/nodes/sim_main.cpp)
 target_include_directories(sim PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(sim bullet_sim ${catkin_LIBRARIES})
-add_dependencies(sim ${catkin_EXPORTED_TARGETS})
+target_link_libraries(sim bullet_sim_node bullet_sim ${catkin_LIBRARIES})
+
+add_library(bullet_sim_nodelets src/nodes/sim_nodelet.cpp)
+target_include_directories(bullet_sim_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(bullet_sim_nodelets bullet_sim_node bullet_sim ${catkin_LIBRARIES})
 
 add_executable(joint_hold src/nodes/joint_hold_main.cpp)
 target_include_directories(joint_hold PRIVATE ${catkin_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
@@ -59,7 +68,8 @@ add_executable(camera_benchmark src/camera_benchmark.cpp)
 target_link_libraries(camera_benchmark bullet_sim)
 
 install(TARGETS sim joint_hold camera_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS bullet_sim LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS bullet_sim bullet_sim_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

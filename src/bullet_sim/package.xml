@@ -20,7 +20,12 @@
   <depend>bullet</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs geometry_msgs behavior_msgs
-  tf2 tf2_ros tf2_eigen tf2_geometry_msgs kdl_parser)
+  tf2 tf2_ros tf2_eigen tf2_geometry_msgs kdl_parser nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -60,6 +60,7 @@ add_library(humanoid_wbc_ros STATIC
   src/nodes/controller_topics.cpp
   src/nodes/wbc_parameters.cpp
   src/nodes/message_conversion.cpp)
+set_target_properties(humanoid_wbc_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(humanoid_wbc_ros PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(humanoid_wbc_ros humanoid_wbc ${catkin_LIBRARIES})
 add_dependencies(humanoid_wbc_ros ${catkin_EXPORTED_TARGETS})
@@ -67,6 +68,12 @@ add_dependencies(humanoid_wbc_ros ${catkin_EXPORTED_TARGETS})
 add_executable(wbc src/nodes/wbc_main.cpp src/nodes/wbc_node.cpp)
 target_include_directories(wbc PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(wbc humanoid_wbc_ros humanoid_wbc ${catkin_LIBRARIES})
+
+# The controller as a nodelet (robot.launch loads it beside the simulator's).
+add_library(humanoid_wbc_nodelets src/nodes/wbc_nodelet.cpp src/nodes/wbc_node.cpp)
+target_include_directories(humanoid_wbc_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(humanoid_wbc_nodelets humanoid_wbc_ros humanoid_wbc ${catkin_LIBRARIES})
+add_dependencies(humanoid_wbc_nodelets ${catkin_EXPORTED_TARGETS})
 
 add_executable(wbc_preview src/nodes/wbc_preview_main.cpp src/nodes/wbc_preview_node.cpp)
 target_include_directories(wbc_preview PRIVATE ${catkin_INCLUDE_DIRS})
@@ -78,7 +85,8 @@ target_link_libraries(wbc_benchmark humanoid_wbc)
 
 install(TARGETS wbc wbc_preview wbc_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(TARGETS humanoid_wbc LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS humanoid_wbc humanoid_wbc_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -21,9 +21,14 @@
   <depend>orocos_kdl</depend>
   <depend>urdfdom</depend>
   <depend>eigen</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <exec_depend>bullet_sim</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>robot_state_publisher</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

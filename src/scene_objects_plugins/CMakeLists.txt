@@ -5,8 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msgs pluginlib roscpp sensor_msgs std_msgs
-                                        tf2_ros tf2_eigen visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS behavior_core behavior_msgs geometry_msgs nodelet pluginlib roscpp sensor_msgs
+                                        std_msgs tf2_ros tf2_eigen visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
@@ -75,9 +75,15 @@ target_link_libraries(scene_objects_ros scene_objects_plugin_registry ${catkin_L
 # The OpenCV color-ball detector (no ROS) and its node, publishing detections beside the simulator's.
 add_library(scene_hsv_detector src/hsv_ball_detector.cpp)
 target_link_libraries(scene_hsv_detector ${OpenCV_LIBS})
+add_library(scene_hsv_detector_ros STATIC src/ros/hsv_ball_detector_ros.cpp)
+set_target_properties(scene_hsv_detector_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(scene_hsv_detector_ros scene_hsv_detector ${catkin_LIBRARIES})
+add_dependencies(scene_hsv_detector_ros ${catkin_EXPORTED_TARGETS})
 add_executable(hsv_ball_detector src/ros/hsv_ball_detector_node.cpp)
-target_link_libraries(hsv_ball_detector scene_hsv_detector ${catkin_LIBRARIES})
-add_dependencies(hsv_ball_detector ${catkin_EXPORTED_TARGETS})
+target_link_libraries(hsv_ball_detector scene_hsv_detector_ros ${catkin_LIBRARIES})
+# ... and as a nodelet, for the robot's manager beside the simulator's camera.
+add_library(scene_objects_nodelets src/ros/hsv_ball_detector_nodelet.cpp)
+target_link_libraries(scene_objects_nodelets scene_hsv_detector_ros ${catkin_LIBRARIES})
 add_executable(hsv_ball_detector_benchmark src/hsv_ball_detector_benchmark.cpp)
 target_link_libraries(hsv_ball_detector_benchmark scene_hsv_detector)
 add_executable(shape_count_benchmark src/shape_count_benchmark.cpp)
@@ -98,13 +104,13 @@ add_executable(scene_overlay_benchmark src/scene_overlay_benchmark.cpp)
 target_link_libraries(scene_overlay_benchmark scene_overlay)
 
 install(TARGETS scene_objects scene_objects_plugins scene_objects_plugin_registry scene_objects_ros scene_hsv_detector
-                hsv_ball_detector hsv_ball_detector_benchmark shape_count_benchmark scene_overlay scene_overlay_node
+                scene_objects_nodelets hsv_ball_detector hsv_ball_detector_benchmark shape_count_benchmark scene_overlay scene_overlay_node
                 scene_overlay_benchmark scene_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(FILES behavior_core_plugins.xml scene_object_types.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES behavior_core_plugins.xml scene_object_types.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per feature, no ROS master.

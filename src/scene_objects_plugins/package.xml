@@ -14,6 +14,7 @@
   <depend>behavior_core</depend>
   <depend>behavior_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
@@ -37,5 +38,7 @@
     <behavior_core plugin="${prefix}/behavior_core_plugins.xml"/>
     <!-- DetectedObject, CompositeFrame (scene_objects_plugins::SceneObjectType) -->
     <scene_objects_plugins plugin="${prefix}/scene_object_types.xml"/>
+    <!-- HsvBallDetector (nodelet::Nodelet) -->
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
 </package>

@@ -14,11 +14,13 @@
   <arg name="lockstep" default="false" doc="after each joint state, wait (at most 0.1 s wall) for the controller's command stamped with it"/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
   <arg name="robot_file" default="$(arg config_dir)/robots/humanoid.yaml"/>
+  <arg name="manager" default="" doc="a nodelet manager to load the simulator into (bullet_sim/Sim); empty: the sim executable"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(arg config_dir)/robots/humanoid.urdf"/>
 
-  <node name="sim" pkg="bullet_sim" type="sim" output="screen" required="true">
+  <node name="sim" pkg="$(eval 'nodelet' if manager else 'bullet_sim')" type="$(eval 'nodelet' if manager else 'sim')"
+        args="$(eval 'load bullet_sim/Sim ' + manager if manager else '')" output="screen" required="true">
     <param name="world_file" value="$(arg config_dir)/worlds/$(arg world).yaml"/>
     <param name="robot_file" value="$(arg robot_file)"/>
     <param name="seed" value="$(arg seed)"/>

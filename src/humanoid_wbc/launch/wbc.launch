@@ -9,7 +9,11 @@
        frames preview/<link>, its description /preview/robot_description for rviz). The executor's
        preview mode sends actions there instead of to the robot. -->
   <arg name="preview" default="true"/>
-  <node name="wbc" pkg="humanoid_wbc" type="wbc" output="screen" required="$(arg required)">
+  <!-- A nodelet manager to load the controller into (humanoid_wbc/Wbc, beside the simulator's);
+       empty: the wbc executable, its own process. -->
+  <arg name="manager" default=""/>
+  <node name="wbc" pkg="$(eval 'nodelet' if manager else 'humanoid_wbc')" type="$(eval 'nodelet' if manager else 'wbc')"
+        args="$(eval 'load humanoid_wbc/Wbc ' + manager if manager else '')" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(arg config_dir)/robots/humanoid_wbc.yaml"/>
     <rosparam command="load" file="$(arg config_dir)/robots/humanoid_walking.yaml"/>
     <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>

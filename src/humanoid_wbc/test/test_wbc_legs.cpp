@@ -7,7 +7,10 @@
 #include <mutex>
 #include <utility>
 
+#include <algorithm>
+
 #include <behavior_msgs/WalkingLimits.h>
+#include <nodelet/NodeletList.h>
 
 #include "wbc_test_client.h"
 
@@ -22,6 +25,17 @@ TEST(WbcLegs, ControllerComesUp) {
   // Legs are refused while the start's weight shift between the feet runs (0.6 s of sim time).
   const ros::Time start = ros::Time::now();
   ASSERT_TRUE(WbcTestClient::waitFor([&] { return (ros::Time::now() - start).toSec() > 1.5; }, 30.0));
+}
+
+// robot.launch's default: the simulator and the controller are nodelets of one manager (their
+// joint states and commands pass by pointer), under their usual names.
+TEST(WbcLegs, SimulatorAndControllerShareOneNodeletManager) {
+  ASSERT_TRUE(ros::service::waitForService("robot_manager/list", ros::Duration(30.0)));
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("robot_manager/list", list));
+  const auto& names = list.response.nodelets;
+  EXPECT_NE(std::find(names.begin(), names.end(), "/sim"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "/wbc"), names.end());
 }
 
 // The controller publishes its own walking limits, latched, from its parameters.

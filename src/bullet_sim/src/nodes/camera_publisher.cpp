@@ -1,5 +1,7 @@
 #include "camera_publisher.h"
 
+#include <boost/make_shared.hpp>
+
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -147,46 +149,47 @@ void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp) 
 
 void CameraPublisher::publishImages(const RenderedImage& image, const PinholeModel& m, ImageOutputs& out,
                                     const ros::Time& stamp, bool always) {
+  // By shared pointer: a subscriber in the same nodelet manager takes the frame without a copy.
   const int n = m.width * m.height;
   if (always || out.color.getNumSubscribers() > 0) {
-    sensor_msgs::Image color;
-    color.header.stamp = stamp;
-    color.header.frame_id = config_.frame;
-    color.width = m.width;
-    color.height = m.height;
-    color.encoding = sensor_msgs::image_encodings::RGB8;
-    color.step = 3 * m.width;
-    color.data = image.rgb;
+    const auto color = boost::make_shared<sensor_msgs::Image>();
+    color->header.stamp = stamp;
+    color->header.frame_id = config_.frame;
+    color->width = m.width;
+    color->height = m.height;
+    color->encoding = sensor_msgs::image_encodings::RGB8;
+    color->step = 3 * m.width;
+    color->data = image.rgb;
     out.color.publish(color);
   }
   if (always || out.depth.getNumSubscribers() > 0) {
-    sensor_msgs::Image depth;
-    depth.header.stamp = stamp;
-    depth.header.frame_id = config_.frame;
-    depth.width = m.width;
-    depth.height = m.height;
-    depth.encoding = sensor_msgs::image_encodings::TYPE_32FC1;
-    depth.step = 4 * m.width;
-    depth.data.resize(4 * n);
-    std::memcpy(depth.data.data(), image.depth.data(), 4 * n);
+    const auto depth = boost::make_shared<sensor_msgs::Image>();
+    depth->header.stamp = stamp;
+    depth->header.frame_id = config_.frame;
+    depth->width = m.width;
+    depth->height = m.height;
+    depth->encoding = sensor_msgs::image_encodings::TYPE_32FC1;
+    depth->step = 4 * m.width;
+    depth->data.resize(4 * n);
+    std::memcpy(depth->data.data(), image.depth.data(), 4 * n);
     out.depth.publish(depth);
   }
   const sensor_msgs::CameraInfo info = cameraInfo(m, config_.frame, stamp);
   out.color_info.publish(info);
   out.depth_info.publish(info);
   if (always || out.points.getNumSubscribers() > 0) {
-    sensor_msgs::PointCloud2 cloud;
-    cloud.header.stamp = stamp;
-    cloud.header.frame_id = config_.frame;
-    cloud.width = m.width;
-    cloud.height = m.height;
-    cloud.fields = {field("x", 0), field("y", 4), field("z", 8), field("rgb", 12)};
-    cloud.point_step = 16;
-    cloud.row_step = 16 * m.width;
-    cloud.is_dense = false;
-    cloud.is_bigendian = false;
-    cloud.data.resize(16 * n);
-    uint8_t* point = cloud.data.data();
+    const auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
+    cloud->header.stamp = stamp;
+    cloud->header.frame_id = config_.frame;
+    cloud->width = m.width;
+    cloud->height = m.height;
+    cloud->fields = {field("x", 0), field("y", 4), field("z", 8), field("rgb", 12)};
+    cloud->point_step = 16;
+    cloud->row_step = 16 * m.width;
+    cloud->is_dense = false;
+    cloud->is_bigendian = false;
+    cloud->data.resize(16 * n);
+    uint8_t* point = cloud->data.data();
     for (int v = 0; v < m.height; ++v)
       for (int u = 0; u < m.width; ++u, point += 16) {
         const int i = v * m.width + u;

@@ -4,6 +4,8 @@
 #include <sensor_msgs/JointState.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <boost/make_shared.hpp>
+
 namespace bullet_sim {
 RobotInterface::RobotInterface(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& base_link)
     : base_link_(base_link) {
@@ -32,21 +34,23 @@ void RobotInterface::applyCommands(PhysicsWorld& world) {
 
 void RobotInterface::publish(const PhysicsWorld& world, const ros::Time& stamp) {
   if (!world.hasRobot()) return;
-  world.jointState(q_, qd_);
-  sensor_msgs::JointState js;
-  js.header.stamp = stamp;
-  js.name = world.jointNames();
-  js.position = q_;
-  js.velocity = qd_;
-  js.effort = world.appliedTorques();
-  js.effort.resize(js.name.size(), 0.0);
-  joint_state_pub_.publish(js);
-
+  // The base pose goes first: a controller woken by the joint states then finds this instant's pose.
   geometry_msgs::TransformStamped base = tf2::eigenToTransform(world.basePose());
   base.header.stamp = stamp;
   base.header.frame_id = world_frame_;
   base.child_frame_id = base_link_;
   tf_.sendTransform(base);
+
+  // Published by shared pointer: a controller in the same process (nodelets) gets it without a copy.
+  world.jointState(q_, qd_);
+  const auto js = boost::make_shared<sensor_msgs::JointState>();
+  js->header.stamp = stamp;
+  js->name = world.jointNames();
+  js->position = q_;
+  js->velocity = qd_;
+  js->effort = world.appliedTorques();
+  js->effort.resize(js->name.size(), 0.0);
+  joint_state_pub_.publish(js);
 
   geometry_msgs::WrenchStamped support;
   support.header.stamp = stamp;

@@ -6,7 +6,6 @@
 #include "robot_interface.h"
 #include "sim_services.h"
 
-#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 
 #include <chrono>
@@ -14,6 +13,8 @@
 
 namespace bullet_sim {
 SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
+  nh_.setCallbackQueue(&queue_);
+  pnh_.setCallbackQueue(&queue_);
   std::string world_file, robot_file, support;
   if (!pnh_.getParam("world_file", world_file) || !pnh_.getParam("robot_file", robot_file))
     throw std::runtime_error("~world_file and ~robot_file are required");
@@ -88,10 +89,17 @@ ros::Time SimNode::now() const { return ros::Time(time_offset_ + world_->time())
 
 void SimNode::waitForController(const ros::Time& stamp) {
   // Lockstep: the controller's answer to this state is applied before the next step, however
-  // loaded the machine is; a silent controller costs at most lockstep_timeout of wall time.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_);
-  while (ros::ok() && robot_->lastCommandStamp() < stamp && std::chrono::steady_clock::now() < deadline)
-    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0002));
+  // loaded the machine is; a silent controller costs at most lockstep_timeout of wall time. The
+  // queue's wait is a condition variable: the command's arrival wakes this thread at once.
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration<double>(lockstep_timeout_);
+  while (running() && robot_->lastCommandStamp() < stamp) {
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left <= 0) break;
+    queue_.callAvailable(ros::WallDuration(left));
+  }
+  lockstep_wait_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 // A dead controller must not slow the world to one step per lockstep_timeout: once it misses one,
@@ -112,18 +120,17 @@ void SimNode::lockstep(const ros::Time& stamp) {
   }
 }
 
-void SimNode::run() {
+bool SimNode::run() {
   using Clock = std::chrono::steady_clock;
   if (wait_for_command_ && world_->hasRobot()) {
     // A limp robot would fall before its controller connects: hold physics (and /clock) still.
     ROS_INFO("sim: waiting for the first joint command before starting physics");
     rosgraph_msgs::Clock clock;
     clock.clock = now();
-    while (ros::ok() && !robot_->commandPending()) {
+    while (running() && !robot_->commandPending()) {
       clock_pub_.publish(clock);
       robot_->publish(*world_, clock.clock);
-      ros::spinOnce();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      queue_.callAvailable(ros::WallDuration(0.02));
     }
   }
   const RealTimePacer pacer(real_time_factor_);
@@ -131,8 +138,9 @@ void SimNode::run() {
   const double sim_start = time_offset_ + world_->time();
   long step = 0;
   rosgraph_msgs::Clock clock;
-  while (ros::ok()) {
-    ros::spinOnce();  // commands and services run here, between steps, on this thread
+  bool duration_reached = false;
+  while (running()) {
+    queue_.callAvailable();  // commands and services run here, between steps, on this thread
     robot_->applyCommands(*world_);
     world_->step();
     ++step;
@@ -148,7 +156,10 @@ void SimNode::run() {
 
     const double sim_elapsed = stamp.toSec() - sim_start;
     const double wall_elapsed = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    if (duration_ > 0 && sim_elapsed >= duration_) break;
+    if (duration_ > 0 && sim_elapsed >= duration_) {
+      duration_reached = true;
+      break;
+    }
     const double wait = pacer.waitSeconds(sim_elapsed, wall_elapsed);
     if (wait > 0.002)  // sleep in chunks; the OS cannot sleep 1 ms precisely anyway
       std::this_thread::sleep_for(std::chrono::duration<double>(wait));
@@ -160,5 +171,10 @@ void SimNode::run() {
   const double wall_elapsed = std::chrono::duration<double>(Clock::now() - wall_start).count();
   ROS_INFO("sim: simulated %.2f s in %.2f s wall, real-time factor %.2f", sim_elapsed, wall_elapsed,
            RealTimePacer::achieved(sim_elapsed, wall_elapsed));
+  // Where the wall time went: what bounds the factor (physics and camera, or the controller's answers).
+  if (lockstep_)
+    ROS_INFO("sim: %.2f s of the wall time waiting for the controller's answers (%.0f us per joint state)",
+             lockstep_wait_seconds_, 1e6 * lockstep_wait_seconds_ / std::max(1L, step / joint_state_every_));
+  return duration_reached;
 }
 }  // namespace bullet_sim

@@ -1,13 +1,17 @@
 // The `sim` node: owns the physics world and steps it at the physics rate, publishing /clock
 // and handing the world to its ROS-facing parts (robot interface, ground truth, camera,
-// services) at their own rates in simulated time.
+// services) at their own rates in simulated time. Its callbacks (commands, services) go to its
+// own queue, drained between steps by the thread that calls run(): the same in the `sim`
+// executable and in the `bullet_sim/Sim` nodelet.
 #pragma once
 
 #include "bullet_sim/physics_world.h"
 #include "bullet_sim/robot_config.h"
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <memory>
 
 namespace bullet_sim {
@@ -20,8 +24,11 @@ class SimNode {
  public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   ~SimNode();
-  // Steps until shutdown (or ~duration of simulated time when set), then logs the achieved speed.
-  void run();
+  // Steps until shutdown, stop(), or ~duration of simulated time when set, then logs the achieved
+  // speed. Returns true when the duration ran out.
+  bool run();
+  // From any thread: run() returns after the current step.
+  void stop() { stop_requested_ = true; }
 
  private:
   void waitForController(const ros::Time& stamp);
@@ -29,8 +36,11 @@ class SimNode {
   bool reset(bool use_seed, uint32_t seed, std::string* error);
   std::unique_ptr<PhysicsWorld> makeWorld(uint32_t seed) const;
   ros::Time now() const;
+  bool running() const { return ros::ok() && !stop_requested_; }
 
+  ros::CallbackQueue queue_;  // declared before the handles that use it: destroyed after them
   ros::NodeHandle nh_, pnh_;
+  std::atomic<bool> stop_requested_{false};
   RobotConfig robot_config_;
   WorldDescription nominal_world_;
   uint32_t seed_ = 0;
@@ -42,7 +52,8 @@ class SimNode {
   double duration_ = 0.0;
   bool lockstep_ = false;
   double lockstep_timeout_ = 0.1;
-  bool controller_silent_ = false;  // missed a lockstep deadline: free-running until it answers
+  double lockstep_wait_seconds_ = 0.0;  // wall time spent in lockstep waits, reported at the end
+  bool controller_silent_ = false;      // missed a lockstep deadline: free-running until it answers
   ros::Time silent_since_command_;
   bool wait_for_command_ = false;
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include <boost/make_shared.hpp>
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <std_msgs/Float64MultiArray.h>
@@ -36,53 +37,44 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   controller_ = std::make_unique<WholeBodyController>(std::move(model), parameters);
   controller_->setFrameResolver(
       [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); });
-  command_msg_.name = controller_->model().jointNames();
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+  joint_names_ = controller_->model().jointNames();
+  ros::NodeHandle tf_handle(nh), state_handle(nh);
+  tf_handle.setCallbackQueue(&tf_queue_);
+  state_handle.setCallbackQueue(&state_queue_);
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, tf_handle, false);
   joint_command_pub_ = nh.advertise<behavior_msgs::JointCommand>("joint_commands", 10);
   balance_pub_ = nh.advertise<std_msgs::Float64MultiArray>("wbc/balance", 50);
   topics_ = std::make_unique<ControllerTopics>(
       nh, parameters,
       [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); },
       [this](const std::string& frame) { return frame == world_frame_ || tf_buffer_._frameExists(frame); }, "wbc");
-  joint_state_sub_ = nh.subscribe("joint_states", 1, &WbcNode::onJointState, this, ros::TransportHints().tcpNoDelay());
+  joint_state_sub_ =
+      state_handle.subscribe("joint_states", 1, &WbcNode::onJointState, this, ros::TransportHints().tcpNoDelay());
   control_thread_ = std::thread(&WbcNode::controlLoop, this);
   ROS_INFO("wbc: %d joints, %.1f kg; waiting for /joint_states", controller_->model().jointCount(),
            controller_->model().mass());
 }
 
 WbcNode::~WbcNode() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    shutting_down_ = true;
-  }
-  wake_.notify_all();
+  shutting_down_ = true;  // the control thread waits at most 0.1 s at a time
   if (control_thread_.joinable()) control_thread_.join();
   if (tick_count_ > 0) ROS_INFO("wbc: %ld ticks, %.0f us per tick on average", tick_count_, tick_us_sum_ / tick_count_);
 }
 
-void WbcNode::onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    latest_state_ = msg;
-  }
-  wake_.notify_one();
-}
+void WbcNode::onJointState(const sensor_msgs::JointState::ConstPtr& msg) { latest_state_ = msg; }
 
 bool WbcNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::string* error) const {
   return resolveThroughTf(tf_buffer_, world_frame_, pose.frame_id, pose, world, error);
 }
 
 void WbcNode::controlLoop() {
-  while (true) {
-    sensor_msgs::JointState::ConstPtr state;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait_for(lock, std::chrono::milliseconds(100), [this] { return shutting_down_ || latest_state_; });
-      if (shutting_down_) return;
-      state = latest_state_;
-      latest_state_.reset();
-    }
-    if (state) tick(*state);
+  while (!shutting_down_) {
+    tf_queue_.callAvailable();
+    state_queue_.callAvailable(ros::WallDuration(0.1));  // wakes when a joint state arrives
+    if (!latest_state_) continue;
+    const sensor_msgs::JointState::ConstPtr state = std::move(latest_state_);
+    latest_state_.reset();
+    tick(*state);
   }
 }
 
@@ -90,16 +82,18 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
   const auto start = std::chrono::steady_clock::now();
   geometry_msgs::TransformStamped base;
   try {
-    // The simulator sends the base pose right after the joint states; wait briefly (wall time:
-    // sim time stands still in lockstep) for the one of this instant, else take the latest.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(3);
+    // The simulator sends the base pose with the joint states; wait briefly (wall time: sim time
+    // stands still in lockstep) for the one of this instant, else take the latest.
+    const auto deadline = start + std::chrono::milliseconds(3);
     ros::Time lookup_time = state.header.stamp;
+    tf_queue_.callAvailable();
     while (!tf_buffer_.canTransform(world_frame_, base_frame_, lookup_time)) {
-      if (std::chrono::steady_clock::now() > deadline) {
+      const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) {
         lookup_time = ros::Time(0);
         break;
       }
-      std::this_thread::sleep_for(std::chrono::microseconds(100));
+      tf_queue_.callAvailable(ros::WallDuration(left));  // wakes when a transform arrives
     }
     base = tf_buffer_.lookupTransform(world_frame_, base_frame_, lookup_time);
   } catch (const tf2::TransformException& e) {
@@ -158,16 +152,20 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
 }
 
 void WbcNode::publishTargets(const JointTargets& targets, const ros::Time& stamp) {
-  command_msg_.header.stamp = stamp;
+  // A fresh message each tick, published by shared pointer: a simulator in the same process
+  // (nodelets) gets it without serialization, so it must not change after publishing.
+  const auto command = boost::make_shared<behavior_msgs::JointCommand>();
+  command->header.stamp = stamp;
+  command->name = joint_names_;
   const auto copy = [](const Eigen::VectorXd& v, std::vector<double>* out) {
     out->assign(v.data(), v.data() + v.size());
   };
-  copy(targets.position, &command_msg_.position);
-  copy(targets.velocity, &command_msg_.velocity);
-  copy(targets.effort, &command_msg_.effort);
-  copy(targets.kp, &command_msg_.kp);
-  copy(targets.kd, &command_msg_.kd);
-  joint_command_pub_.publish(command_msg_);
+  copy(targets.position, &command->position);
+  copy(targets.velocity, &command->velocity);
+  copy(targets.effort, &command->effort);
+  copy(targets.kp, &command->kp);
+  copy(targets.kd, &command->kd);
+  joint_command_pub_.publish(command);
 }
 
 void WbcNode::publishBalance() {
