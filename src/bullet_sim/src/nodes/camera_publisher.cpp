@@ -11,6 +11,20 @@
 
 namespace bullet_sim {
 namespace {
+// An image of the model's size, `bytes_per_pixel` wide, its data still empty; by shared pointer, so
+// that a subscriber in the same nodelet manager takes the frame without a copy.
+sensor_msgs::ImagePtr emptyImage(const PinholeModel& m, const std::string& frame, const ros::Time& stamp,
+                                 const std::string& encoding, int bytes_per_pixel) {
+  const auto image = boost::make_shared<sensor_msgs::Image>();
+  image->header.stamp = stamp;
+  image->header.frame_id = frame;
+  image->width = m.width;
+  image->height = m.height;
+  image->encoding = encoding;
+  image->step = bytes_per_pixel * m.width;
+  return image;
+}
+
 sensor_msgs::CameraInfo cameraInfo(const PinholeModel& m, const std::string& frame, const ros::Time& stamp) {
   sensor_msgs::CameraInfo info;
   info.header.stamp = stamp;
@@ -149,27 +163,14 @@ void CameraPublisher::update(const PhysicsWorld& world, const ros::Time& stamp) 
 
 void CameraPublisher::publishImages(const RenderedImage& image, const PinholeModel& m, ImageOutputs& out,
                                     const ros::Time& stamp, bool always) {
-  // By shared pointer: a subscriber in the same nodelet manager takes the frame without a copy.
   const int n = m.width * m.height;
   if (always || out.color.getNumSubscribers() > 0) {
-    const auto color = boost::make_shared<sensor_msgs::Image>();
-    color->header.stamp = stamp;
-    color->header.frame_id = config_.frame;
-    color->width = m.width;
-    color->height = m.height;
-    color->encoding = sensor_msgs::image_encodings::RGB8;
-    color->step = 3 * m.width;
+    const auto color = emptyImage(m, config_.frame, stamp, sensor_msgs::image_encodings::RGB8, 3);
     color->data = image.rgb;
     out.color.publish(color);
   }
   if (always || out.depth.getNumSubscribers() > 0) {
-    const auto depth = boost::make_shared<sensor_msgs::Image>();
-    depth->header.stamp = stamp;
-    depth->header.frame_id = config_.frame;
-    depth->width = m.width;
-    depth->height = m.height;
-    depth->encoding = sensor_msgs::image_encodings::TYPE_32FC1;
-    depth->step = 4 * m.width;
+    const auto depth = emptyImage(m, config_.frame, stamp, sensor_msgs::image_encodings::TYPE_32FC1, 4);
     depth->data.resize(4 * n);
     std::memcpy(depth->data.data(), image.depth.data(), 4 * n);
     out.depth.publish(depth);
@@ -178,7 +179,7 @@ void CameraPublisher::publishImages(const RenderedImage& image, const PinholeMod
   out.color_info.publish(info);
   out.depth_info.publish(info);
   if (always || out.points.getNumSubscribers() > 0) {
-    const auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
+    const auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();  // by pointer, as the images
     cloud->header.stamp = stamp;
     cloud->header.frame_id = config_.frame;
     cloud->width = m.width;
