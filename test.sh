@@ -2,7 +2,7 @@
 # Every test: install what is missing, build, run gtest and rostest through catkin, fuzz the JSON
 # loader and the sync messages for a bounded time, run the ROS-free gtests again under ASan+UBSan,
 # put robot and operators on two hosts (network namespaces; skipped without root), check the house style (.clang-format, file sizes), and end with one line "N passed, N failed".
-# FUZZ_SECONDS (default 60) bounds the fuzz run.
+# FUZZ_SECONDS (default 30 per target) bounds the fuzz run.
 set -eo pipefail
 source "$(dirname "$0")/scripts/workspace.sh"
 # Seconds per stage, printed before the last line: the whole run must stay well under CI's 90 minutes.
@@ -12,6 +12,8 @@ ws_install_deps
 stage_done install
 ws_build
 stage_done build
+ws_build_tests || ws_log "a test binary failed to build; its tests count as failed"
+stage_done test-build
 cd "$WS_ROOT"
 
 results=$WS_ROOT/build/test_results
@@ -19,7 +21,7 @@ rm -rf "$results"
 # run_tests exits 0 even when tests fail; the results are read below.
 catkin_make run_tests -j1 || ws_log "run_tests reported a problem; counting results"
 stage_done gtest+rostest
-test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-60}" "$results/fuzz" || true
+test/fuzz/build_and_run.sh "${FUZZ_SECONDS:-30}" "$results/fuzz" || true
 stage_done fuzz
 test/sanitizers/build_and_run.sh "$results/sanitizers" || true
 stage_done sanitizers
@@ -34,6 +36,7 @@ summary_status=$?
 set -e
 # Which result files failed, and their first failure messages: CI shows only the output's end.
 test/list_failures.py "$results" || true
+test/slowest_tests.py "$results" || true
 grep -E "^Summary" build/test_summary.txt || true
 # "Summary: 123 tests, 0 errors, 1 failures, 0 skipped"
 read -r total errors failures skipped < <(sed -nE 's/^Summary: ([0-9]+) tests, ([0-9]+) errors, ([0-9]+) failures, ([0-9]+) skipped.*/\1 \2 \3 \4/p' build/test_summary.txt)

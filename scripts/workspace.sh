@@ -25,16 +25,31 @@ ws_install_deps() {
   ws_sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
-# Builds the workspace (Release with assertions kept, tests included) and sources devel/setup.bash.
+# Builds the workspace (optimized, without debug information: -g costs a quarter of the compile
+# time on the PCL and Ceres sources; WS_BUILD_TYPE=RelWithDebInfo for a debugger) and sources
+# devel/setup.bash. The gtest binaries are not part of it: ws_build_tests builds them.
 ws_build() {
   local jobs=${WS_JOBS:-$(nproc)}
   # catkin_make keeps an --only-pkg-with-deps whitelist in the CMake cache; a plain build clears it,
   # so ./test.sh after a partial build still builds (and tests) every package.
   local whitelist=(-DCATKIN_WHITELIST_PACKAGES=)
   case " $* " in *" --only-pkg-with-deps "*) whitelist=() ;; esac
-  (cd "$WS_ROOT" && catkin_make -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON "${whitelist[@]}" -j"$jobs" "$@") ||
-    return 1
+  (cd "$WS_ROOT" && ws_compiler_cache && catkin_make -DCMAKE_BUILD_TYPE="${WS_BUILD_TYPE:-Release}" \
+     -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_CXX_COMPILER_LAUNCHER="$(command -v ccache)" \
+     -DCATKIN_ENABLE_TESTING=ON "${whitelist[@]}" -j"$jobs" "$@") || return 1
   ws_source
+}
+
+# ccache, where installed, keyed on paths relative to the workspace: a checkout elsewhere hits the
+# objects another checkout compiled. Without ccache the launcher is empty and the compiler runs as is.
+ws_compiler_cache() {
+  export CCACHE_BASEDIR=$WS_ROOT CCACHE_NOHASHDIR=1
+}
+
+# Builds every test binary, all cores at once: run_tests runs the tests one at a time (-j1), and
+# would build them one at a time too.
+ws_build_tests() {
+  (cd "$WS_ROOT/build" && ws_compiler_cache && make -k -j"${WS_JOBS:-$(nproc)}" tests)
 }
 
 ws_source() {

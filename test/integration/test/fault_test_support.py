@@ -19,7 +19,10 @@ def cli(*args):
     result = subprocess.run(["rosrun", "behavior_core", "behavior_cli", "--operator", "fault_test"] + list(args),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=60)
     if result.returncode != 0:
-        raise AssertionError("behavior_cli %s: %s" % (" ".join(args), result.stdout))
+        # A negative code is the signal that ended it (a crash prints nothing of its own).
+        how = ("killed by %s" % signal.Signals(-result.returncode).name if result.returncode < 0
+               else "exit %d" % result.returncode)
+        raise AssertionError("behavior_cli %s (%s): %s" % (" ".join(args), how, result.stdout))
     return result.stdout
 
 
