@@ -16,6 +16,9 @@ ws_build_tests || ws_log "a test binary failed to build; its tests count as fail
 stage_done test-build
 cd "$WS_ROOT"
 
+# Every node's log lines reach the log as they are written: a process killed at a test's end (or
+# hung) keeps what it printed, and the lines of the processes interleave in time order.
+export ROSCONSOLE_STDOUT_LINE_BUFFERED=1
 results=$WS_ROOT/build/test_results
 rm -rf "$results"
 # run_tests exits 0 even when tests fail; the results are read below.

@@ -28,9 +28,13 @@ TEST(LossySync, ThirtyPercentLossBothWaysConvergesWithinTwoSeconds) {
   OperatorReplica a(handle, "/lossy", registry), b(handle, "/lossy", registry);
   ASSERT_TRUE(a.waitForSync(20.0));
   ASSERT_TRUE(b.waitForSync(5.0));
+  // The three leaves above and the four the rounds add. Both replicas agreeing is not enough: the
+  // last add goes to the executor by service, and until its snapshot arrives both agree on 6.
+  const std::size_t all_leaves = 7;
   auto converged = [&] {
     return a.replica().synchronized() && b.replica().synchronized() && a.replica().pendingWrites() == 0 &&
-           b.replica().pendingWrites() == 0 && fingerprint(a.replica().tree()) == fingerprint(b.replica().tree());
+           b.replica().pendingWrites() == 0 && a.replica().tree().leaves().size() == all_leaves &&
+           fingerprint(a.replica().tree()) == fingerprint(b.replica().tree());
   };
 
   for (int round = 0; round < 10; ++round) {
@@ -53,5 +57,4 @@ TEST(LossySync, ThirtyPercentLossBothWaysConvergesWithinTwoSeconds) {
   ASSERT_TRUE(spinUntil(converged, 2.0)) << "not converged 2 s after the last edit";
   double seconds = (ros::WallTime::now() - last_edit).toSec();
   RecordProperty("converged_seconds", std::to_string(seconds));
-  EXPECT_EQ(a.replica().tree().leaves().size(), 7u);
 }

@@ -41,7 +41,8 @@ class RobotLink {
   // it is stale.
   virtual bool lookupPose(const std::string& frame, Eigen::Isometry3d& pose_in_world, std::string& error) const = 0;
 
-  // Whether a controller subscribes to the topic (cheap, every tick).
+  // Whether a controller subscribes to the topic and its statuses reach this link (cheap, every
+  // tick): a command sent before both are connected would go unanswered until its timeout.
   virtual bool controllerListening(CommandTopic topic) const = 0;
   // The topic's name on this link, for messages (a preview link's are under its namespace).
   virtual std::string commandTopicName(CommandTopic topic) const { return topicName(topic); }

@@ -63,7 +63,9 @@ class RosRobotLink : public RobotLink {
   }
 
   bool controllerListening(CommandTopic topic) const override {
-    return (topic == CommandTopic::Footsteps ? footsteps_ : body_part_).getNumSubscribers() > 0;
+    // Both directions: each connects on its own, and under load one can lag the other by seconds.
+    return (topic == CommandTopic::Footsteps ? footsteps_ : body_part_).getNumSubscribers() > 0 &&
+           status_.getNumPublishers() > 0;
   }
   std::string commandTopicName(CommandTopic topic) const override {
     return names_.controller_namespace + (topic == CommandTopic::Footsteps ? "/footsteps" : "/body_part_command");
