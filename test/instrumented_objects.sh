@@ -13,7 +13,8 @@ instrumented_flags=(-std=c++17 -O1 -gline-tables-only -fno-omit-frame-pointer -f
                     -I"$ws/src/behavior_nodes_plugins/src" -I"$devel/include"
                     -I"$ws/src/scene_objects_plugins/include" -I"$pcl_include")
 
-# ccache where installed (as the catkin build uses it: keyed on paths relative to the workspace).
+# ccache where installed, as the catkin build uses it (ws_compiler_cache: workspace-relative keys).
+source "$ws/scripts/workspace.sh"
 export INSTRUMENTED_CCACHE=$(command -v ccache)
 
 # An object is stale when it, or its dependency list, is missing, or a file it was built from is newer.
@@ -45,9 +46,9 @@ instrumented_objects() {
   : > "$log"
   if [ ${#stale[@]} -gt 0 ]; then
     printf '%s\n' "${stale[@]}" |
-      CCACHE_BASEDIR=$ws CCACHE_NOHASHDIR=1 xargs -P 2 -I{} sh -c \
+      (ws_compiler_cache && xargs -P 2 -I{} sh -c \
         'o="$0/$(basename {} .cpp).o"; $INSTRUMENTED_CCACHE clang++ "$@" -fsanitize=fuzzer-no-link -MMD -MF "$o.d" -c {} -o "$o"' \
-        "$instrumented_dir" "${instrumented_flags[@]}" > "$log" 2>&1 || return 1
+        "$instrumented_dir" "${instrumented_flags[@]}") > "$log" 2>&1 || return 1
   fi
   echo "${objects[@]}"
 }

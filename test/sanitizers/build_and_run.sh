@@ -24,8 +24,15 @@ fail_build() {  # NAME LOG
   echo "sanitizers: $1 failed to build, see $2" >&2
 }
 
+status=0
+if ! core_objects=$(instrumented_objects "$out/libraries.build.log" $(instrumented_core_sources) \
+                      $(instrumented_sync_sources) $(instrumented_action_sources)); then
+  fail_build libraries "$out/libraries.build.log"
+  exit 1
+fi
+
 # The gtests: NAME SOURCE LIBRARY-GROUP, where core links the core, sync and action objects and
-# scene adds the scene's objects and libraries.
+# scene adds the scene's objects and libraries (when they built).
 tests=()
 for feature in field_declaration behavior_tree_ids json_files file_references bad_input mirror execute_after \
                tree_editor_mirror sync_merge operator_authority edit_log authoring_report edit_history replay_timeline \
@@ -35,30 +42,22 @@ done
 for feature in turn_walk_turn_planner footstep_resolution screw_helix joint_presets; do
   tests+=("$feature $nodes/test/test_$feature.cpp core")
 done
-for feature in persistent_detections mask_points detected_object composite_frame approach_table door_object \
-               hinge_fit shape_count shape_contains_condition object_stable_condition occupancy_map region_clear_condition \
-               scene scene_action scene_image_update; do
-  tests+=("scene_$feature $scene/test/test_$feature.cpp scene")
-done
-
-status=0
-if ! core_objects=$(instrumented_objects "$out/libraries.build.log" $(instrumented_core_sources) \
-                      $(instrumented_sync_sources) $(instrumented_action_sources)); then
-  fail_build libraries "$out/libraries.build.log"
-  exit 1
+if scene_objects=$(instrumented_objects "$out/scene_library.build.log" $(instrumented_scene_sources)); then
+  for feature in persistent_detections mask_points detected_object composite_frame approach_table door_object \
+                 hinge_fit shape_count shape_contains_condition object_stable_condition occupancy_map \
+                 region_clear_condition scene scene_action scene_image_update; do
+    tests+=("scene_$feature $scene/test/test_$feature.cpp scene")
+  done
+else
+  fail_build scene_library "$out/scene_library.build.log"
+  status=1
 fi
-scene_objects=""
-scene_objects=$(instrumented_objects "$out/scene_library.build.log" $(instrumented_scene_sources)) ||
-  { fail_build scene_library "$out/scene_library.build.log"; status=1; }
 
 # Every gtest binary is compiled and linked two at a time, then they run one by one.
 build_one() {  # NAME SOURCE GROUP: leaves no binary when it fails
   local extra=()
   rm -f "$out/$1"
-  if [ "$3" = scene ]; then
-    [ -n "$scene_objects" ] || return 0
-    extra=($scene_objects "${instrumented_scene_libraries[@]}")
-  fi
+  [ "$3" = scene ] && extra=($scene_objects "${instrumented_scene_libraries[@]}")
   clang++ "${instrumented_flags[@]}" -DHUMANOID_MIRROR_TABLE="\"$ws/config/robots/humanoid_mirror.yaml\"" "$2" \
     $core_objects "${extra[@]}" "${libs[@]}" -o "$out/$1" > "$out/$1.build.log" 2>&1
 }
@@ -71,8 +70,7 @@ done
 wait
 
 for entry in "${tests[@]}"; do
-  read -r name source group <<< "$entry"
-  if [ "$group" = scene ] && [ -z "$scene_objects" ]; then continue; fi
+  read -r name _ <<< "$entry"
   if [ ! -x "$out/$name" ]; then
     fail_build "$name" "$out/$name.build.log"
     status=1
