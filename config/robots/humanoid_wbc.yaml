@@ -82,7 +82,7 @@ tolerance:
 settle_time: 1.0               # s after the duration to get within tolerance, else failed
 default_speed: 0.25            # m/s or rad/s for commands with duration 0
 min_duration: 0.3              # s
-status_period: 0.1             # s between reports while executing
+status_period: 0.1             # s between repeated reports: executing, queued, and 2 s after the end
 taskspace_integral_gain: 2.0   # 1/s: outer loop on the measured hand error after the motion
 max_taskspace_correction: 0.03 # m
 com_velocity_filter: 0.02      # s

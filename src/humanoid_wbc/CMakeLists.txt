@@ -24,6 +24,7 @@ file(GLOB WALKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/walk
 set(CORE_SOURCES
   src/balance_monitor.cpp
   src/body_parts.cpp
+  src/command_status_ledger.cpp
   src/controller_parameters.cpp
   src/fall_monitor.cpp
   src/feed_forward.cpp
@@ -93,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
   # Core gtests (no master).
   catkin_add_gtest(test_humanoid_wbc_core
     test/test_robot_model.cpp
+    test/test_command_status_ledger.cpp
     test/test_whole_body_ik.cpp
     test/test_part_command_queue.cpp
     test/test_whole_body_controller.cpp

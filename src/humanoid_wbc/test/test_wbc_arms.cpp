@@ -1,5 +1,5 @@
 // The controller on the real simulator, standing without the pelvis support: hand goals,
-// unreachable goals, override, unknown frames, stop. Tests run in order on one robot.
+// unreachable goals, override, unknown frames, a status heard late, stop. Tests run in order on one robot.
 #include <gtest/gtest.h>
 
 #include "wbc_test_client.h"
@@ -77,6 +77,19 @@ TEST(WbcArms, UnknownFrameFailsAtOnceNamingIt) {
   const auto status = client().waitDone("nowhere", 3.0);
   ASSERT_EQ(status.status, CommandStatus::FAILED);
   EXPECT_NE(status.reason.find("no_such_frame"), std::string::npos) << status.reason;
+}
+
+TEST(WbcArms, AListenerThatMissedACommandsEndHearsItAgain) {
+  client().send(WbcTestClient::jointspace("nod", BodyPartCommand::NECK, {0.2, 0.1}, 0.5));
+  ASSERT_EQ(client().waitDone("nod", 10.0).status, CommandStatus::COMPLETED);
+  // An executor whose status subscription comes up late (a loaded host) would have missed the
+  // COMPLETED above: the controller says it again for a while after the command ended.
+  std::atomic<bool> heard{false};
+  ros::NodeHandle nh;
+  ros::Subscriber late = nh.subscribe<CommandStatus>("wbc/command_status", 10, [&](const CommandStatus::ConstPtr& m) {
+    if (m->command_id == "nod" && m->status == CommandStatus::COMPLETED) heard = true;
+  });
+  EXPECT_TRUE(WbcTestClient::waitFor([&] { return heard.load(); }, 5.0));
 }
 
 TEST(WbcArms, StopAbortsAndHolds) {

@@ -92,7 +92,7 @@ struct ControllerParameters {
   double settle_time = 1.0;                // s after the duration to get within tolerance
   double default_speed = 0.25;             // m/s (and rad/s) for commands with duration 0
   double min_duration = 0.3;               // s
-  double status_period = 0.1;              // s between repeated reports while executing
+  double status_period = 0.1;              // s between repeated reports (executing, queued, just ended)
   // Outer loop that removes the servos' steady-state error from taskspace goals (1/s).
   double taskspace_integral_gain = 2.0;
   double max_taskspace_correction = 0.03;  // m

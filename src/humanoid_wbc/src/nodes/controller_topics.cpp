@@ -26,7 +26,10 @@ bool resolveThroughTf(const tf2_ros::Buffer& buffer, const std::string& world_fr
 
 ControllerTopics::ControllerTopics(ros::NodeHandle& nh, const ControllerParameters& parameters, FrameResolver resolver,
                                    FrameKnown frame_known, std::string log_name)
-    : resolver_(std::move(resolver)), frame_known_(std::move(frame_known)), log_name_(std::move(log_name)) {
+    : resolver_(std::move(resolver)),
+      frame_known_(std::move(frame_known)),
+      log_name_(std::move(log_name)),
+      ledger_(parameters.status_period) {
   status_pub_ = nh.advertise<behavior_msgs::CommandStatus>("wbc/command_status", 100);
   // Latched: footstep planners plan nothing until they have the controller's limits.
   walking_limits_pub_ = nh.advertise<behavior_msgs::WalkingLimits>("wbc/walking_limits", 1, true);
@@ -110,9 +113,19 @@ void ControllerTopics::refuse(const Inbox& inbox, const std::string& reason) {
 
 void ControllerTopics::publishStatuses(WholeBodyController& controller) {
   for (const CommandStatusUpdate& update : controller.takeStatusUpdates()) publishStatus(update);
+  for (const CommandStatusUpdate& update : ledger_.due(ros::Time::now().toSec()))
+    status_pub_.publish(toMessage(update));
 }
 
 void ControllerTopics::publishStatus(const CommandStatusUpdate& update) {
+  ledger_.record(update, ros::Time::now().toSec());
+  if (update.state == CommandState::Failed || update.state == CommandState::Aborted)
+    ROS_INFO("%s: %s %s: %s", log_name_.c_str(), update.command_id.c_str(),
+             update.state == CommandState::Failed ? "failed" : "aborted", update.reason.c_str());
+  status_pub_.publish(toMessage(update));
+}
+
+behavior_msgs::CommandStatus ControllerTopics::toMessage(const CommandStatusUpdate& update) {
   behavior_msgs::CommandStatus msg;
   msg.header.stamp = ros::Time::now();
   msg.command_id = update.command_id;
@@ -121,10 +134,7 @@ void ControllerTopics::publishStatus(const CommandStatusUpdate& update) {
   msg.orientation_error_deg = update.orientation_error_deg;
   msg.reason = update.reason;
   if (update.expected_completion > 0) msg.expected_completion = ros::Time(update.expected_completion);
-  if (update.state == CommandState::Failed || update.state == CommandState::Aborted)
-    ROS_INFO("%s: %s %s: %s", log_name_.c_str(), update.command_id.c_str(),
-             update.state == CommandState::Failed ? "failed" : "aborted", update.reason.c_str());
-  status_pub_.publish(msg);
+  return msg;
 }
 
 }  // namespace humanoid_wbc

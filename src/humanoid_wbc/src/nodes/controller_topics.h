@@ -10,10 +10,12 @@
 #include <vector>
 
 #include <behavior_msgs/BodyPartCommand.h>
+#include <behavior_msgs/CommandStatus.h>
 #include <behavior_msgs/FootstepPlan.h>
 #include <behavior_msgs/WbcStop.h>
 #include <ros/ros.h>
 
+#include "humanoid_wbc/command_status_ledger.h"
 #include "humanoid_wbc/whole_body_controller.h"
 
 namespace tf2_ros {
@@ -51,7 +53,8 @@ class ControllerTopics {
   void apply(Inbox& inbox, WholeBodyController& controller);
   // Control thread, with no controller to take them: every command and plan fails with reason.
   void refuse(const Inbox& inbox, const std::string& reason);
-  // Control thread: everything the controller reported since the last call.
+  // Control thread: everything the controller reported since the last call, and, once per
+  // republish period, the newest status of each live or just-ended command again (the ledger).
   void publishStatuses(WholeBodyController& controller);
 
  private:
@@ -59,6 +62,7 @@ class ControllerTopics {
   void onFootsteps(const behavior_msgs::FootstepPlan::ConstPtr& msg);
   void onStop(const behavior_msgs::WbcStop::ConstPtr& msg);
   void publishStatus(const CommandStatusUpdate& update);
+  static behavior_msgs::CommandStatus toMessage(const CommandStatusUpdate& update);
 
   FrameResolver resolver_;
   FrameKnown frame_known_;
@@ -67,6 +71,7 @@ class ControllerTopics {
   ros::Publisher status_pub_, walking_limits_pub_;
   std::mutex mutex_;
   Inbox inbox_;
+  CommandStatusLedger ledger_;  // control thread only
 };
 
 }  // namespace humanoid_wbc

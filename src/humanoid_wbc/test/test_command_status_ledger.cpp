@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+
+#include "humanoid_wbc/command_status_ledger.h"
+
+namespace humanoid_wbc {
+namespace {
+
+CommandStatusUpdate status(const std::string& id, CommandState state) {
+  CommandStatusUpdate update;
+  update.command_id = id;
+  update.state = state;
+  return update;
+}
+
+std::vector<std::string> ids(const std::vector<CommandStatusUpdate>& updates) {
+  std::vector<std::string> out;
+  for (const auto& update : updates) out.push_back(update.command_id);
+  return out;
+}
+
+TEST(CommandStatusLedger, RepublishesAnExecutingCommandOncePerPeriod) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("hand#1", CommandState::Queued), 1.0);
+  EXPECT_TRUE(ledger.due(1.0).empty()) << "just said";
+  auto first = ledger.due(1.2);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].state, CommandState::Queued);
+  EXPECT_TRUE(ledger.due(1.3).empty()) << "within the period";
+  EXPECT_EQ(ids(ledger.due(1.4)), std::vector<std::string>{"hand#1"});
+}
+
+TEST(CommandStatusLedger, WhatWasSaidWithinThePeriodIsNotRepeated) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("arm#1", CommandState::Executing), 1.0);
+  EXPECT_EQ(ids(ledger.due(1.2)), std::vector<std::string>{"arm#1"});
+  ledger.record(status("arm#1", CommandState::Executing), 1.3);  // the part's own periodic report
+  EXPECT_TRUE(ledger.due(1.4).empty());
+  EXPECT_EQ(ids(ledger.due(1.6)), std::vector<std::string>{"arm#1"}) << "silent for a period again";
+}
+
+TEST(CommandStatusLedger, RepublishesTheNewestStatusOnly) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("walk#1", CommandState::Queued), 0.0);
+  ledger.record(status("walk#1", CommandState::Executing), 0.1);
+  ledger.record(status("walk#1", CommandState::Completed), 0.15);
+  auto due = ledger.due(0.4);
+  ASSERT_EQ(due.size(), 1u);
+  EXPECT_EQ(due[0].state, CommandState::Completed);
+}
+
+TEST(CommandStatusLedger, AnEndedCommandLingersThenIsForgotten) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("arm#1", CommandState::Completed), 10.0);
+  EXPECT_EQ(ids(ledger.due(10.2)), std::vector<std::string>{"arm#1"});
+  EXPECT_EQ(ids(ledger.due(12.0)), std::vector<std::string>{"arm#1"}) << "at the end of the linger";
+  EXPECT_TRUE(ledger.due(12.3).empty()) << "after the linger";
+  EXPECT_FALSE(ledger.known("arm#1"));
+}
+
+TEST(CommandStatusLedger, AFinalStateIsNotReopened) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("neck#1", CommandState::Failed), 1.0);
+  ledger.record(status("neck#1", CommandState::Executing), 1.1);
+  auto due = ledger.due(1.2);
+  ASSERT_EQ(due.size(), 1u);
+  EXPECT_EQ(due[0].state, CommandState::Failed);
+}
+
+TEST(CommandStatusLedger, UnknownIdsAreUnknown) {
+  CommandStatusLedger ledger;
+  EXPECT_FALSE(ledger.known("leg#1"));
+  ledger.record(status("leg#1", CommandState::Queued), 0.0);
+  EXPECT_TRUE(ledger.known("leg#1"));
+  EXPECT_FALSE(ledger.known("leg#2"));
+}
+
+TEST(CommandStatusLedger, AClockThatWentBackForgetsEverything) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("walk#1", CommandState::Executing), 30.0);
+  ledger.due(30.0);
+  // The simulator was reset: its clock starts again near zero, and the old command is gone.
+  EXPECT_TRUE(ledger.due(0.5).empty());
+  EXPECT_FALSE(ledger.known("walk#1"));
+  ledger.record(status("walk#2", CommandState::Executing), 0.6);
+  EXPECT_EQ(ids(ledger.due(0.8)), std::vector<std::string>{"walk#2"}) << "the period restarted with the clock";
+}
+
+TEST(CommandStatusLedger, ACommandNeverEndedIsForgottenAfterSilence) {
+  CommandStatusLedger ledger(0.2, 2.0, 60.0);
+  ledger.record(status("hand#1", CommandState::Executing), 0.0);
+  EXPECT_EQ(ledger.due(59.0).size(), 1u);
+  EXPECT_TRUE(ledger.due(61.0).empty());
+  EXPECT_FALSE(ledger.known("hand#1"));
+}
+
+}  // namespace
+}  // namespace humanoid_wbc
