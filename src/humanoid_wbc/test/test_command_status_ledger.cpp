@@ -18,13 +18,17 @@ std::vector<std::string> ids(const std::vector<CommandStatusUpdate>& updates) {
   return out;
 }
 
+std::vector<CommandState> states(const std::vector<CommandStatusUpdate>& updates) {
+  std::vector<CommandState> out;
+  for (const auto& update : updates) out.push_back(update.state);
+  return out;
+}
+
 TEST(CommandStatusLedger, RepublishesAnExecutingCommandOncePerPeriod) {
   CommandStatusLedger ledger(0.2, 2.0, 60.0);
   ledger.record(status("hand#1", CommandState::Queued), 1.0);
   EXPECT_TRUE(ledger.due(1.0).empty()) << "just said";
-  auto first = ledger.due(1.2);
-  ASSERT_EQ(first.size(), 1u);
-  EXPECT_EQ(first[0].state, CommandState::Queued);
+  EXPECT_EQ(states(ledger.due(1.2)), std::vector<CommandState>{CommandState::Queued});
   EXPECT_TRUE(ledger.due(1.3).empty()) << "within the period";
   EXPECT_EQ(ids(ledger.due(1.4)), std::vector<std::string>{"hand#1"});
 }
@@ -43,9 +47,7 @@ TEST(CommandStatusLedger, RepublishesTheNewestStatusOnly) {
   ledger.record(status("walk#1", CommandState::Queued), 0.0);
   ledger.record(status("walk#1", CommandState::Executing), 0.1);
   ledger.record(status("walk#1", CommandState::Completed), 0.15);
-  auto due = ledger.due(0.4);
-  ASSERT_EQ(due.size(), 1u);
-  EXPECT_EQ(due[0].state, CommandState::Completed);
+  EXPECT_EQ(states(ledger.due(0.4)), std::vector<CommandState>{CommandState::Completed});
 }
 
 TEST(CommandStatusLedger, AnEndedCommandLingersThenIsForgotten) {
@@ -61,9 +63,7 @@ TEST(CommandStatusLedger, AFinalStateIsNotReopened) {
   CommandStatusLedger ledger(0.2, 2.0, 60.0);
   ledger.record(status("neck#1", CommandState::Failed), 1.0);
   ledger.record(status("neck#1", CommandState::Executing), 1.1);
-  auto due = ledger.due(1.2);
-  ASSERT_EQ(due.size(), 1u);
-  EXPECT_EQ(due[0].state, CommandState::Failed);
+  EXPECT_EQ(states(ledger.due(1.2)), std::vector<CommandState>{CommandState::Failed});
 }
 
 TEST(CommandStatusLedger, UnknownIdsAreUnknown) {
