@@ -71,6 +71,17 @@ class LeafTimelineTest(unittest.TestCase):
         self.assertEqual(timeline.runs[0].outcome, "failed")
         self.assertFalse(timeline.finished)
 
+    def test_every_failure_is_kept_in_order_and_a_tolerated_one_does_not_halt(self):
+        timeline = LeafTimeline()
+        timeline.on_snapshot(tree(payloads=NAMES), 0.0)
+        # A fallback's try failing: its catch runs, nothing halts.
+        timeline.on_event(event(LeafEvent.STARTED, 2, "Look"), 1.0)
+        timeline.on_event(event(LeafEvent.FAILED, 2, "Look"), 1.2)
+        self.assertIsNone(timeline.halted)
+        timeline.on_snapshot(tree({2: FAILED, 5: FAILED}), 2.0)  # a failure the events did not tell of
+        self.assertEqual(list(timeline.failed.values()), ["Look", "Pull door open"])
+        self.assertEqual(timeline.first_failed, (2, "Look"))
+
     def test_a_late_reader_takes_running_leaves_from_the_snapshot(self):
         timeline = LeafTimeline()  # connected after "Look" started: its STARTED event is lost
         seen = timeline.on_snapshot(tree({2: EXECUTING}, next_node=2, payloads=NAMES), 5.0)

@@ -22,6 +22,8 @@
   <arg name="push_leaf" default="Pull door open"/>
   <arg name="push_delay" default="1.0"/>
   <arg name="push_direction" default="[-1.0, 0.0, 0.0]"/>
+  <arg name="knock" default="0.0" doc="m the ball is moved along x when knock_leaf starts (0: never)"/>
+  <arg name="knock_leaf" default="Right hand over ball"/>
   <arg name="wbc_overrides" default=""/>
   <!-- record:=true records the run for behavior_cli replay (executor.launch's record option). -->
   <arg name="record" default="false"/>
@@ -56,5 +58,7 @@
     <param name="push_leaf" value="$(arg push_leaf)"/>
     <param name="push_delay" value="$(arg push_delay)"/>
     <rosparam param="push_direction" subst_value="true">$(arg push_direction)</rosparam>
+    <param name="knock" value="$(arg knock)"/>
+    <param name="knock_leaf" value="$(arg knock_leaf)"/>
   </node>
 </launch>

@@ -6,7 +6,8 @@ the pelvis while a named leaf executes, and writes the outcome as JSON to ~resul
 
 Outcome: finished (the behavior ran to its end), max_open_deg (door), carried_m / held (carry),
 fall (the controller's reason, or the ground-truth pelvis below MIN_PELVIS_HEIGHT), failed_leaf
-and its reason (the leaf's last warning or error log), sim_s, wall_s, push (what was applied),
+and its reason (the leaf whose failure stopped the behavior, and its last warning or error log; a
+fallback's try that fails is not one), sim_s, wall_s, push (what was applied),
 timeline (every leaf run: name, type, start, end, outcome), started_s (~start_behavior: the sim time
 automatic execution was turned on), start (the robot's first ground-truth
 pose: x, y, yaw_deg) and start_distance_m (doors: from the doorway's middle),
@@ -17,7 +18,9 @@ the contact first passed CONTACT_NEWTONS).
 Parameters: ~task (door | carry), ~door, ~ball, ~hand, ~min_open_deg, ~min_distance, ~timeout
 (s of wall time), ~settle (s of sim time watched after the behavior finished, for a late fall),
 ~push_newtons, ~push_duration, ~push_leaf, ~push_delay (s of sim time after the leaf starts),
-~push_direction ([x, y, z] in the world), ~balance_log (CSV of /wbc/balance, empty: none),
+~push_direction ([x, y, z] in the world), ~knock (m the ball is moved along the world's x on its
+table, /sim/set_object_pose, as ~knock_leaf starts: a ball knocked away during the pick; 0: never),
+~balance_log (CSV of /wbc/balance, empty: none),
 ~joint_log (CSV of the ~hand arm's joints from /joint_states at 50 Hz, empty: none),
 ~progress_file (one line per event, appended; empty: stdout), ~start_behavior (turn automatic
 execution on with behavior_cli once this monitor hears the executor: the timeline starts at the
@@ -33,7 +36,7 @@ import xml.etree.ElementTree as ElementTree
 import rospy
 from behavior_core.leaf_timeline import LeafTimeline
 from behavior_msgs.msg import CommandStatus, LeafEvent, SimContactArray, SimObjectStateArray, TreeSnapshot
-from behavior_msgs.srv import SimApplyWrench, SimApplyWrenchRequest
+from behavior_msgs.srv import SimApplyWrench, SimApplyWrenchRequest, SimSetObjectPose
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
@@ -58,6 +61,10 @@ class SweepMonitor:
         self.push_leaf = rospy.get_param("~push_leaf", "Pull door open")
         self.push_delay = rospy.get_param("~push_delay", 1.0)
         self.push_direction = rospy.get_param("~push_direction", [-1.0, 0.0, 0.0])
+        self.knock = rospy.get_param("~knock", 0.0)
+        self.knock_leaf = rospy.get_param("~knock_leaf", "Right hand over ball")
+        self.knocked = None  # what the knock did
+        self.ball_pose = None  # the ball's latest ground-truth pose
         self.progress_file = rospy.get_param("~progress_file", "")
         self.result_file = rospy.get_param("~result_file")
         self.timeline = LeafTimeline()  # what the leaves did, and when (sim time)
@@ -143,6 +150,7 @@ class SweepMonitor:
                     self.max_open_deg = max(self.max_open_deg, self.hinge_deg)
                 elif state.name == self.ball and self.task == "carry" and not self.timeline.finished:
                     position = (state.pose.position.x, state.pose.position.y)
+                    self.ball_pose = state.pose
                     if self.ball_start is None:
                         self.ball_start = position
                     self.ball_now = position
@@ -255,6 +263,23 @@ class SweepMonitor:
         self.say("push %.0f N for %.2f s: %s" % (self.push_newtons, self.push_duration,
                                                   "applied" if self.push.get("ok") else self.push["message"]))
 
+    def maybe_knock(self):
+        if self.knock == 0.0 or self.knocked is not None:
+            return
+        with self.lock:
+            if self.leaf_started(self.knock_leaf) is None or self.ball_pose is None:
+                return
+            pose = self.ball_pose
+        pose.position.x += self.knock
+        try:
+            rospy.wait_for_service("/sim/set_object_pose", 5.0)
+            reply = rospy.ServiceProxy("/sim/set_object_pose", SimSetObjectPose)(name=self.ball, pose=pose)
+            self.knocked = {"meters": self.knock, "leaf": self.knock_leaf, "at": rospy.get_time(),
+                            "ok": reply.success, "message": reply.message}
+        except (rospy.ROSException, rospy.ServiceException) as e:
+            self.knocked = {"ok": False, "message": str(e)}
+        self.say("ball moved %.2f m along x: %s" % (self.knock, "done" if self.knocked["ok"] else self.knocked["message"]))
+
     def carried(self):
         if self.ball_start is None or self.ball_now is None:
             return 0.0
@@ -294,6 +319,7 @@ class SweepMonitor:
                 return
         while not rospy.is_shutdown():
             self.maybe_push()
+            self.maybe_knock()
             with self.lock:
                 read_joints = self.timeline.first_failed is not None and self.joints_at_failure is None
             if read_joints:  # outside the lock: the callbacks go on meanwhile
@@ -302,7 +328,8 @@ class SweepMonitor:
                 if self.fall is not None:
                     outcome = "fell"
                     break
-                if self.timeline.first_failed is not None:
+                if self.timeline.halted is not None:
+                    # A failure that stopped the behavior (a fallback's try may fail: its catch runs).
                     # A fall fails the leaves too; its report may come a moment later.
                     self.failed_at = self.failed_at or time.monotonic()
                     if time.monotonic() > self.failed_at + 1.0:
@@ -319,7 +346,7 @@ class SweepMonitor:
     def write(self, outcome, wall_s):
         with self.lock:
             result = {"outcome": outcome, "finished": outcome == "finished", "fall": self.fall,
-                      "sim_s": rospy.get_time(), "wall_s": wall_s, "push": self.push,
+                      "sim_s": rospy.get_time(), "wall_s": wall_s, "push": self.push, "knock": self.knocked,
                       "min_pelvis_z": self.min_pelvis, "executing": sorted(self.executing),
                       "timeline": self.timeline.as_lists(), "start": self.start}
             if self.started_s is not None:
@@ -330,9 +357,9 @@ class SweepMonitor:
             if self.fall is not None:
                 result["failed_leaf"] = self.fall_leaf
                 result["failed_reason"] = self.fall
-            elif self.timeline.first_failed is not None:
-                result["failed_leaf"] = self.timeline.first_failed[1]
-                result["failed_reason"] = self.timeline.failure_reason() or self.last_failed_status
+            elif self.timeline.halted is not None:
+                result["failed_leaf"], reason = self.timeline.halted
+                result["failed_reason"] = reason or self.last_failed_status
                 result["joints_at_limits"] = self.joints_at_failure
             if self.task == "door":
                 result["max_open_deg"] = self.max_open_deg

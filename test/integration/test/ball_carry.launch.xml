@@ -6,6 +6,7 @@
   <arg name="test_name" default="ball_carry"/>
   <arg name="seed" default="0" doc="the world's randomization (0: nominal)"/>
   <arg name="config_dir" default="$(dirname)/../../../config"/>
+  <arg name="knock" default="0.0" doc="m the ball is moved along x as the hand comes over it (0: never)"/>
   <include file="$(dirname)/../../../launch/demo.launch">
     <arg name="task" value="ball_beside_robot"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -20,5 +21,8 @@
     <param name="frame" value="scene/ball"/>
     <param name="frame_tolerance" value="0.02"/>
     <param name="timeout" value="240.0"/>
+    <param name="knock" value="$(arg knock)"/>
+    <!-- the fallback's try: the ball's color in the hand, which a knocked ball is not -->
+    <rosparam param="tolerated">["Ball in the right hand"]</rosparam>
   </test>
 </launch>

@@ -10,6 +10,11 @@ publications in the world frame, all before the grasp, must each lie within ~fra
 of the ball's center; the test prints their mean and largest error.
 
 ~ball (name in the world), ~hand ("right" or "left"), ~min_distance, ~timeout (s of wall time).
+
+The disturbance: with ~knock (m) the ball is moved that far along the world's x on its table (by
+/sim/set_object_pose, its velocity zeroed) as the leaf ~knock_at starts, so the hand closes where the
+ball no longer is. The behavior must notice and pick it again: the leaves of ~tolerated (a fallback's
+try) may fail, and one of them must have, or the knock changed nothing.
 """
 import math
 import sys
@@ -17,6 +22,7 @@ import unittest
 
 import rospy
 import rostest
+from behavior_msgs.srv import SimSetObjectPose
 from behavior_run_watch import BehaviorRunWatch
 from tf2_msgs.msg import TFMessage
 
@@ -28,7 +34,10 @@ class BallCarry(unittest.TestCase):
         self.start = None      # (x, y) where the ball lay
         self.grasped = False   # the hand has held it
         self.dropped = False   # ... and let go before the end
-        self.watch = BehaviorRunWatch()
+        self.knock = rospy.get_param("~knock", 0.0)
+        self.knock_at = rospy.get_param("~knock_at", "Right hand over ball")
+        self.tolerated = rospy.get_param("~tolerated", [])
+        self.watch = BehaviorRunWatch(tolerated=self.tolerated)
         self.watch.object_callbacks.append(self.on_objects)
         self.frame = rospy.get_param("~frame", "")
         self.frame_samples = rospy.get_param("~frame_samples", 10)
@@ -70,7 +79,14 @@ class BallCarry(unittest.TestCase):
             dropped = "the %s hand let go of %s" % (self.hand, self.ball) if self.dropped else None
             return self.watch.finished, dropped, "ball carried %.2f m" % self.carried()
 
+        if self.knock:
+            self.knock_ball(deadline, finished)
         self.assertIsNone(self.watch.wait_until(deadline, finished))
+        if self.knock:
+            failed = self.watch.failed_names()
+            self.assertTrue(set(failed) & set(self.tolerated),
+                            "the knock changed nothing: none of %s failed (failed: %s)" % (self.tolerated, failed))
+            print("knocked %.2f m at '%s'; failed and recovered: %s" % (self.knock, self.knock_at, failed))
         with self.watch.lock:
             self.assertTrue(self.grasped, "the %s hand never held %s" % (self.hand, self.ball))
             state = self.watch.objects[self.ball]
@@ -80,6 +96,19 @@ class BallCarry(unittest.TestCase):
         self.assertGreaterEqual(distance, minimum, "the ball moved %.2f m of %.2f" % (distance, minimum))
         if self.frame:
             self.check_perceived_frame()
+
+    def knock_ball(self, deadline, finished):
+        def reached():
+            done, trouble, context = finished()
+            return self.watch.started(self.knock_at), trouble, context
+
+        self.assertIsNone(self.watch.wait_until(deadline, reached), "'%s' never started" % self.knock_at)
+        with self.watch.lock:
+            pose = self.watch.objects[self.ball].pose
+        pose.position.x += self.knock
+        rospy.wait_for_service("/sim/set_object_pose", 10.0)
+        reply = rospy.ServiceProxy("/sim/set_object_pose", SimSetObjectPose)(name=self.ball, pose=pose)
+        self.assertTrue(reply.success, reply.message)
 
     def check_perceived_frame(self):
         tolerance = rospy.get_param("~frame_tolerance", 0.02)

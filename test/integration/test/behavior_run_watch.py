@@ -12,8 +12,11 @@ MIN_PELVIS_HEIGHT = 0.6  # m; below it the robot has fallen
 
 
 class BehaviorRunWatch:
-    def __init__(self, executor="/behavior_executor"):
+    def __init__(self, executor="/behavior_executor", tolerated=()):
+        """tolerated: names of leaves whose failure does not fail the run (a fallback's try that
+        the test expects to fail)."""
         self.lock = threading.Lock()
+        self.tolerated = set(tolerated)
         self.timeline = LeafTimeline()  # from the tree state's samples: finished, the first failed leaf
         self.finished = False
         self.failed_leaf = None
@@ -37,8 +40,18 @@ class BehaviorRunWatch:
         with self.lock:
             self.timeline.on_snapshot(snapshot, time.monotonic())
             self.finished = self.timeline.finished
-            if self.timeline.first_failed is not None:
-                self.failed_leaf = self.timeline.first_failed[1]
+            if self.failed_leaf is None:
+                self.failed_leaf = next((name for name in self.timeline.failed.values() if name not in self.tolerated),
+                                        None)
+
+    def failed_names(self):
+        """Every leaf that failed so far, tolerated ones too, in order."""
+        with self.lock:
+            return list(self.timeline.failed.values())
+
+    def started(self, name):
+        """Whether a leaf of that name has started (call under the lock)."""
+        return any(run.name == name for run in self.timeline.runs)
 
     def problem(self):
         """Why the run has already failed (a fall, a failed leaf), or None."""

@@ -41,6 +41,7 @@ class LeafTimeline:
         self.running = {}  # node id -> its LeafRun
         self.evented = set()  # node ids the event stream has told of (their runs come from it alone)
         self.first_failed = None  # (node id, name) of the first leaf that failed
+        self.failed = {}  # node id -> name of every leaf that failed, in the order they failed
         self.halted = None  # (name, reason) when automatic execution stopped at a failed leaf
         self.finished = False  # the tree has run to its end with nothing executing
         self.finish_time = None
@@ -71,6 +72,7 @@ class LeafTimeline:
                     self.reasons[event.node_id] = reason
                 if self.first_failed is None:
                     self.first_failed = (event.node_id, event.name)
+                self.failed.setdefault(event.node_id, event.name)
         elif event.event == HALTED:
             self.halted = (event.name, reason or self.reasons.get(event.node_id))
         return (now, event.name, word, reason)
@@ -111,8 +113,10 @@ class LeafTimeline:
             elif node_id in self.running and node_id not in self.evented:
                 run = self.running.pop(node_id)
                 run.end, run.outcome = now, "failed" if bits & STATUS_FAILED else "succeeded"
-            if bits & STATUS_FAILED and self.first_failed is None:
-                self.first_failed = (node_id, self.name(node_id))
+            if bits & STATUS_FAILED:
+                if self.first_failed is None:
+                    self.first_failed = (node_id, self.name(node_id))
+                self.failed.setdefault(node_id, self.name(node_id))
         if not self.evented:  # no event stream: the samples say (a restarted executor may undo it)
             done = snapshot.root_id != 0 and snapshot.next_node_id == 0 and not executing
             if done and not self.finished:
