@@ -75,6 +75,7 @@ LeafResult ControllerCommandExecutor::start(ExecutionContext& context) {
     return LeafResult::Succeeded;
   }
   outstanding_ = true;
+  resend_at_ = started_at_ + kResendAfter;
   nominal_duration_ = sent.nominal_duration;
   log(context, LogLevel::Info, sent.summary + " as " + command_id_ + format(" (nominal %.2f s)", nominal_duration_));
   return LeafResult::Running;
@@ -112,6 +113,16 @@ LeafResult ControllerCommandExecutor::poll(ExecutionContext& context) {
         std::string("controller lost: no whole-body controller listens on ") + robot().link.commandTopicName(topic()) +
             format(" any more (%.2f s into the action)", elapsed));
     return LeafResult::Failed;
+  }
+  // Silence: the command, or every status of it, was lost on a connection still coming up. The
+  // controller runs an id once, so sending it again is safe either way.
+  if (!status && context.now() >= resend_at_) {
+    CommandSent again;
+    const std::string error = sendCommand(command_id_, context.now(), again);
+    resend_at_ = context.now() + kResendAfter;
+    log(context, LogLevel::Warn,
+        format("no status from the controller %.2f s into the action: ", elapsed) +
+            (error.empty() ? "sent " + command_id_ + " again" : "cannot send it again: " + error));
   }
   // The goal went to the controller in world coordinates, resolved from frames when the action
   // started. A frame that goes missing or stale since (its publisher died, the scene object was

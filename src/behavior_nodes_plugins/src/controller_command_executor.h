@@ -20,6 +20,9 @@ namespace behavior_nodes_plugins {
 constexpr double kTimeoutFactor = 2.0;
 constexpr double kTimeoutMargin = 2.0;
 inline double actionTimeout(double expected_duration) { return kTimeoutFactor * expected_duration + kTimeoutMargin; }
+// s after which a command the controller has said nothing of is sent again, under the same id (the
+// controller runs an id once; it says each command's status at least every 0.1 s while it lives).
+constexpr double kResendAfter = 1.0;
 
 // What an action's sendCommand reports.
 struct CommandSent {
@@ -54,6 +57,7 @@ class ControllerCommandExecutor : public behavior_core::NodeExecutor {
   std::string command_id_;
   bool outstanding_ = false;
   double started_at_ = 0.0;
+  double resend_at_ = 0.0;  // the executor clock's s; while no status has come
   double nominal_duration_ = 0.0;
 };
 

@@ -230,6 +230,28 @@ TEST_F(ActionExecution, NoResultWithinTwiceTheNominalDurationPlusTwoSecondsFails
   EXPECT_TRUE(logged(runner.leaf("Close"), "last controller status: executing"));
 }
 
+TEST_F(ActionExecution, ACommandTheControllerSaysNothingOfIsSentAgainUnderItsId) {
+  TreeRunner runner(
+      leaf(R"("type": "HandAction", "name": "Open", "side": "left", "grip": "open", "trajectoryDuration": 1.0)"),
+      context);
+  runner.controls().automaticExecution = true;
+  runner.tick();
+  ASSERT_EQ(link.commands.size(), 1u);
+  const std::string id = link.commands[0].command_id;
+  runner.runFor(0.9);
+  EXPECT_EQ(link.commands.size(), 1u) << "within a second of silence";
+  runner.runFor(0.2);
+  ASSERT_EQ(link.commands.size(), 2u) << "after a second of silence";
+  EXPECT_EQ(link.commands[1].command_id, id) << "the same command: the controller runs an id once";
+  EXPECT_TRUE(logged(runner.leaf("Open"), "no status from the controller"));
+  link.report(id, CommandStatus::EXECUTING);
+  runner.runFor(1.5);
+  EXPECT_EQ(link.commands.size(), 2u) << "once heard of, never again";
+  link.report(id, CommandStatus::COMPLETED);
+  runner.tick();
+  EXPECT_EQ(runner.order(), "start Open | success Open | done ");
+}
+
 TEST_F(ActionExecution, HaltingTheTreeStopsWhatTheActionCommanded) {
   link.frames["world"] = Eigen::Isometry3d::Identity();
   TreeRunner runner(

@@ -20,7 +20,10 @@ void CommandStatusLedger::record(const CommandStatusUpdate& update, double now) 
   if (ended(update.state)) entry.ended_at = now;
 }
 
-bool CommandStatusLedger::known(const std::string& command_id) const { return entries_.count(command_id) > 0; }
+const CommandStatusUpdate* CommandStatusLedger::latest(const std::string& command_id) const {
+  auto found = entries_.find(command_id);
+  return found == entries_.end() ? nullptr : &found->second.latest;
+}
 
 std::vector<CommandStatusUpdate> CommandStatusLedger::due(double now) {
   std::vector<CommandStatusUpdate> out;
@@ -31,15 +34,15 @@ std::vector<CommandStatusUpdate> CommandStatusLedger::due(double now) {
   for (auto it = entries_.begin(); it != entries_.end();) {
     const Entry& entry = it->second;
     const double since_update = now - entry.updated_at;
-    // A live command nothing was said of for so long belonged to a controller since replaced; one
-    // newer than now, to the clock before it went back.
-    const bool gone = entry.ended_at >= 0.0 ? now - entry.ended_at > linger_ : since_update > silence_limit_;
-    if (gone || since_update < 0.0) {
+    // Kept for silence_limit after the last word (an ended command's is its end): a command sent
+    // again within it is known. One newer than now belongs to the clock before it went back.
+    if (since_update > silence_limit_ || since_update < 0.0) {
       it = entries_.erase(it);
       continue;
     }
+    const bool lingering = entry.ended_at < 0.0 || now - entry.ended_at <= linger_;
     // What was said within the period needs no repeat (an executing part reports each period).
-    if (since_update >= republish_period_ - 1e-9) out.push_back(entry.latest);
+    if (lingering && since_update >= republish_period_ - 1e-9) out.push_back(entry.latest);
     ++it;
   }
   return out;

@@ -50,13 +50,15 @@ TEST(CommandStatusLedger, RepublishesTheNewestStatusOnly) {
   EXPECT_EQ(states(ledger.due(0.4)), std::vector<CommandState>{CommandState::Completed});
 }
 
-TEST(CommandStatusLedger, AnEndedCommandLingersThenIsForgotten) {
+TEST(CommandStatusLedger, AnEndedCommandLingersThenIsOnlyKnownThenForgotten) {
   CommandStatusLedger ledger(0.2, 2.0, 60.0);
   ledger.record(status("arm#1", CommandState::Completed), 10.0);
   EXPECT_EQ(ids(ledger.due(10.2)), std::vector<std::string>{"arm#1"});
   EXPECT_EQ(ids(ledger.due(12.0)), std::vector<std::string>{"arm#1"}) << "at the end of the linger";
   EXPECT_TRUE(ledger.due(12.3).empty()) << "after the linger";
-  EXPECT_FALSE(ledger.known("arm#1"));
+  EXPECT_NE(nullptr, ledger.latest("arm#1")) << "a resend of it is still recognized";
+  ledger.due(70.5);
+  EXPECT_EQ(nullptr, ledger.latest("arm#1")) << "forgotten after silence_limit";
 }
 
 TEST(CommandStatusLedger, AFinalStateIsNotReopened) {
@@ -68,10 +70,10 @@ TEST(CommandStatusLedger, AFinalStateIsNotReopened) {
 
 TEST(CommandStatusLedger, UnknownIdsAreUnknown) {
   CommandStatusLedger ledger;
-  EXPECT_FALSE(ledger.known("leg#1"));
+  EXPECT_EQ(nullptr, ledger.latest("leg#1"));
   ledger.record(status("leg#1", CommandState::Queued), 0.0);
-  EXPECT_TRUE(ledger.known("leg#1"));
-  EXPECT_FALSE(ledger.known("leg#2"));
+  EXPECT_NE(nullptr, ledger.latest("leg#1"));
+  EXPECT_EQ(nullptr, ledger.latest("leg#2"));
 }
 
 TEST(CommandStatusLedger, AClockThatWentBackForgetsEverything) {
@@ -80,7 +82,7 @@ TEST(CommandStatusLedger, AClockThatWentBackForgetsEverything) {
   ledger.due(30.0);
   // The simulator was reset: its clock starts again near zero, and the old command is gone.
   EXPECT_TRUE(ledger.due(0.5).empty());
-  EXPECT_FALSE(ledger.known("walk#1"));
+  EXPECT_EQ(nullptr, ledger.latest("walk#1"));
   ledger.record(status("walk#2", CommandState::Executing), 0.6);
   EXPECT_EQ(ids(ledger.due(0.8)), std::vector<std::string>{"walk#2"}) << "the period restarted with the clock";
 }
@@ -90,7 +92,7 @@ TEST(CommandStatusLedger, ACommandNeverEndedIsForgottenAfterSilence) {
   ledger.record(status("hand#1", CommandState::Executing), 0.0);
   EXPECT_EQ(ledger.due(59.0).size(), 1u);
   EXPECT_TRUE(ledger.due(61.0).empty());
-  EXPECT_FALSE(ledger.known("hand#1"));
+  EXPECT_EQ(nullptr, ledger.latest("hand#1"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The controller on the real simulator, standing without the pelvis support: hand goals,
-// unreachable goals, override, unknown frames, a status heard late, stop. Tests run in order on one robot.
+// unreachable goals, override, unknown frames, a status heard late, a command sent twice, stop. Tests run in order on
+// one robot.
 #include <gtest/gtest.h>
 
 #include "wbc_test_client.h"
@@ -90,6 +91,19 @@ TEST(WbcArms, AListenerThatMissedACommandsEndHearsItAgain) {
     if (m->command_id == "nod" && m->status == CommandStatus::COMPLETED) heard = true;
   });
   EXPECT_TRUE(WbcTestClient::waitFor([&] { return heard.load(); }, 5.0));
+}
+
+TEST(WbcArms, ACommandSentAgainUnderItsIdRunsOnceAndIsAnsweredAtOnce) {
+  client().send(WbcTestClient::jointspace("shake", BodyPartCommand::NECK, {0.1, 0.1}, 0.5));
+  ASSERT_EQ(client().waitDone("shake", 10.0).status, CommandStatus::COMPLETED);
+  const auto first = client().history("shake");
+  // What an executor that heard nothing of it sends again (here with another goal, to tell a rerun).
+  const ros::Time resent = ros::Time::now();
+  client().send(WbcTestClient::jointspace("shake", BodyPartCommand::NECK, {-0.3, 0.0}, 0.5));
+  ASSERT_TRUE(WbcTestClient::waitFor([&] { return client().status("shake").header.stamp > resent; }, 5.0))
+      << "no status after the resend";
+  EXPECT_EQ(client().status("shake").status, CommandStatus::COMPLETED);
+  EXPECT_EQ(client().history("shake"), first) << "run a second time";
 }
 
 TEST(WbcArms, StopAbortsAndHolds) {

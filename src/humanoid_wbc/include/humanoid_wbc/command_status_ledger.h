@@ -2,10 +2,10 @@
 // What the controller has said about each command, kept so that no single lost message decides an
 // action: statuses go out on every change, and the newest per command again each republish period
 // in which nothing was said of it, while it is queued or executing and for a linger time after it
-// ended. A topic
-// connection that is still being set up (a peer that just subscribed, a loaded host) drops the
-// messages published before it is up, and an executor that misses a command's COMPLETED would
-// wait out its timeout.
+// ended. A topic connection that is still being set up (a peer that just subscribed, a loaded host)
+// drops the messages published before it is up, and an executor that misses a command's COMPLETED
+// would wait out its timeout. The ledger also knows which ids it has taken, so a command the
+// executor sends again (it heard nothing of it) runs once.
 
 #include <map>
 #include <string>
@@ -22,12 +22,13 @@ class CommandStatusLedger {
 
   // Every status published, at now (s).
   void record(const CommandStatusUpdate& update, double now);
-  // Whether a status for this id is kept (recorded and not yet forgotten).
-  bool known(const std::string& command_id) const;
+  // The newest status of this id, if it has one (recorded and not yet forgotten: a command under
+  // it was taken), else null. Valid until the next record() or due().
+  const CommandStatusUpdate* latest(const std::string& command_id) const;
   // Once per republish period (else nothing): the newest status of each command that is queued or
-  // executing, or ended at most linger ago, unless it was recorded within the period. Forgets the ended ones after
-  // that, the live ones nothing was said of for silence_limit, and all of them when the clock went back (a simulator
-  // reset).
+  // executing, or ended at most linger ago, unless it was recorded within the period. Forgets a
+  // command nothing was said of for silence_limit (an ended one: since its end), and all of them
+  // when the clock went back (a simulator reset).
   std::vector<CommandStatusUpdate> due(double now);
 
  private:

@@ -1,5 +1,7 @@
 #include "controller_topics.h"
 
+#include <set>
+
 #include <behavior_msgs/CommandStatus.h>
 #include <behavior_msgs/WalkingLimits.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -81,8 +83,20 @@ ControllerTopics::Inbox ControllerTopics::take() {
 void ControllerTopics::apply(Inbox& inbox, WholeBodyController& controller) {
   for (const CommandStatusUpdate& refusal : inbox.refusals) publishStatus(refusal);
   for (const auto& ids : inbox.stops) controller.stop(ids);
-  for (const PartCommand& command : inbox.commands) controller.submit(command);
+  // An id the controller has taken is a command the executor sent again, having heard nothing of
+  // it (its statuses were lost): it runs once, and its newest status is said again at once.
+  std::set<std::string> taken;
+  const auto new_id = [&](const std::string& id) {
+    if (const CommandStatusUpdate* said = ledger_.latest(id)) {
+      status_pub_.publish(toMessage(*said));
+      return false;
+    }
+    return taken.insert(id).second;
+  };
+  for (const PartCommand& command : inbox.commands)
+    if (new_id(command.id)) controller.submit(command);
   for (const auto& plan : inbox.plans) {
+    if (!new_id(plan->command_id)) continue;
     std::vector<PlannedFootstep> steps;
     const std::string error = fromMessage(*plan, resolver_, &steps);
     if (!error.empty()) {
