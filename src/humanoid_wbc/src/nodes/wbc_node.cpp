@@ -38,14 +38,15 @@ WbcNode::WbcNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   controller_->setFrameResolver(
       [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); });
   joint_names_ = controller_->model().jointNames();
-  ros::NodeHandle tf_handle(nh), state_handle(nh);
+  ros::NodeHandle tf_handle(nh), state_handle(nh), command_handle(nh);
   tf_handle.setCallbackQueue(&tf_queue_);
   state_handle.setCallbackQueue(&state_queue_);
+  command_handle.setCallbackQueue(&command_queue_);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, tf_handle, false);
   joint_command_pub_ = nh.advertise<behavior_msgs::JointCommand>("joint_commands", 10);
   balance_pub_ = nh.advertise<std_msgs::Float64MultiArray>("wbc/balance", 50);
   topics_ = std::make_unique<ControllerTopics>(
-      nh, parameters,
+      command_handle, parameters,
       [this](const FramePose& pose, Eigen::Isometry3d* world, std::string* why) { return resolve(pose, world, why); },
       [this](const std::string& frame) { return frame == world_frame_ || tf_buffer_._frameExists(frame); }, "wbc");
   joint_state_sub_ =
@@ -70,6 +71,7 @@ bool WbcNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::stri
 void WbcNode::controlLoop() {
   while (!shutting_down_) {
     tf_queue_.callAvailable();
+    command_queue_.callAvailable();
     state_queue_.callAvailable(ros::WallDuration(0.1));  // wakes when a joint state arrives
     if (!latest_state_) continue;
     const sensor_msgs::JointState::ConstPtr state = std::move(latest_state_);

@@ -41,7 +41,9 @@ class WbcNode {
 
   std::string world_frame_, base_frame_;
   // Served by the control thread; declared before what subscribes to them, so they outlive it.
-  ros::CallbackQueue state_queue_, tf_queue_;
+  // All served by the control thread, none by a nodelet manager's shared workers (which other
+  // nodelets may keep busy): commands reach the inbox even while those are.
+  ros::CallbackQueue state_queue_, tf_queue_, command_queue_;
   std::unique_ptr<WholeBodyController> controller_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
