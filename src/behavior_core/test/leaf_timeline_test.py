@@ -81,6 +81,8 @@ class LeafTimelineTest(unittest.TestCase):
         timeline.on_snapshot(tree({2: FAILED, 5: FAILED}), 2.0)  # a failure the events did not tell of
         self.assertEqual(list(timeline.failed.values()), ["Look", "Pull door open"])
         self.assertEqual(timeline.first_failed, (2, "Look"))
+        self.assertEqual(timeline.first_start("Look"), 1.0)
+        self.assertIsNone(timeline.first_start("Done"))
 
     def test_a_late_reader_takes_running_leaves_from_the_snapshot(self):
         timeline = LeafTimeline()  # connected after "Look" started: its STARTED event is lost

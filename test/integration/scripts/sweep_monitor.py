@@ -238,14 +238,11 @@ class SweepMonitor:
             elif word == "complete":
                 self.say("behavior finished")
 
-    def leaf_started(self, name):  # under the lock: the sim time the leaf first started, or None
-        return next((run.start for run in self.timeline.runs if run.name == name), None)
-
     def maybe_push(self):
         if self.push_newtons <= 0 or self.push is not None:
             return
         with self.lock:
-            start = self.leaf_started(self.push_leaf)
+            start = self.timeline.first_start(self.push_leaf)
             if start is None or rospy.get_time() < start + self.push_delay:
                 return
         d = self.push_direction
@@ -267,7 +264,7 @@ class SweepMonitor:
         if self.knock == 0.0 or self.knocked is not None:
             return
         with self.lock:
-            if self.leaf_started(self.knock_leaf) is None or self.ball_pose is None:
+            if self.timeline.first_start(self.knock_leaf) is None or self.ball_pose is None:
                 return
             pose = self.ball_pose
         pose.position.x += self.knock

@@ -100,7 +100,7 @@ class BallCarry(unittest.TestCase):
     def knock_ball(self, deadline, finished):
         def reached():
             done, trouble, context = finished()
-            return self.watch.started(self.knock_at), trouble, context
+            return self.watch.timeline.first_start(self.knock_at) is not None, trouble, context
 
         self.assertIsNone(self.watch.wait_until(deadline, reached), "'%s' never started" % self.knock_at)
         with self.watch.lock:

@@ -49,10 +49,6 @@ class BehaviorRunWatch:
         with self.lock:
             return list(self.timeline.failed.values())
 
-    def started(self, name):
-        """Whether a leaf of that name has started (call under the lock)."""
-        return any(run.name == name for run in self.timeline.runs)
-
     def problem(self):
         """Why the run has already failed (a fall, a failed leaf), or None."""
         with self.lock:

@@ -145,6 +145,10 @@ class LeafTimeline:
             return None
         return self.reasons.get(self.first_failed[0])
 
+    def first_start(self, name):
+        """When a leaf of that name first started (s, the clock runs were timed by), or None."""
+        return next((run.start for run in self.runs if run.name == name), None)
+
     def executing_names(self):
         return sorted(run.name for run in self.running.values())
 
