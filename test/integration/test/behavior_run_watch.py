@@ -6,9 +6,10 @@ import time
 
 import rospy
 from behavior_core.leaf_timeline import LeafTimeline
-from behavior_msgs.msg import SimObjectStateArray, TreeSnapshot
+from behavior_msgs.msg import LeafEvent, SimObjectStateArray, TreeSnapshot
 
 MIN_PELVIS_HEIGHT = 0.6  # m; below it the robot has fallen
+REASON_WAIT = 1.0  # s of wall time a failure waits for its reason
 
 
 class BehaviorRunWatch:
@@ -20,10 +21,14 @@ class BehaviorRunWatch:
         self.timeline = LeafTimeline()  # from the tree state's samples: finished, the first failed leaf
         self.finished = False
         self.failed_leaf = None
+        self.failed_at = None
+        self.failure_reasons = {}  # leaf name -> its latest warning or error when it failed
         self.min_pelvis = None
         self.objects = {}  # name -> latest SimObjectState
         self.object_callbacks = []
         rospy.Subscriber(executor + "/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
+        # Why a leaf failed, for the failure message: a CI log keeps nothing else of the executor's.
+        rospy.Subscriber(executor + "/leaf_events", LeafEvent, self.on_leaf_event, queue_size=50)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
 
     def on_objects(self, message):
@@ -36,6 +41,11 @@ class BehaviorRunWatch:
             for callback in self.object_callbacks:
                 callback(self.objects)
 
+    def on_leaf_event(self, event):
+        if event.event == LeafEvent.FAILED and event.reason:
+            with self.lock:
+                self.failure_reasons[event.name] = event.reason
+
     def on_tree(self, snapshot):
         with self.lock:
             self.timeline.on_snapshot(snapshot, time.monotonic())
@@ -43,11 +53,19 @@ class BehaviorRunWatch:
             if self.failed_leaf is None:
                 self.failed_leaf = next((name for name in self.timeline.failed.values() if name not in self.tolerated),
                                         None)
+                if self.failed_leaf is not None:
+                    self.failed_at = time.monotonic()
 
     def failed_names(self):
         """Every leaf that failed so far, tolerated ones too, in order."""
         with self.lock:
             return list(self.timeline.failed.values())
+
+    def reason_pending(self):
+        """A leaf failed moments ago and its reason has not come in yet."""
+        with self.lock:
+            return (self.failed_leaf is not None and self.failed_leaf not in self.failure_reasons
+                    and time.monotonic() - self.failed_at < REASON_WAIT)
 
     def problem(self):
         """Why the run has already failed (a fall, a failed leaf), or None."""
@@ -55,7 +73,8 @@ class BehaviorRunWatch:
             if self.min_pelvis is not None and self.min_pelvis <= MIN_PELVIS_HEIGHT:
                 return "the robot fell (pelvis at %.2f m)" % self.min_pelvis
             if self.failed_leaf is not None:
-                return "leaf '%s' failed" % self.failed_leaf
+                reason = self.failure_reasons.get(self.failed_leaf)
+                return "leaf '%s' failed%s" % (self.failed_leaf, ": " + reason if reason else "")
         return None
 
     def wait_until(self, timeout, condition):
@@ -69,6 +88,9 @@ class BehaviorRunWatch:
             with self.lock:
                 done, trouble, context = condition()
             if problem or trouble:
+                if problem and self.reason_pending():
+                    time.sleep(0.1)  # the failed leaf's event, on another topic, may still be on the way
+                    continue
                 return "%s (%s)" % (problem or trouble, context)
             if done:
                 return None

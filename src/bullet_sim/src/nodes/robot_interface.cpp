@@ -35,11 +35,18 @@ void RobotInterface::applyCommands(PhysicsWorld& world) {
 void RobotInterface::publish(const PhysicsWorld& world, const ros::Time& stamp) {
   if (!world.hasRobot()) return;
   // The base pose goes first: a controller woken by the joint states then finds this instant's pose.
-  geometry_msgs::TransformStamped base = tf2::eigenToTransform(world.basePose());
-  base.header.stamp = stamp;
-  base.header.frame_id = world_frame_;
-  base.child_frame_id = base_link_;
-  tf_.sendTransform(base);
+  // Once per instant: while physics waits for the first command the same instant is published again
+  // and again, and every tf listener would warn of each repeat (TF_REPEATED_DATA) through
+  // console_bridge. A thread's first log there can deadlock against a nodelet library being loaded
+  // into the same process (the loader's lock against console_bridge's): the controller froze at startup.
+  if (!last_base_stamp_ || stamp != *last_base_stamp_) {
+    geometry_msgs::TransformStamped base = tf2::eigenToTransform(world.basePose());
+    base.header.stamp = stamp;
+    base.header.frame_id = world_frame_;
+    base.child_frame_id = base_link_;
+    tf_.sendTransform(base);
+    last_base_stamp_ = stamp;
+  }
 
   // Published by shared pointer: a controller in the same process (nodelets) gets it without a copy.
   world.jointState(q_, qd_);

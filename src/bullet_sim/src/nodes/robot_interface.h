@@ -10,6 +10,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <deque>
+#include <optional>
 
 namespace bullet_sim {
 class RobotInterface {
@@ -33,5 +34,6 @@ class RobotInterface {
   std::deque<behavior_msgs::JointCommand::ConstPtr> pending_;
   std::vector<double> q_, qd_;
   ros::Time last_command_stamp_;
+  std::optional<ros::Time> last_base_stamp_;  // of the base pose last sent
 };
 }  // namespace bullet_sim

@@ -69,6 +69,10 @@ bool WbcNode::resolve(const FramePose& pose, Eigen::Isometry3d* world, std::stri
 }
 
 void WbcNode::controlLoop() {
+  // This thread's first log, outside console_bridge: a thread's first log4cxx event takes the dynamic
+  // loader's lock, and taken inside console_bridge's (a tf2 warning) it deadlocks against a nodelet
+  // library loading into this process, whose plugin registration logs through console_bridge.
+  ROS_INFO("wbc: control thread running");
   while (!shutting_down_) {
     tf_queue_.callAvailable();
     command_queue_.callAvailable();
@@ -82,6 +86,15 @@ void WbcNode::controlLoop() {
 
 void WbcNode::tick(const sensor_msgs::JointState& state) {
   const auto start = std::chrono::steady_clock::now();
+  if (state.header.stamp.toSec() <= 0.0) {
+    // The simulator holds physics (and reports a not yet settled state) until the first command:
+    // hold the home pose until time runs, then start the controller from the real state. No base
+    // pose is needed for it (the simulator sends the pose of an instant once).
+    JointTargets hold;
+    controller_->homeTargets(&hold);
+    publishTargets(hold, state.header.stamp);
+    return;
+  }
   geometry_msgs::TransformStamped base;
   try {
     // The simulator sends the base pose with the joint states; wait briefly (wall time: sim time
@@ -106,14 +119,6 @@ void WbcNode::tick(const sensor_msgs::JointState& state) {
   measuredJoints(state, controller_->model(), &state_to_model_, &measured);
   measured.base_pose = tf2::transformToEigen(base);
 
-  if (measured.time <= 0.0) {
-    // The simulator holds physics (and reports a not yet settled state) until the first
-    // command: hold the home pose until time runs, then start the controller from the real state.
-    JointTargets hold;
-    controller_->homeTargets(&hold);
-    publishTargets(hold, state.header.stamp);
-    return;
-  }
   ControllerTopics::Inbox inbox = topics_->take();
   topics_->apply(inbox, *controller_);
   JointTargets targets;
