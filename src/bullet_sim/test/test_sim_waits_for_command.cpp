@@ -37,7 +37,8 @@ TEST(SimWaitsForCommand, HoldsTimeSendsTheBasePoseOnceAndStartsAtTheFirstCommand
     joints = msg;
     ++joint_states;
   });
-  auto clock_sub = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10, [&](const auto& msg) { clock = msg->clock.toSec(); });
+  auto clock_sub =
+      nh.subscribe<rosgraph_msgs::Clock>("/clock", 10, [&](const auto& msg) { clock = msg->clock.toSec(); });
   auto tf_sub = nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, [&](const auto& msg) {
     for (const auto& transform : msg->transforms)
       if (transform.child_frame_id == "pelvis" && transform.header.stamp.isZero()) ++base_poses_at_zero;
