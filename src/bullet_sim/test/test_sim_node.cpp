@@ -20,6 +20,8 @@
 #include <functional>
 #include <mutex>
 
+#include "ros_wait.h"
+
 namespace {
 // The latest message on a topic, safe to read from the test thread.
 template <typename Msg>
@@ -44,15 +46,7 @@ class Latest {
   ros::Subscriber sub_;
 };
 
-// Waits (wall time) until `done` holds.
-bool waitFor(const std::function<bool()>& done, double wall_seconds = 20.0) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_seconds);
-  while (ros::WallTime::now() < end && ros::ok()) {
-    if (done()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return false;
-}
+using bullet_sim::test::waitFor;
 
 // Waits for `seconds` of simulated time.
 bool waitSim(double seconds) {

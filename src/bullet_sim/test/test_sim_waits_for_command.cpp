@@ -9,22 +9,11 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <atomic>
-#include <functional>
 #include <mutex>
 
-namespace {
+#include "ros_wait.h"
 
-// Waits (wall time) until `done` holds.
-bool waitFor(const std::function<bool()>& done, double wall_seconds) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_seconds);
-  while (ros::WallTime::now() < end && ros::ok()) {
-    if (done()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return false;
-}
-
-}  // namespace
+using bullet_sim::test::waitFor;
 
 TEST(SimWaitsForCommand, HoldsTimeSendsTheBasePoseOnceAndStartsAtTheFirstCommand) {
   ros::NodeHandle nh;
