@@ -20,14 +20,14 @@ class BehaviorRunWatch:
         self.tolerated = set(tolerated)
         self.timeline = LeafTimeline()  # from the tree state's samples: finished, the first failed leaf
         self.finished = False
-        self.failed_leaf = None
+        self.failed_leaf = None  # (node id, name) of the first failed leaf not tolerated
         self.failed_at = None
-        self.failure_reasons = {}  # leaf name -> its latest warning or error when it failed
         self.min_pelvis = None
         self.objects = {}  # name -> latest SimObjectState
         self.object_callbacks = []
         rospy.Subscriber(executor + "/tree_state", TreeSnapshot, self.on_tree, queue_size=5)
-        # Why a leaf failed, for the failure message: a CI log keeps nothing else of the executor's.
+        # The timeline's events: also why a leaf failed, for the failure message (a CI log keeps
+        # nothing else of the executor's).
         rospy.Subscriber(executor + "/leaf_events", LeafEvent, self.on_leaf_event, queue_size=50)
         rospy.Subscriber("/sim/ground_truth/objects", SimObjectStateArray, self.on_objects, queue_size=5)
 
@@ -42,19 +42,22 @@ class BehaviorRunWatch:
                 callback(self.objects)
 
     def on_leaf_event(self, event):
-        if event.event == LeafEvent.FAILED and event.reason:
-            with self.lock:
-                self.failure_reasons[event.name] = event.reason
+        with self.lock:
+            self.timeline.on_event(event, time.monotonic())
+            self.update_failure()
 
     def on_tree(self, snapshot):
         with self.lock:
             self.timeline.on_snapshot(snapshot, time.monotonic())
-            self.finished = self.timeline.finished
-            if self.failed_leaf is None:
-                self.failed_leaf = next((name for name in self.timeline.failed.values() if name not in self.tolerated),
-                                        None)
-                if self.failed_leaf is not None:
-                    self.failed_at = time.monotonic()
+            self.update_failure()
+
+    def update_failure(self):  # under the lock
+        self.finished = self.timeline.finished
+        if self.failed_leaf is None:
+            self.failed_leaf = next(
+                ((node_id, name) for node_id, name in self.timeline.failed.items() if name not in self.tolerated), None)
+            if self.failed_leaf is not None:
+                self.failed_at = time.monotonic()
 
     def failed_names(self):
         """Every leaf that failed so far, tolerated ones too, in order."""
@@ -64,7 +67,7 @@ class BehaviorRunWatch:
     def reason_pending(self):
         """A leaf failed moments ago and its reason has not come in yet."""
         with self.lock:
-            return (self.failed_leaf is not None and self.failed_leaf not in self.failure_reasons
+            return (self.failed_leaf is not None and self.failed_leaf[0] not in self.timeline.reasons
                     and time.monotonic() - self.failed_at < REASON_WAIT)
 
     def problem(self):
@@ -73,8 +76,9 @@ class BehaviorRunWatch:
             if self.min_pelvis is not None and self.min_pelvis <= MIN_PELVIS_HEIGHT:
                 return "the robot fell (pelvis at %.2f m)" % self.min_pelvis
             if self.failed_leaf is not None:
-                reason = self.failure_reasons.get(self.failed_leaf)
-                return "leaf '%s' failed%s" % (self.failed_leaf, ": " + reason if reason else "")
+                node_id, name = self.failed_leaf
+                reason = self.timeline.reasons.get(node_id)
+                return "leaf '%s' failed%s" % (name, ": " + reason if reason else "")
         return None
 
     def wait_until(self, timeout, condition):
